@@ -1,0 +1,28 @@
+//! Exhaustive check of the fixed-point → f32 view over all 2³² inputs.
+//!
+//! Runs in a few seconds in release mode (the README's test command uses `--release`).
+
+use vzorek::fixed::{from_f32, to_f32};
+use vzorek::ONE_MINUS_EPSILON;
+
+#[test]
+fn to_f32_is_below_one_exact_and_monotone_for_every_u32() {
+    let mut previous = -1.0f32;
+    let mut x: u32 = 0;
+    loop {
+        let f = to_f32(x);
+        // Exact: the value is (x >> 8) / 2^24, which f32 holds without rounding.
+        assert_eq!((f * 16_777_216.0) as u32, x >> 8, "inexact at {x:#x}");
+        assert!(f < 1.0, "to_f32({x:#x}) = {f}");
+        assert!(f >= previous, "not monotone at {x:#x}");
+        previous = f;
+        if x & 0xFF == 0 {
+            assert_eq!(from_f32(f), x, "round trip at {x:#x}");
+        }
+        if x == u32::MAX {
+            break;
+        }
+        x += 1;
+    }
+    assert_eq!(previous, ONE_MINUS_EPSILON);
+}
