@@ -35,6 +35,7 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod chi2;
 pub mod error;
 pub mod fixed;
 pub mod rng;

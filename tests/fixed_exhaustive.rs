@@ -2,8 +2,8 @@
 //!
 //! Runs in a few seconds in release mode (the README's test command uses `--release`).
 
-use vzorek::fixed::{from_f32, to_f32};
 use vzorek::ONE_MINUS_EPSILON;
+use vzorek::fixed::{from_f32, to_f32};
 
 #[test]
 fn to_f32_is_below_one_exact_and_monotone_for_every_u32() {
