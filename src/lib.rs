@@ -35,10 +35,20 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod brdf;
 pub mod chi2;
+pub mod continuous;
+pub mod discrepancy;
+pub mod distribution;
 pub mod error;
+pub mod estimate;
 pub mod fixed;
+pub mod frame;
+pub mod qmc;
 pub mod rng;
+pub mod sampler;
+pub mod stratify;
+pub mod warp;
 
 pub use error::Error;
 pub use fixed::ONE_MINUS_EPSILON;

@@ -1,0 +1,1 @@
+//! BRDFs: the physically plausible Phong model and its component-selection strategies.

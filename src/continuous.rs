@@ -1,0 +1,1 @@
+//! Sampling a caller-supplied density: CDF inversion and rejection sampling.

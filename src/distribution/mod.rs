@@ -1,0 +1,1 @@
+//! Discrete and piecewise-constant distributions and environment maps, by CDF inversion.

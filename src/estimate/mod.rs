@@ -1,0 +1,1 @@
+//! Estimators: running statistics, stratified and control-variate estimators, MIS weights.

@@ -1,0 +1,1 @@
+//! Orthonormal frames built from one vector.

@@ -1,0 +1,1 @@
+//! Quasi-Monte Carlo: exact radical inverses, Halton and Hammersley points, scrambling.

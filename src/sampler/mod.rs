@@ -1,0 +1,1 @@
+//! Per-pixel sample streams: the `Sampler` trait and its implementations.
