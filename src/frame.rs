@@ -1,1 +1,85 @@
 //! Orthonormal frames built from one vector.
+//!
+//! A [`Frame`] holds three orthonormal axes; the warps of [`crate::warp`] return directions
+//! in a local frame whose `z` is the normal (or the lobe axis), and [`Frame::to_world`] moves
+//! them into the scene. [`Frame::from_normal`] completes a unit normal to a basis with
+//! glam's [`Vec3::any_orthonormal_pair`], the branchless construction of Duff, Burgess,
+//! Christensen, Hery, Kensler, Liani and Villemin, *Building an Orthonormal Basis, Revisited*
+//! (JCGT 2017): with `s = sign(z)`, `a = −1/(s + z)`, `b = x·y·a`, the tangents are
+//! `(1 + s·x²·a, s·b, −s·x)` and `(b, s + y²·a, −y)`. It is exact at `n = ±z` and has no
+//! singularity anywhere (Frisvad's 2012 version loses precision near `−z`).
+//!
+//! ```
+//! use glam::Vec3;
+//! use vzorek::frame::Frame;
+//! let n = Vec3::new(1.0, 2.0, 2.0) / 3.0;
+//! let frame = Frame::from_normal(n);
+//! assert!((frame.to_world(Vec3::Z) - n).length() < 1e-6);
+//! let v = Vec3::new(0.3, -0.4, 0.5);
+//! assert!((frame.to_world(frame.to_local(v)) - v).length() < 1e-6);
+//! ```
+
+use glam::Vec3;
+
+/// Three orthonormal axes `x`, `y`, `z`, right-handed (`x × y = z`).
+///
+/// Local coordinates `(a, b, c)` stand for the world vector `a·x + b·y + c·z`.
+/// The fields are public for reading; a frame built by hand from non-orthonormal axes makes
+/// [`Frame::to_local`] and [`Frame::to_world`] stop being inverses.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame {
+    /// The first tangent.
+    pub x: Vec3,
+    /// The second tangent.
+    pub y: Vec3,
+    /// The normal.
+    pub z: Vec3,
+}
+
+impl Frame {
+    /// The frame whose `z` axis is `n` (normalized first), with tangents from
+    /// [`Vec3::any_orthonormal_pair`] (Duff et al. 2017).
+    ///
+    /// A zero or non-finite `n` gives the identity frame, so this never panics and never
+    /// returns NaN.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// use vzorek::frame::Frame;
+    /// let down = Frame::from_normal(-Vec3::Z);
+    /// assert_eq!(down.z, -Vec3::Z);
+    /// assert_eq!(down.x.cross(down.y), down.z);
+    /// assert_eq!(Frame::from_normal(Vec3::ZERO), Frame::IDENTITY);
+    /// ```
+    #[inline]
+    pub fn from_normal(n: Vec3) -> Frame {
+        let z = n.normalize_or(Vec3::Z);
+        let (x, y) = z.any_orthonormal_pair();
+        Frame { x, y, z }
+    }
+
+    /// The standard basis.
+    pub const IDENTITY: Frame = Frame {
+        x: Vec3::X,
+        y: Vec3::Y,
+        z: Vec3::Z,
+    };
+
+    /// The local coordinates of the world vector `v`: `(v·x, v·y, v·z)`.
+    #[inline]
+    pub fn to_local(&self, v: Vec3) -> Vec3 {
+        Vec3::new(v.dot(self.x), v.dot(self.y), v.dot(self.z))
+    }
+
+    /// The world vector of local coordinates `v`: `v.x·x + v.y·y + v.z·z`.
+    #[inline]
+    pub fn to_world(&self, v: Vec3) -> Vec3 {
+        self.x * v.x + self.y * v.y + self.z * v.z
+    }
+}
+
+impl Default for Frame {
+    fn default() -> Frame {
+        Frame::IDENTITY
+    }
+}
