@@ -62,12 +62,15 @@ pub fn sample_phong_lobe(u: Vec2, exponent: f32) -> Vec3 {
 
 /// The density of [`sample_phong_lobe`] per unit solid angle: `(n+1)/(2π) · cosⁿ α` with
 /// `cos α = w.z`, for `w.z > 0`; 0 otherwise (and for NaN). `w` must be a unit vector.
+///
+/// `cosⁿ α` is evaluated as `exp(n/2 · ln(1 − sin² α))` with `sin² α = x² + y²` near the axis,
+/// so sharp lobes (`n` up to 10⁶ and more) keep full precision.
 #[inline]
 pub fn pdf_phong_lobe(w: Vec3, exponent: f32) -> f32 {
     // Written so that NaN takes the zero branch.
     if w.z > 0.0 {
         let n = sanitized_exponent(exponent);
-        (n + 1.0) * (1.0 / TAU) * libm::powf(w.z.min(1.0), n)
+        (n + 1.0) * (1.0 / TAU) * libm::expf(0.5 * n * log_cos2_alpha(w))
     } else {
         0.0
     }
@@ -88,12 +91,23 @@ pub fn invert_phong_lobe(w: Vec3, exponent: f32) -> Vec2 {
     if w.z <= 0.0 {
         return Vec2::new(0.0, u2);
     }
+    let half_n_plus_1 = 0.5 * (sanitized_exponent(exponent) + 1.0);
+    Vec2::new(
+        clamp_unit(libm::expf(half_n_plus_1 * log_cos2_alpha(w))),
+        u2,
+    )
+}
+
+/// `ln cos² α` of a unit vector with `w.z > 0`: `log1p(−(x² + y²))` near the axis, where
+/// `w.z` has lost the digits a sharp lobe needs (`cosⁿ α` for `n = 10⁶` changes by 6 % per
+/// unit in the last place of `w.z` near 1), `2 ln w.z` elsewhere; never above 0.
+#[inline]
+fn log_cos2_alpha(w: Vec3) -> f32 {
     let sin2_alpha = w.x * w.x + w.y * w.y;
     let log_cos2 = if sin2_alpha < 0.5 {
         libm::log1pf(-sin2_alpha)
     } else {
         2.0 * libm::logf(w.z)
     };
-    let half_n_plus_1 = 0.5 * (sanitized_exponent(exponent) + 1.0);
-    Vec2::new(clamp_unit(libm::expf(half_n_plus_1 * log_cos2)), u2)
+    log_cos2.min(0.0)
 }
