@@ -46,13 +46,13 @@ use core::f64::consts::PI;
 /// Abscissae of the 8-point Gauss–Legendre rule on [−1, 1] (positive half).
 const GAUSS_LEGENDRE_NODES: [f64; 4] = [
     0.183_434_642_495_649_8,
-    0.525_532_409_916_329_0,
+    0.525_532_409_916_329,
     0.796_666_477_413_626_7,
     0.960_289_856_497_536_3,
 ];
 /// Weights of the 8-point Gauss–Legendre rule, matching [`GAUSS_LEGENDRE_NODES`].
 const GAUSS_LEGENDRE_WEIGHTS: [f64; 4] = [
-    0.362_683_783_378_362_0,
+    0.362_683_783_378_362,
     0.313_706_645_877_887_3,
     0.222_381_034_453_374_5,
     0.101_228_536_290_376_3,
@@ -101,7 +101,7 @@ fn ring(y: f64, exponent: f64, cos_o: f64, sin_o: f64) -> Ring {
 fn lobe_geometry(exponent: f32, cos_theta_o: f32) -> Option<(f64, f64, f64, f64)> {
     let n = if exponent > 0.0 { exponent as f64 } else { 0.0 };
     let cos_o = cos_theta_o as f64;
-    if !(cos_o > 0.0) {
+    if cos_o.is_nan() || cos_o <= 0.0 {
         return None;
     }
     let cos_o = cos_o.min(1.0);

@@ -20,14 +20,15 @@ use crate::warp::{
 ///
 /// ```text
 /// f_r(ω_o, ω_i) = ρ_d / π + ρ_s (n+2)/(2π) · max(0, cos α)ⁿ,
-/// cos α = ω_i · ω_r = 2 (ω_o·N)(ω_i·N) − ω_o·ω_i,
+/// cos α = ω_i · ω_r = 2 (ω_o·N)(ω_i·N) − ω_o·ω_i = 1 − |ω_i − ω_r|²/2,
 /// ```
 ///
 /// and 0 when `ω_o` or `ω_i` is on or below the surface (`· N ≤ 0`). The glossy term is
 /// zero outside the lobe's hemisphere `cos α ≤ 0` for every exponent (including n = 0, where
 /// it is `ρ_s/π` inside it), which is exactly the support of the Phong lobe sampler. The
-/// cosine is written in the symmetric form above, so `eval(wo, wi) == eval(wi, wo)`
-/// bit for bit (reciprocity).
+/// offset `|ω_i − ω_r|²` is computed in a form symmetric in `ω_o`, `ω_i` (see
+/// `lobe_offset_squared`), so `eval(wo, wi) == eval(wi, wo)` bit for bit (reciprocity), and
+/// precisely enough for exponents up to 10⁷.
 ///
 /// All methods take any `wo`, `wi`, `n`: vectors whose squared length is within `1e-4` of 1
 /// are used as they are, others are normalised, and zero or non-finite ones make the result
@@ -89,6 +90,30 @@ fn direction_at_cosine(cos: f32) -> Vec3 {
     Vec3::new(sin, 0.0, cos)
 }
 
+/// `|ω_i − ω_r|² = 2 (1 − cos α)`, computed as `|h_t|² + (cos θ_i − cos θ_o)²` where `h_t` is
+/// the tangential part of `h = ω_o + ω_i` (the normal part of `ω_i − ω_r` is
+/// `cos θ_i − cos θ_o`). Every operation is symmetric in `ω_o`, `ω_i`, so the BRDF is
+/// reciprocal bit for bit; and unlike `cos α = 2 cos θ_o cos θ_i − ω_o·ω_i`, the offset keeps
+/// its relative precision near the mirror direction, where a lobe of exponent 10⁶ changes by
+/// 6 % per unit in the last place of `cos α`.
+#[inline]
+fn lobe_offset_squared(shading: &Shading, wi: Vec3, cos_i: f32) -> f32 {
+    let h = shading.wo + wi;
+    let tangential = h - shading.n * (shading.cos_o + cos_i);
+    let normal_gap = cos_i - shading.cos_o;
+    tangential.length_squared() + normal_gap * normal_gap
+}
+
+/// The lobe-frame direction at offset `d² = |ω_i − ω_r|² < 2` from the axis:
+/// `cos α = 1 − d²/2`, `sin² α = d² (1 − d²/4)`, so that [`pdf_phong_lobe`], which reads
+/// `sin² α = x² + y²` near the axis, gets full precision.
+#[inline]
+fn lobe_direction(offset_squared: f32) -> Vec3 {
+    let cos_alpha = 1.0 - 0.5 * offset_squared;
+    let sin2_alpha = (offset_squared * (1.0 - 0.25 * offset_squared)).max(0.0);
+    Vec3::new(libm::sqrtf(sin2_alpha), 0.0, cos_alpha)
+}
+
 impl Shading {
     /// `None` when `wo` or `n` is degenerate or `wo` is on or below the surface.
     #[inline]
@@ -96,7 +121,7 @@ impl Shading {
         let n = unit_within_tolerance(n)?;
         let wo = unit_within_tolerance(wo)?;
         let cos_o = wo.dot(n);
-        if !(cos_o > 0.0) {
+        if cos_o.is_nan() || cos_o <= 0.0 {
             return None;
         }
         let mirror = n * (2.0 * cos_o) - wo;
@@ -311,7 +336,13 @@ impl Phong {
     /// or the Phong lobe around `ω_r`. `None` when `wo` is on or below the surface or the
     /// glossy direction falls under the tangent plane. For callers who compose their own
     /// selection (the tests use it for the slide's variants).
-    pub fn sample_component(&self, component: Component, wo: Vec3, n: Vec3, u: Vec2) -> Option<Vec3> {
+    pub fn sample_component(
+        &self,
+        component: Component,
+        wo: Vec3,
+        n: Vec3,
+        u: Vec2,
+    ) -> Option<Vec3> {
         let shading = Shading::new(wo, n)?;
         self.draw(component, &shading, u).map(|d| d.wi)
     }
@@ -319,9 +350,16 @@ impl Phong {
     /// The direction of `component`'s sampler for `u`, with its densities; `None` under the
     /// horizon.
     #[inline]
-    pub(super) fn draw(&self, component: Component, shading: &Shading, u: Vec2) -> Option<Densities> {
+    pub(super) fn draw(
+        &self,
+        component: Component,
+        shading: &Shading,
+        u: Vec2,
+    ) -> Option<Densities> {
         let wi = match component {
-            Component::Diffuse => Frame::from_normal(shading.n).to_world(sample_cosine_hemisphere(u)),
+            Component::Diffuse => {
+                Frame::from_normal(shading.n).to_world(sample_cosine_hemisphere(u))
+            }
             Component::Glossy => {
                 Frame::from_normal(shading.mirror).to_world(sample_phong_lobe(u, self.exponent))
             }
@@ -338,15 +376,12 @@ impl Phong {
     #[inline]
     fn densities_of_unit(&self, shading: &Shading, wi: Vec3) -> Option<Densities> {
         let cos_i = wi.dot(shading.n);
-        if !(cos_i > 0.0) {
+        if cos_i.is_nan() || cos_i <= 0.0 {
             return None;
         }
-        // Symmetric in (wo, wi): (2 cos_o) cos_i is exact doubling, then one product.
-        let cos_alpha = (2.0 * shading.cos_o * cos_i - shading.wo.dot(wi)).min(1.0);
-        let glossy = if cos_alpha > 0.0 {
-            pdf_phong_lobe(direction_at_cosine(cos_alpha), self.exponent)
-        } else {
-            0.0
+        let glossy = match lobe_offset_squared(shading, wi, cos_i) {
+            d2 if d2 < 2.0 => pdf_phong_lobe(lobe_direction(d2), self.exponent),
+            _ => 0.0,
         };
         Some(Densities {
             wi,

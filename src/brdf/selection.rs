@@ -76,9 +76,9 @@ impl Phong {
             return None; // black
         }
         let absorbs = selection == Selection::ReflectanceWithAbsorption && self.absorbs();
-        let component = if c_s <= 0.0 || (c_d > 0.0 && u_select < c_d) {
+        let component = if u_select < c_d {
             Component::Diffuse
-        } else if !absorbs || u_select < c_d + c_s {
+        } else if c_s > 0.0 && (!absorbs || u_select < c_d + c_s) {
             Component::Glossy
         } else {
             return None; // Russian roulette: absorbed
@@ -140,7 +140,12 @@ fn candidate_weight(channel_sum_of_value: f32, cos_theta: f32, pdf: f32) -> f32 
 
 /// The sample, if its `pdf` is finite and positive and its `value` finite.
 #[inline]
-fn finished_sample(d: &Densities, pdf: f32, value: Vec3, component: Component) -> Option<BrdfSample> {
+fn finished_sample(
+    d: &Densities,
+    pdf: f32,
+    value: Vec3,
+    component: Component,
+) -> Option<BrdfSample> {
     if pdf > 0.0 && pdf.is_finite() && value.is_finite() {
         Some(BrdfSample {
             wi: d.wi,
