@@ -30,9 +30,10 @@ use crate::warp::{
 /// `lobe_offset_squared`), so `eval(wo, wi) == eval(wi, wo)` bit for bit (reciprocity), and
 /// precisely enough for exponents up to 10⁷.
 ///
-/// All methods take any `wo`, `wi`, `n`: vectors whose squared length is within `1e-4` of 1
-/// are used as they are, others are normalised, and zero or non-finite ones make the result
-/// 0 (`None` for sampling). Nothing panics, allocates or returns NaN.
+/// All methods take any `wo`, `wi`, `n`: `n` is normalised; `wo` and `wi` are used as they
+/// are when their squared length is within `1e-5` of 1 and normalised otherwise (the same
+/// rule for both, so reciprocity survives); zero or non-finite vectors make the result 0
+/// (`None` for sampling). Nothing panics, allocates or returns NaN.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Phong {
     diffuse: Vec3,
@@ -71,12 +72,13 @@ pub(super) struct Densities {
     pub(super) glossy: f32,
 }
 
-/// `v` itself if its squared length is within `1e-4` of 1, else `v` normalised; `None` when
-/// that is impossible (zero, NaN, infinite).
+/// `v` itself if its squared length is within `1e-5` of 1, else `v` normalised; `None` when
+/// that is impossible (zero, NaN, infinite). Directions a sampler returned pass unchanged,
+/// so `pdf(wo, s.wi, …)` sees the very bits `sample` used.
 #[inline]
 fn unit_within_tolerance(v: Vec3) -> Option<Vec3> {
     let length_squared = v.length_squared();
-    if (length_squared - 1.0).abs() <= 1e-4 {
+    if (length_squared - 1.0).abs() <= 1e-5 {
         return Some(v);
     }
     let unit = v.normalize_or_zero();
@@ -118,9 +120,12 @@ impl Shading {
     /// `None` when `wo` or `n` is degenerate or `wo` is on or below the surface.
     #[inline]
     pub(super) fn new(wo: Vec3, n: Vec3) -> Option<Shading> {
-        let n = unit_within_tolerance(n)?;
+        let n = n.normalize_or_zero();
+        if n == Vec3::ZERO {
+            return None;
+        }
         let wo = unit_within_tolerance(wo)?;
-        let cos_o = wo.dot(n);
+        let cos_o = wo.dot(n).min(1.0);
         if cos_o.is_nan() || cos_o <= 0.0 {
             return None;
         }
@@ -375,7 +380,7 @@ impl Phong {
 
     #[inline]
     fn densities_of_unit(&self, shading: &Shading, wi: Vec3) -> Option<Densities> {
-        let cos_i = wi.dot(shading.n);
+        let cos_i = wi.dot(shading.n).min(1.0);
         if cos_i.is_nan() || cos_i <= 0.0 {
             return None;
         }
@@ -386,7 +391,7 @@ impl Phong {
         Some(Densities {
             wi,
             cos_i,
-            diffuse: pdf_cosine_hemisphere(direction_at_cosine(cos_i.min(1.0))),
+            diffuse: pdf_cosine_hemisphere(direction_at_cosine(cos_i)),
             glossy,
         })
     }

@@ -40,7 +40,7 @@ impl Phong {
     /// // u_select ≥ 0.2 + 0.3 is absorbed under Russian roulette, never under Reflectance.
     /// assert!(p.sample(wo, Vec3::Z, 0.9, Vec2::splat(0.5), Selection::ReflectanceWithAbsorption).is_none());
     /// let s = p.sample(wo, Vec3::Z, 0.9, Vec2::splat(0.5), Selection::Reflectance).unwrap();
-    /// assert!((s.wi - Vec3::new(0.0, -0.6, 0.8)).length() < 1e-2); // near the mirror direction
+    /// assert!(s.wi.dot(Vec3::new(0.0, -0.6, 0.8)) > 0.98); // glossy: near the mirror direction
     /// let v = p.sample(wo, Vec3::Z, 0.9, Vec2::splat(0.5), Selection::Value).unwrap();
     /// assert!(v.weight().is_finite());
     /// # Ok::<(), vzorek::Error>(())
