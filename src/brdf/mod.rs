@@ -60,10 +60,12 @@ use glam::Vec3;
 ///   `E[value · cos / pdf] = ∫ f cos dω` wherever `p > 0`, and `p > 0` wherever `f > 0`.
 /// * [`Value`](Selection::Value) resamples: see its own documentation.
 ///
-/// A glossy direction under the tangent plane has BRDF value 0; the sample is dropped
-/// (`None`, i.e. absorbed). Since `p` counts only directions that are returned, the
-/// estimator stays unbiased: the lost lobe mass contributes 0, and it would have
-/// contributed `f = 0` anyway.
+/// A glossy direction under the tangent plane has BRDF value 0 and is counted as absorbed:
+/// the reflectance strategies return `None`, and `Value` gives that candidate weight 0 (so
+/// it is never chosen, and `None` only if the other candidate has weight 0 too). Since `p`
+/// counts only directions that are returned, the estimators stay unbiased: the lost lobe
+/// mass contributes 0, and it would have contributed `f cos = 0` anyway. How much of the
+/// lobe is lost is [`glossy_fraction_below_horizon`]; the tests measure it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Selection {
     /// `c_d = m_d / (m_d + m_s)`, `c_s = 1 − c_d`: `u_select < c_d` picks diffuse. Never
