@@ -279,3 +279,29 @@ fn random_samples_keep_their_invariants_and_their_pdf() {
         }
     }
 }
+
+#[test]
+fn value_selection_of_a_grey_material_estimates_the_sum_of_both_components() {
+    // Documented in `Selection::Value`: value · cos / pdf = ρ_d + ρ_s (n+2)/(n+1) cos θ(X_s)
+    // in every channel, where X_s is the glossy candidate drawn from the same u.
+    let (d, s, exponent) = (0.35f32, 0.55f32, 12.0f32);
+    let p = Phong::new(Vec3::splat(d), Vec3::splat(s), exponent).unwrap();
+    let mut rng = Pcg32::new(21, 4);
+    for _ in 0..20_000 {
+        let wo = random_direction(&mut rng);
+        let (u_select, u) = (rng.next_f32(), Vec2::new(rng.next_f32(), rng.next_f32()));
+        let Some(sample) = p.sample(wo, Vec3::Z, u_select, u, Selection::Value) else {
+            assert!(wo.z <= 0.0);
+            continue;
+        };
+        let glossy_cos = p
+            .sample_component(Component::Glossy, wo, Vec3::Z, u)
+            .map_or(0.0, |w| w.z);
+        let expected = d + s * (exponent + 2.0) / (exponent + 1.0) * glossy_cos;
+        let w = sample.weight();
+        assert!(
+            (w - Vec3::splat(expected)).abs().max_element() < 2e-5 * expected.max(1.0),
+            "{w} vs {expected}"
+        );
+    }
+}

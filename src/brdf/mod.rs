@@ -103,8 +103,10 @@ pub enum Selection {
     ///
     /// using only the marginals of `X_d`, `X_s` (so reusing one `u` for both is fine). With
     /// `h = f cos` per channel, `value · cos / pdf = f(Y) cos θ_Y · W` is unbiased when
-    /// `pdf = 1 / W = L(f(Y)) cos θ_Y / (w_d + w_s)`. For a grey material the estimate is
-    /// `w_d + w_s` whichever candidate is chosen: the sum of both one-component estimates.
+    /// `pdf = 1 / W = L(f(Y)) cos θ_Y / (w_d + w_s)`. For a grey material every channel of
+    /// the estimate is `(w_d + w_s)/3 = ρ_d + ρ_s (n+2)/(n+1) cos θ(X_s)` (the cosine taken as 0
+    /// under the horizon) whichever candidate
+    /// is chosen: the sum of both one-component estimates, which is why its variance is low.
     ///
     /// **What `pdf` means here.** [`BrdfSample::pdf`] is `1 / W`: a per-sample quantity that
     /// depends on the discarded candidate, so it is *not* the density of `wi` (that marginal
