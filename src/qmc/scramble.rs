@@ -1,0 +1,313 @@
+//! Randomized QMC: random digit permutations, Owen scrambling and Cranley–Patterson rotation.
+//!
+//! Scrambling keeps a point set's stratification (every elementary interval still holds its
+//! share of points) while replacing the visible lattice structure by noise, and independent
+//! seeds give independent, unbiased estimates.
+//!
+//! * [`radical_inverse_permuted`]: one random permutation of the digits `0..b` per base and
+//!   digit position (the idea of PBRT-v4's `DigitPermutation`, with the tables replaced by
+//!   [`permute`], so nothing is stored).
+//! * [`radical_inverse_owen`]: Owen's nested uniform scramble (A. B. Owen, *Randomly permuted
+//!   (t,m,s)-nets and (t,s)-sequences*, 1995): the permutation of digit `j` depends on the
+//!   seed, `j` and the `j` digits before it, hashed instead of stored. In base 2 it is
+//!   [`owen_scramble_base2`] (Laine and Karras, *Stratified sampling for stochastic
+//!   transparency*, 2011; B. Burley, *Practical Hash-based Owen Scrambling*, JCGT 2020).
+//! * [`cranley_patterson`]: a random rotation of the torus (Cranley and Patterson, 1976).
+//!
+//! Scrambled digits beyond the index's own are permuted zeros, which are not zero: the digit
+//! expansion never ends, and summing it in floating point can round to 1.0 (pbrt-v2 issue
+//! #52). Here the first `K` scrambled digits (`b^K ≤ 2³¹`) are exact integers, and the
+//! endless rest, uniform within the `K`-digit cell, is a hashed position strictly inside that
+//! cell. So the result is always `< 2³²`, and every elementary interval of width `≥ b^-K`
+//! keeps exactly its points even though its edges are not 0.32 fractions.
+
+use super::radical_inverse::radical_inverse;
+
+/// A 32-bit integer hash with good avalanche (C. Wellons' `lowbias32`, found with his
+/// hash-prospector, 2018): xorshift–multiply rounds.
+#[inline]
+pub(crate) const fn mix32(mut x: u32) -> u32 {
+    x ^= x >> 16;
+    x = x.wrapping_mul(0x7feb_352d);
+    x ^= x >> 15;
+    x = x.wrapping_mul(0x846c_a68b);
+    x ^= x >> 16;
+    x
+}
+
+/// Folds a `u64` into 32 bits for hashing (injective on `u32` values).
+#[inline]
+const fn fold_u64(x: u64) -> u32 {
+    (x as u32) ^ mix32((x >> 32) as u32)
+}
+
+/// Combines a running hash with one more word.
+#[inline]
+pub(crate) const fn mix32_with(hash: u32, value: u32) -> u32 {
+    mix32(hash ^ mix32(value.wrapping_add(0x9e37_79b9)))
+}
+
+/// One round of the table-free permutation: a keyed bijection of the `bits` low bits selected
+/// by `mask` (`bits ≥ 1`; the result is masked).
+///
+/// Each step is invertible on the low bits: adding a constant and multiplying by an odd
+/// number (the low bits of a sum or product depend only on the low bits of the operands),
+/// `x ^= x >> s` (feeds high bits into low ones), and a keyed rotation within `bits`.
+#[inline(always)]
+fn permutation_round(mut x: u32, mask: u32, bits: u32, key: u32) -> u32 {
+    x = x.wrapping_add(key) & mask;
+    x = x.wrapping_mul((key >> 8) | 1) & mask;
+    x ^= x >> bits.div_ceil(2);
+    x = x.wrapping_mul(0x2c9277b5) & mask;
+    let r = (key >> 27) % bits;
+    if r == 0 {
+        x
+    } else {
+        (x << r | x >> (bits - r)) & mask
+    }
+}
+
+/// Lengths up to this are permuted by [`rank_of_hash`].
+const SMALL_PERMUTATION: u32 = 16;
+
+/// The rank of `hash(key, index)` among `hash(key, j)`, `j < len` (ties broken by `j`): a
+/// uniformly random permutation of `0..len` if the hash is, in `O(len)`. Small lengths need
+/// it: a few rounds of cheap bijections of 2–4 bits reach the permutations unevenly.
+#[inline]
+fn rank_of_hash(index: u32, len: u32, key: u32) -> u32 {
+    let own = mix32_with(key, index);
+    let mut rank = 0;
+    for j in 0..len {
+        let other = mix32_with(key, j);
+        rank += (other < own || (other == own && j < index)) as u32;
+    }
+    rank
+}
+
+/// A pseudo-random permutation of `0..len`, chosen by `seed`, evaluated at `index` without
+/// tables: the image of `index mod len`.
+///
+/// A. Kensler, *Correlated Multi-Jittered Sampling* (Pixar technical memo 13-01, 2013): a
+/// hash that is a bijection on `[0, 2^k)`, `2^k` the smallest power of two `≥ len`, is
+/// iterated ("cycle walking") until the value falls below `len`; the restriction of a
+/// permutation's cycles to `0..len` is again a permutation, and fewer than two rounds are
+/// needed on average. The bijection is four keyed rounds of add, odd multiply, xorshift and
+/// rotation (this crate's own, not Kensler's constants), then a seeded rotation modulo `len`.
+/// Lengths up to 16, which few cheap rounds reach unevenly, take the rank of the index's hash
+/// among the hashes of `0..len` instead. It is a bijection of `0..len` for every `len ≥ 1`;
+/// `len = 0` returns 0.
+///
+/// ```
+/// use vzorek::qmc::permute;
+/// let mut seen = [false; 10];
+/// for i in 0..10 {
+///     seen[permute(i, 10, 1234) as usize] = true;
+/// }
+/// assert!(seen.iter().all(|&s| s));
+/// assert_eq!(permute(5, 0, 7), 0);
+/// ```
+#[inline]
+pub fn permute(index: u32, len: u32, seed: u32) -> u32 {
+    if len <= 1 {
+        return 0;
+    }
+    let mut x = if index < len { index } else { index % len };
+    if len <= SMALL_PERMUTATION {
+        return rank_of_hash(x, len, mix32(seed));
+    }
+    let bits = 32 - (len - 1).leading_zeros();
+    let mask = u32::MAX >> (32 - bits);
+    let h = mix32(seed);
+    let keys = [h, mix32_with(h, 1), mix32_with(h, 2), mix32_with(h, 3)];
+    loop {
+        for key in keys {
+            x = permutation_round(x, mask, bits, key);
+        }
+        if x < len {
+            break;
+        }
+    }
+    // Rotate by a seeded offset: (x + r) mod len, without overflow.
+    let r = mix32_with(h, 6) % len;
+    if x >= len - r { x - (len - r) } else { x + r }
+}
+
+/// The number of base-`base` digits the scrambles compute: the largest `K ≥ 1` with
+/// `base^K ≤ 2³¹`, so every cell of width `base^-K` holds at least two 0.32 fractions.
+#[inline]
+pub(crate) const fn scrambled_digits(base: u32) -> u32 {
+    let mut digits = 1;
+    let mut power = base as u64 * base as u64;
+    while power <= 1 << 31 {
+        power *= base as u64;
+        digits += 1;
+    }
+    digits
+}
+
+/// The `K` scrambled leading digits `d_j = next_digit(j, a_j)` of `Φ_b(index)` as the
+/// integer `Σ d_j b^(K-1-j)`, with `b^K` and the index digits left over (`index / b^K`).
+#[inline(always)]
+fn scrambled_digits_of(
+    base: u32,
+    mut index: u64,
+    mut next_digit: impl FnMut(u32, u32) -> u32,
+) -> (u64, u64, u64) {
+    let b = base as u64;
+    let (mut numerator, mut power) = (0u64, 1u64);
+    for position in 0..scrambled_digits(base) {
+        let digit = (index % b) as u32;
+        index /= b;
+        numerator = numerator * b + next_digit(position, digit) as u64;
+        power *= b;
+    }
+    (numerator, power, index)
+}
+
+/// The 0.32 fraction at a hashed position strictly inside the cell `[r/d, (r+1)/d)`.
+///
+/// The scrambled digits after the first `K` are as random as the rest, so the point is
+/// uniform within its `K`-digit cell: `tail` picks one of the fractions
+/// `⌈r·2³²/d⌉ … ⌈(r+1)·2³²/d⌉ − 1`, all of which lie inside the cell. Rounding the exact digit
+/// sum down instead would move a point that sits on a cell's (non-dyadic) lower edge into
+/// the cell below, breaking the stratification. Always `< 2³²`.
+#[inline(always)]
+fn place_in_cell(r: u64, d: u64, tail: u32) -> u32 {
+    let first = (r << 32).div_ceil(d);
+    let end = ((r + 1) << 32).div_ceil(d);
+    (first + (((end - first) * tail as u64) >> 32)) as u32
+}
+
+/// The radical inverse with a random permutation of the digits for every digit position:
+/// `Σ_j π_j(a_j) b^(-j-1)` as a 0.32 fraction, `π_j = permute(·, base, hash(seed, base, j))`.
+///
+/// The first `K` digits (`b^K ≤ 2³¹`, 19 in base 3) are exact, including the permuted zeros
+/// `π_j(0)` past the index's own digits; the rest of the expansion is a seeded position
+/// inside the `K`-digit cell (see the module docs), so the result is `< 2³²` and keeps the
+/// elementary intervals exactly. In base 2 a permutation of `{0, 1}` either flips the bit or not, so the
+/// result is `radical_inverse(2, index) ^ hash(seed)`. Bases 0 and 1 return 0.
+///
+/// ```
+/// use vzorek::qmc::radical_inverse_permuted;
+/// // The first digit of i = 0, 1, 2 in base 3 takes each value once.
+/// let mut first_digits: Vec<u64> = (0..3)
+///     .map(|i| radical_inverse_permuted(3, i, 9) as u64 * 3 >> 32)
+///     .collect();
+/// first_digits.sort();
+/// assert_eq!(first_digits, [0, 1, 2]);
+/// ```
+pub fn radical_inverse_permuted(base: u32, index: u64, seed: u32) -> u32 {
+    let base_seed = mix32_with(seed, base);
+    match base {
+        0 | 1 => 0,
+        2 => radical_inverse(2, index) ^ base_seed,
+        _ => {
+            let (numerator, power, rest) = scrambled_digits_of(base, index, |position, digit| {
+                permute(digit, base, mix32_with(base_seed, position))
+            });
+            let tail = mix32_with(mix32_with(base_seed, u32::MAX), fold_u64(rest));
+            place_in_cell(numerator, power, tail)
+        }
+    }
+}
+
+/// The radical inverse with Owen's nested uniform scramble: digit `j` is permuted by
+/// `permute(·, base, h_j)`, where `h_j` hashes the seed, the base and the digits
+/// `a_0 … a_{j-1}` before it, so points that share a prefix share its scramble.
+///
+/// Every elementary interval of a `(t, m, s)`-net keeps exactly its points. Base 2 uses
+/// [`owen_scramble_base2`] of the bit reversal; bases 0 and 1 return 0. The result is `< 2³²`.
+///
+/// ```
+/// use vzorek::qmc::radical_inverse_owen;
+/// let a = radical_inverse_owen(5, 7, 1);
+/// assert_ne!(a, radical_inverse_owen(5, 7, 2));
+/// assert_eq!(a, radical_inverse_owen(5, 7, 1));
+/// ```
+pub fn radical_inverse_owen(base: u32, index: u64, seed: u32) -> u32 {
+    let mut prefix_hash = mix32_with(seed, base);
+    match base {
+        0 | 1 => 0,
+        2 => owen_scramble_base2(radical_inverse(2, index), prefix_hash),
+        _ => {
+            let (numerator, power, rest) = scrambled_digits_of(base, index, |_, digit| {
+                let permuted = permute(digit, base, prefix_hash);
+                prefix_hash = mix32_with(prefix_hash, digit);
+                permuted
+            });
+            place_in_cell(numerator, power, mix32_with(prefix_hash, fold_u64(rest)))
+        }
+    }
+}
+
+/// Owen-scrambles a 0.32 fraction in base 2: each bit is flipped by a hash of the seed and
+/// all the bits above it.
+///
+/// Works on the reversed bits, where "the bits above" become the lower ones: adding a
+/// constant, multiplying by an odd number and `v ^= v · even` each change bit `k` only by a
+/// function of bits `0 … k-1` (Laine–Karras; Burley 2020). The multipliers are this crate's
+/// own. A bijection of `u32`, and `x`, `y` share their leading `k` bits exactly when their
+/// scrambles do.
+///
+/// ```
+/// use vzorek::qmc::owen_scramble_base2;
+/// let (a, b) = (0x8000_0000u32, 0x8000_0001u32);
+/// // Same leading 31 bits in, same leading 31 bits out.
+/// assert_eq!(owen_scramble_base2(a, 3) >> 1, owen_scramble_base2(b, 3) >> 1);
+/// ```
+#[inline]
+pub fn owen_scramble_base2(x: u32, seed: u32) -> u32 {
+    let s = mix32(seed);
+    let mut v = x.reverse_bits();
+    v = v.wrapping_add(s);
+    v = v.wrapping_mul(mix32_with(s, 1) | 1);
+    v ^= v.wrapping_mul(0x2c1b_3c6e);
+    v = v.wrapping_add(mix32_with(s, 2));
+    v ^= v.wrapping_mul(0x9a45_f1d2);
+    v ^= v.wrapping_mul(0x5e2f_7a18);
+    v.reverse_bits()
+}
+
+/// Cranley–Patterson rotation: `(x + offset) mod 1` on 0.32 fractions, a wrapping add.
+///
+/// A random offset makes any point set an unbiased estimator while keeping its spacing on
+/// the torus (but not its elementary intervals).
+///
+/// ```
+/// use vzorek::qmc::cranley_patterson;
+/// assert_eq!(cranley_patterson(0xC000_0000, 0x8000_0000), 0x4000_0000); // 0.75 + 0.5 = 0.25
+/// ```
+#[inline]
+pub const fn cranley_patterson(x: u32, offset: u32) -> u32 {
+    x.wrapping_add(offset)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scrambled_digit_counts_cover_two_pow_32() {
+        assert_eq!(scrambled_digits(3), 19); // 3¹⁹ ≤ 2³¹ < 3²⁰
+        assert_eq!(scrambled_digits(8161), 2);
+        assert_eq!(scrambled_digits(46_340), 2);
+        assert_eq!(scrambled_digits(46_341), 1);
+        assert_eq!(scrambled_digits(u32::MAX), 1);
+    }
+
+    #[test]
+    fn place_in_cell_stays_strictly_inside_the_cell() {
+        for (r, d) in [
+            (0u64, 3u64),
+            (2, 3),
+            (1, 1 << 31),
+            (1_162_261_466, 1_162_261_467),
+        ] {
+            for tail in [0, 1, u32::MAX / 2, u32::MAX] {
+                let x = place_in_cell(r, d, tail) as u128;
+                assert!(x >= ((r as u128) << 32).div_ceil(d as u128));
+                assert!(x * (d as u128) < ((r as u128 + 1) << 32));
+            }
+        }
+    }
+}
