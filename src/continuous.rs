@@ -1,1 +1,306 @@
 //! Sampling a caller-supplied density: CDF inversion and rejection sampling.
+//!
+//! * [`CdfInversion`] draws `x = F⁻¹(u)` from a monotone CDF `F` on `[a, b]` by bracketed
+//!   Newton iteration: Newton steps `x ← x − (F(x) − target)/p(x)` while they stay inside the
+//!   bracket that is known to hold the root, bisection otherwise. It keeps the stratification
+//!   of its input (it is monotone) and never leaves `[a, b]`.
+//! * [`RejectionSampler`] draws from a density `p ≤ MAX` on `[a, b]`: propose
+//!   `x = a + (b − a)u₁`, accept when `u₂ · MAX ≤ p(x)` (the lecture's slide prints the
+//!   comparison reversed), with a caller-set bound on the number of tries. Its efficiency,
+//!   the accepted fraction, is `∫p / ((b − a) · MAX)`; [`RejectionTally`] measures it.
+//!
+//! Inversion is always the more efficient of the two, but needs the CDF; rejection needs
+//! only a bound.
+//!
+//! ```
+//! use vzorek::continuous::{CdfInversion, RejectionSampler, RejectionTally};
+//! use vzorek::rng::Pcg32;
+//!
+//! // Exponential density truncated to [0, 5]: F(x) = 1 − e^{−x} (unnormalized is fine).
+//! let inversion = CdfInversion::new(0.0, 5.0).unwrap();
+//! let s = inversion.sample(0.5, |x| 1.0 - libm::exp(-x), |x| libm::exp(-x));
+//! let expected = -libm::log(1.0 - 0.5 * (1.0 - libm::exp(-5.0)));
+//! assert!(s.converged && (s.x - expected).abs() < 1e-12);
+//!
+//! // p(x) = 3x²/2 on [−1, 1], bounded by 3/2: efficiency 1/3.
+//! let rejection = RejectionSampler::new(-1.0, 1.0, 1.5, 1000).unwrap();
+//! let mut rng = Pcg32::new(7, 0);
+//! let mut tally = RejectionTally::default();
+//! for _ in 0..10_000 {
+//!     let sample = rejection.sample(&mut rng, |x| 1.5 * x * x);
+//!     tally.record(&rejection, sample);
+//! }
+//! assert!((tally.efficiency() - 1.0 / 3.0).abs() < 0.02);
+//! ```
+
+use crate::Error;
+use crate::fixed::clamp_unit_f64;
+use crate::rng::RandomBits;
+
+/// Inverse-transform sampling of a caller's monotone CDF on `[a, b]`.
+///
+/// Tolerance: iteration stops when `|F(x) − target| ≤ tolerance · (F(b) − F(a))` (default
+/// `tolerance = 10⁻¹²`), or when the bracket has shrunk to a few units in the last place of
+/// `x`, or after `max_iterations` (default 100) evaluations of `F`; each iteration costs one
+/// call of `F` and one of `p`. Nothing allocates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CdfInversion {
+    a: f64,
+    b: f64,
+    tolerance: f64,
+    max_iterations: u32,
+}
+
+/// The result of [`CdfInversion::sample`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InversionSample {
+    /// The sample, always in `[a, b]`.
+    pub x: f64,
+    /// How many times the CDF was evaluated inside the loop.
+    pub iterations: u32,
+    /// Whether the tolerance was met (false: iteration limit, or a degenerate CDF).
+    pub converged: bool,
+}
+
+impl CdfInversion {
+    /// Inversion on `[a, b]`. Fails if a bound is not finite or `a ≥ b`.
+    pub fn new(a: f64, b: f64) -> Result<CdfInversion, Error> {
+        for (index, value) in [a, b].into_iter().enumerate() {
+            if !value.is_finite() {
+                return Err(Error::NonFinite {
+                    what: "inversion interval bound",
+                    index,
+                    value: value as f32,
+                });
+            }
+        }
+        if a >= b {
+            return Err(Error::Invalid {
+                what: "inversion interval",
+                reason: "a must be below b",
+            });
+        }
+        Ok(CdfInversion {
+            a,
+            b,
+            tolerance: 1.0e-12,
+            max_iterations: 100,
+        })
+    }
+
+    /// Sets the relative tolerance on `F(x)`. Fails unless `0 ≤ tolerance < 1` (0 means:
+    /// iterate until the bracket collapses).
+    pub fn with_tolerance(self, tolerance: f64) -> Result<CdfInversion, Error> {
+        if !(0.0..1.0).contains(&tolerance) {
+            return Err(Error::OutOfRange {
+                what: "inversion tolerance",
+                index: 0,
+                value: tolerance as f32,
+                min: 0.0,
+                max: 1.0,
+            });
+        }
+        Ok(CdfInversion { tolerance, ..self })
+    }
+
+    /// Sets the bound on iterations (at least 1).
+    pub fn with_max_iterations(self, max_iterations: u32) -> CdfInversion {
+        CdfInversion {
+            max_iterations: max_iterations.max(1),
+            ..self
+        }
+    }
+
+    /// `x` with `F(x) = F(a) + u (F(b) − F(a))`, by bracketed Newton iteration.
+    ///
+    /// `cdf` must be non-decreasing on `[a, b]` (it need not be normalized) and `pdf` its
+    /// derivative; a `pdf` that is wrong, zero or NaN only slows convergence down to
+    /// bisection. `u` is clamped into `[0, 1)` (NaN → 0). If `F(b) ≤ F(a)` or either is not
+    /// finite, the result is `a + u (b − a)` with `converged = false`.
+    pub fn sample<C, P>(&self, u: f64, cdf: C, pdf: P) -> InversionSample
+    where
+        C: Fn(f64) -> f64,
+        P: Fn(f64) -> f64,
+    {
+        let u = clamp_unit_f64(u);
+        let (fa, fb) = (cdf(self.a), cdf(self.b));
+        let linear_guess = (self.a + u * (self.b - self.a)).min(self.b);
+        if !(fa.is_finite() && fb.is_finite() && fb > fa) {
+            return InversionSample {
+                x: linear_guess,
+                iterations: 0,
+                converged: false,
+            };
+        }
+        let target = fa + u * (fb - fa);
+        let allowed_error = self.tolerance * (fb - fa);
+        let (mut lo, mut hi, mut x) = (self.a, self.b, linear_guess);
+        for iteration in 1..=self.max_iterations {
+            let error = cdf(x) - target;
+            if error.abs() <= allowed_error {
+                return InversionSample {
+                    x,
+                    iterations: iteration,
+                    converged: true,
+                };
+            }
+            // A NaN error leaves the bracket alone and falls through to bisection.
+            if error < 0.0 {
+                lo = x;
+            } else if error > 0.0 {
+                hi = x;
+            }
+            if bracket_collapsed(lo, hi) {
+                return InversionSample {
+                    x: 0.5 * (lo + hi),
+                    iterations: iteration,
+                    converged: true,
+                };
+            }
+            let newton = x - error / pdf(x);
+            x = if newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+        }
+        InversionSample {
+            x,
+            iterations: self.max_iterations,
+            converged: false,
+        }
+    }
+}
+
+/// Whether `[lo, hi]` is down to about four units in the last place.
+fn bracket_collapsed(lo: f64, hi: f64) -> bool {
+    let scale = lo.abs().max(hi.abs()).max(f64::MIN_POSITIVE);
+    hi - lo <= 4.0 * f64::EPSILON * scale
+}
+
+/// Rejection sampling of a density `p ≤ bound` on `[a, b]`, with a bound on tries.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RejectionSampler {
+    a: f32,
+    b: f32,
+    bound: f32,
+    max_tries: u32,
+}
+
+/// An accepted sample of [`RejectionSampler::sample`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RejectionSample {
+    /// The accepted point, in `[a, b]`.
+    pub x: f32,
+    /// How many proposals it took, including the accepted one (≥ 1).
+    pub tries: u32,
+}
+
+impl RejectionSampler {
+    /// Sampling on `[a, b]` under the box of height `bound` (the lecture's MAX), giving up
+    /// after `max_tries` proposals. Fails if a value is not finite, `a ≥ b`, `bound ≤ 0` or
+    /// `max_tries = 0`.
+    pub fn new(a: f32, b: f32, bound: f32, max_tries: u32) -> Result<RejectionSampler, Error> {
+        for (index, value) in [a, b, bound].into_iter().enumerate() {
+            if !value.is_finite() {
+                return Err(Error::NonFinite {
+                    what: "rejection sampler (a, b, bound)",
+                    index,
+                    value,
+                });
+            }
+        }
+        if a >= b || !(b - a).is_finite() {
+            return Err(Error::Invalid {
+                what: "rejection interval",
+                reason: "a must be below b, with b − a finite",
+            });
+        }
+        if bound <= 0.0 {
+            return Err(Error::Invalid {
+                what: "rejection bound",
+                reason: "must be positive",
+            });
+        }
+        if max_tries == 0 {
+            return Err(Error::Invalid {
+                what: "rejection max_tries",
+                reason: "must be at least 1",
+            });
+        }
+        Ok(RejectionSampler {
+            a,
+            b,
+            bound,
+            max_tries,
+        })
+    }
+
+    /// Proposes `x = a + (b − a)u₁` and accepts it when `u₂ · bound ≤ p(x)`, at most
+    /// `max_tries` times; `None` if none was accepted.
+    ///
+    /// A `density` above `bound` somewhere makes the samples follow `min(p, bound)` instead
+    /// of `p`; a NaN density rejects.
+    pub fn sample<R, D>(&self, rng: &mut R, density: D) -> Option<RejectionSample>
+    where
+        R: RandomBits + ?Sized,
+        D: Fn(f32) -> f32,
+    {
+        let width = self.b - self.a;
+        for tries in 1..=self.max_tries {
+            let x = (self.a + width * rng.next_unit_f32()).min(self.b);
+            let height = rng.next_unit_f32() * self.bound;
+            if height <= density(x) {
+                return Some(RejectionSample { x, tries });
+            }
+        }
+        None
+    }
+
+    /// The area of the proposal box, `(b − a) · bound`.
+    pub fn box_area(&self) -> f32 {
+        (self.b - self.a) * self.bound
+    }
+
+    /// The efficiency to expect for a density with total mass `area_under_density`:
+    /// `area / box_area` (the probability that one proposal is accepted).
+    pub fn expected_efficiency(&self, area_under_density: f32) -> f32 {
+        area_under_density / self.box_area()
+    }
+
+    /// The bound on tries.
+    pub fn max_tries(&self) -> u32 {
+        self.max_tries
+    }
+}
+
+/// Counts accepted samples and proposals, to measure a [`RejectionSampler`]'s efficiency.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RejectionTally {
+    /// Accepted samples.
+    pub accepted: u64,
+    /// Proposals made (a `None` result counts `max_tries`).
+    pub tries: u64,
+}
+
+impl RejectionTally {
+    /// Adds the outcome of one [`RejectionSampler::sample`] call.
+    pub fn record(&mut self, sampler: &RejectionSampler, outcome: Option<RejectionSample>) {
+        match outcome {
+            Some(sample) => {
+                self.accepted += 1;
+                self.tries += sample.tries as u64;
+            }
+            None => self.tries += sampler.max_tries as u64,
+        }
+    }
+
+    /// The measured efficiency `accepted / tries` (0 before any try).
+    pub fn efficiency(&self) -> f64 {
+        if self.tries == 0 {
+            0.0
+        } else {
+            self.accepted as f64 / self.tries as f64
+        }
+    }
+}
