@@ -145,6 +145,18 @@ impl fmt::Display for Error {
 
 impl core::error::Error for Error {}
 
+/// Checks one weight: NaN or ±∞ → [`Error::NonFinite`], negative → [`Error::Negative`]
+/// (`-0.0` counts as zero), naming `what[index]` and the value.
+pub(crate) fn check_weight(what: &'static str, index: usize, value: f32) -> Result<(), Error> {
+    if !value.is_finite() {
+        Err(Error::NonFinite { what, index, value })
+    } else if value < 0.0 {
+        Err(Error::Negative { what, index, value })
+    } else {
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     extern crate std;

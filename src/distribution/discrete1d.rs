@@ -1,0 +1,326 @@
+//! [`Discrete1D`]: a discrete distribution over `0..n` by inversion of a fixed-point CDF.
+
+use super::storage::CdfStorage;
+use super::table::{self, ONE_FIXED};
+use crate::Error;
+use crate::error::check_weight;
+use crate::fixed::{from_f32, to_f32};
+
+/// 2⁻³² as `f32` (exact).
+const INV_2_POW_32_F32: f32 = 1.0 / 4_294_967_296.0;
+
+/// What [`Discrete1D::sample`] returns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DiscreteSample {
+    /// The chosen bin, always one with a positive weight.
+    pub index: usize,
+    /// The probability that a uniform `u32` selects `index`: the code points the bin owns
+    /// divided by 2³² (rounded to `f32`). Divide by this, not by `weight / sum`.
+    pub pmf: f32,
+    /// The sample stretched back to `[0, 1)` inside the bin, `(u − cdf(index − 1)) / pmf`,
+    /// computed in 0.32 fixed point and converted with [`crate::fixed::to_f32`], so it is
+    /// never 1.0. It is uniform and independent of `index`, and can drive a further choice.
+    pub reused: f32,
+}
+
+/// A discrete distribution over bins `0..len`, proportional to non-negative `f32` weights,
+/// sampled by inverting its CDF, stored in `S` (see [`CdfStorage`]).
+///
+/// Use it through the alias [`Discrete1D<S>`] (or [`Discrete1DView`] for the unsized view of
+/// owned heapless storage). The CDF is kept as `u32` 0.32 fixed point: with `S = Σ wₖ`
+/// (summed in `f64`, so `[f32::MAX, f32::MAX]` is fine), bin `i` owns the code points
+/// `[⌊2³² Σ_{k<i} wₖ / S⌋, …)`, adjusted so that **every positive weight owns at least one
+/// code point** (it can always be sampled by [`sample_bits`](Self::sample_bits)) and **a zero
+/// weight owns none** (never sampled, at `u = 0`, at `u → 1` or on a tie). The widths sum to
+/// exactly 2³², so [`pmf`](Self::pmf) is the exact probability of selection.
+///
+/// Lookup is a guide table over the CDF (one cell per bin) followed by a branchless binary
+/// search inside the cell: expected O(1), worst case O(log n). Inversion is monotone, so it
+/// keeps the stratification of its input (an alias table would not). Storage needed:
+/// [`storage_words`]`(n) = 2n + 1` words.
+///
+/// ```
+/// use vzorek::distribution::{Discrete1D, storage_words};
+/// let mut buffer = [0u32; storage_words(4)];
+/// let d = Discrete1D::new_in(&[1.0, 0.0, 2.0, 1.0], &mut buffer[..]).unwrap();
+/// assert_eq!(d.pmf(2), 0.5);
+/// let s = d.sample(0.3); // cdf: [0, 0.25) → 0, [0.25, 0.75) → 2, [0.75, 1) → 3
+/// assert_eq!(s.index, 2);
+/// assert!((s.reused - 0.1).abs() < 1e-6);
+/// assert_eq!(d.sample(0.0).index, 0);
+/// assert_eq!(d.sample(1.0).index, 3);
+/// assert_eq!(d.sample(f32::NAN).index, 0);
+/// ```
+#[derive(Clone, Debug)]
+pub struct Discrete1DInner<S: ?Sized> {
+    len: usize,
+    weight_sum: f64,
+    storage: S,
+}
+
+/// The name to use for a [`Discrete1DInner`] over storage `S`: `Discrete1D<Vec<u32>>`,
+/// `Discrete1D<&mut [u32]>` or `Discrete1D<heapless::Vec<u32, N>>`.
+pub type Discrete1D<S> = Discrete1DInner<S>;
+
+/// A [`Discrete1D`] in owned, const-capacity storage of `N` words ([`storage_words`]`(n)`
+/// for `n` bins).
+pub type Discrete1DOwned<const N: usize> = Discrete1DInner<heapless::Vec<u32, N>>;
+
+/// The unsized view of a [`Discrete1DOwned`], so functions need not be generic over `N`:
+/// `let view: &Discrete1DView = &owned;` (or [`Discrete1DInner::as_view`]).
+pub type Discrete1DView = Discrete1DInner<heapless::VecView<u32>>;
+
+/// Words of storage a distribution of `bins` bins needs: `2 · bins + 1` (the CDF, a guide
+/// table and one word of bookkeeping). Saturates at `usize::MAX`.
+///
+/// ```
+/// assert_eq!(vzorek::distribution::storage_words(16), 33);
+/// ```
+pub const fn storage_words(bins: usize) -> usize {
+    match table::table_len(bins) {
+        Some(words) => words,
+        None => usize::MAX,
+    }
+}
+
+/// Checks `weights` and that one is positive; the shared first step of every build.
+pub(crate) fn validate_weights(what: &'static str, weights: &[f32]) -> Result<(), Error> {
+    check_bins(what, weights.len())?;
+    let mut any_positive = false;
+    for (index, &value) in weights.iter().enumerate() {
+        check_weight(what, index, value)?;
+        any_positive |= value > 0.0;
+    }
+    if any_positive {
+        Ok(())
+    } else {
+        Err(Error::ZeroTotal { what })
+    }
+}
+
+/// A table's bin count must be positive and fit the `u32` guide entries.
+pub(crate) fn check_bins(what: &'static str, bins: usize) -> Result<(), Error> {
+    if bins == 0 {
+        Err(Error::Empty { what })
+    } else if bins as u64 > u32::MAX as u64 {
+        Err(Error::CapacityExceeded {
+            what,
+            needed: bins,
+            capacity: u32::MAX as usize,
+        })
+    } else {
+        Ok(())
+    }
+}
+
+/// `storage.words_for(needed)`, with a capacity failure reported as an [`Error`].
+pub(crate) fn words_for<S: CdfStorage + ?Sized>(
+    storage: &mut S,
+    needed: usize,
+) -> Result<&mut [u32], Error> {
+    storage
+        .words_for(needed)
+        .map_err(|capacity| Error::CapacityExceeded {
+            what: "cdf storage",
+            needed,
+            capacity,
+        })
+}
+
+impl<S: CdfStorage> Discrete1DInner<S> {
+    /// Builds the distribution of `weights` in `storage`.
+    ///
+    /// Errors: [`Error::Empty`] for no weights; [`Error::NonFinite`] / [`Error::Negative`]
+    /// naming the first bad `weights[index]` and its value; [`Error::ZeroTotal`] when all are
+    /// zero; [`Error::CapacityExceeded`] (needed and available words) when `storage` is too
+    /// small for [`storage_words`]`(weights.len())`.
+    pub fn new_in(weights: &[f32], mut storage: S) -> Result<Self, Error> {
+        let weight_sum = build_into(&mut storage, weights)?;
+        Ok(Self {
+            len: weights.len(),
+            weight_sum,
+            storage,
+        })
+    }
+
+    /// The storage back, e.g. to reuse a buffer.
+    pub fn into_storage(self) -> S {
+        self.storage
+    }
+}
+
+impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
+    /// Rebuilds the distribution from new weights in the same storage, without reallocating
+    /// when it is large enough (a `Vec` only grows). The number of bins may change. On error
+    /// the distribution is left as it was.
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete1D, storage_words};
+    /// let mut buffer = [0u32; storage_words(3)];
+    /// let mut d = Discrete1D::new_in(&[1.0, 1.0, 1.0], &mut buffer[..]).unwrap();
+    /// d.rebuild(&[0.0, 0.0, 5.0]).unwrap();
+    /// assert_eq!(d.sample(0.0).index, 2);
+    /// assert!(d.rebuild(&[1.0, -1.0]).is_err());
+    /// assert_eq!(d.len(), 3);
+    /// ```
+    pub fn rebuild(&mut self, weights: &[f32]) -> Result<(), Error> {
+        self.weight_sum = build_into(&mut self.storage, weights)?;
+        self.len = weights.len();
+        Ok(())
+    }
+
+    /// The number of bins (zero-weight ones included).
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there are no bins; never true for a built distribution.
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// `Σ wᵢ`, accumulated in `f64` (so it does not overflow for any `f32` weights).
+    #[inline]
+    pub fn weight_sum(&self) -> f64 {
+        self.weight_sum
+    }
+
+    /// Samples a bin with the 24 significant bits of `u` (clamped by
+    /// [`clamp_unit`](crate::fixed::clamp_unit): NaN → 0, `u ≥ 1` → `1 − 2⁻²⁴`); the same as
+    /// `sample_bits(from_f32(u))`. Use [`sample_bits`](Self::sample_bits) to reach bins that
+    /// own fewer code points than the `f32` spacing.
+    #[inline]
+    pub fn sample(&self, u: f32) -> DiscreteSample {
+        self.sample_bits(from_f32(u))
+    }
+
+    /// Samples the bin owning code point `u` (a 0.32 fraction): the largest `i` with
+    /// `cdf(i − 1) ≤ u`, among bins with positive weight.
+    #[inline]
+    pub fn sample_bits(&self, u: u32) -> DiscreteSample {
+        let found = table::find(self.storage.words(), self.len, u);
+        DiscreteSample {
+            index: found.index,
+            pmf: found.width() as f32 * INV_2_POW_32_F32,
+            reused: to_f32(found.reused_bits(u)),
+        }
+    }
+
+    /// The bin owning `u` and the reused fraction as 0.32 fixed point (full precision).
+    #[inline]
+    pub fn sample_index_and_reused_bits(&self, u: u32) -> (usize, u32) {
+        let found = table::find(self.storage.words(), self.len, u);
+        (found.index, found.reused_bits(u))
+    }
+
+    /// The probability of bin `index` (0 for an index out of range): `pmf_bits(index) · 2⁻³²`.
+    #[inline]
+    pub fn pmf(&self, index: usize) -> f32 {
+        self.pmf_bits(index) as f32 * INV_2_POW_32_F32
+    }
+
+    /// Code points owned by bin `index` (0 for a zero weight or an index out of range); these
+    /// sum to exactly 2³² over all bins.
+    pub fn pmf_bits(&self, index: usize) -> u64 {
+        if index >= self.len {
+            return 0;
+        }
+        let (start, end) = table::bin_range(self.storage.words(), self.len, index);
+        end - start
+    }
+
+    /// `P(X ≤ index) = cdf_bits(index) · 2⁻³²` (exact in `f64`); 1 past the end.
+    pub fn cdf(&self, index: usize) -> f64 {
+        self.cdf_bits(index) as f64 * (1.0 / ONE_FIXED as f64)
+    }
+
+    /// `2³² · P(X ≤ index)`: the end of bin `index` in 0.32 fixed point; 2³² past the end.
+    pub fn cdf_bits(&self, index: usize) -> u64 {
+        if index >= self.len {
+            return ONE_FIXED;
+        }
+        table::bin_range(self.storage.words(), self.len, index).1
+    }
+
+    /// The code point that samples bin `index` with reused fraction `within` (0.32 fixed
+    /// point): `start + ⌊within · width / 2³²⌋`, so `sample_bits(invert_bits(i, w))` gives
+    /// back `i` and (up to the bin's resolution) `w`. `index` is clamped to `len − 1`; for a
+    /// zero-weight bin, the first code point after it.
+    pub fn invert_bits(&self, index: usize, within: u32) -> u32 {
+        if self.len == 0 {
+            return 0;
+        }
+        let (start, end) = table::bin_range(self.storage.words(), self.len, index);
+        let offset = (within as u64 * (end - start)) >> 32;
+        (start + offset).min(u32::MAX as u64) as u32
+    }
+
+    /// The `u` that [`sample`](Self::sample) maps to bin `index` with reused fraction
+    /// `within` (clamped into `[0, 1)`): [`invert_bits`](Self::invert_bits) as an `f32`,
+    /// rounded so that it stays inside the bin when some `f32` lies there.
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete1D, storage_words};
+    /// let mut buffer = [0u32; storage_words(3)];
+    /// let d = Discrete1D::new_in(&[1.0, 2.0, 1.0], &mut buffer[..]).unwrap();
+    /// let u = d.invert(1, 0.5);
+    /// assert_eq!(u, 0.5);
+    /// assert_eq!(d.sample(u).index, 1);
+    /// ```
+    pub fn invert(&self, index: usize, within: f32) -> f32 {
+        if self.len == 0 {
+            return 0.0;
+        }
+        let (start, end) = table::bin_range(self.storage.words(), self.len, index);
+        let u = self.invert_bits(index, from_f32(within)) as u64;
+        table::fixed_to_f32_in(u, start, end.max(start + 1))
+    }
+}
+
+impl<const N: usize> Discrete1DInner<heapless::Vec<u32, N>> {
+    /// Builds the distribution of `weights` in owned storage of `N` words (at least
+    /// [`storage_words`]`(weights.len())`). Errors as [`new_in`](Self::new_in).
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete1DOwned, Discrete1DView, storage_words};
+    /// const WORDS: usize = storage_words(8);
+    /// let d = Discrete1DOwned::<WORDS>::new_owned(&[1.0; 8]).unwrap();
+    /// fn first_pmf(d: &Discrete1DView) -> f32 { d.pmf(0) }
+    /// assert_eq!(first_pmf(&d), 0.125);
+    /// assert!(Discrete1DOwned::<WORDS>::new_owned(&[1.0; 9]).is_err());
+    /// ```
+    pub fn new_owned(weights: &[f32]) -> Result<Self, Error> {
+        Self::new_in(weights, heapless::Vec::new())
+    }
+
+    /// The unsized view, independent of `N`.
+    pub fn as_view(&self) -> &Discrete1DView {
+        self
+    }
+}
+
+#[cfg(feature = "alloc")]
+impl Discrete1DInner<alloc::vec::Vec<u32>> {
+    /// Builds the distribution of `weights` in a new `Vec` (feature `alloc`). Errors as
+    /// [`new_in`](Self::new_in).
+    ///
+    /// ```
+    /// use vzorek::distribution::Discrete1D;
+    /// let d = Discrete1D::from_weights(&[f32::MAX, f32::MAX]).unwrap();
+    /// assert_eq!(d.pmf(0), 0.5);
+    /// assert_eq!(d.weight_sum(), 2.0 * f32::MAX as f64);
+    /// ```
+    pub fn from_weights(weights: &[f32]) -> Result<Self, Error> {
+        Self::new_in(weights, alloc::vec::Vec::new())
+    }
+}
+
+/// Validates, then builds `weights` into `storage`; nothing is written on error.
+fn build_into<S: CdfStorage + ?Sized>(storage: &mut S, weights: &[f32]) -> Result<f64, Error> {
+    validate_weights("weights", weights)?;
+    let n = weights.len();
+    let words = words_for(storage, storage_words(n))?;
+    table::build(words, n, |i| weights[i] as f64).ok_or(Error::ZeroTotal { what: "weights" })
+}

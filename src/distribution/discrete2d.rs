@@ -1,0 +1,405 @@
+//! [`Discrete2D`]: a discrete distribution over the cells of a `columns × rows` grid, sampled
+//! as a row by the marginal, then a column by that row's conditional.
+
+use glam::{UVec2, Vec2};
+
+use super::discrete1d::{check_bins, words_for};
+use super::storage::CdfStorage;
+use super::table::{self, ONE_FIXED, table_len};
+use crate::Error;
+use crate::error::check_weight;
+use crate::fixed::{from_f32, to_f32};
+
+/// 2⁻⁶⁴ as `f64` (exact).
+const INV_2_POW_64: f64 = 1.0 / 18_446_744_073_709_551_616.0;
+
+/// What [`Discrete2D::sample`] returns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Discrete2DSample {
+    /// The chosen column (x), always in a cell with positive weight.
+    pub column: usize,
+    /// The chosen row (y).
+    pub row: usize,
+    /// The probability of selecting this cell: `pmf_row(row) · pmf(column | row)`, both exact
+    /// fixed-point probabilities (rounded once, to `f32`).
+    pub pmf: f32,
+    /// Where the sample fell inside the cell: `x` from the column's CDF, `y` from the row's,
+    /// each in `[0, 1)` (0.32 fixed point through [`crate::fixed::to_f32`]).
+    pub reused: Vec2,
+}
+
+/// A discrete distribution over a grid of `columns × rows` cells with non-negative weights
+/// (row-major: `weights[row · columns + column]`), stored in `S`; use it as [`Discrete2D<S>`].
+///
+/// The lecture's option 2: a row is chosen by the marginal `p(row) = Σ_c w(c, row) / Σ w`,
+/// then a column by the conditional `p(c | row) = w(c, row) / Σ_c w(c, row)`, each a
+/// [`Discrete1D`](super::Discrete1D) table (`u32` fixed-point CDF, every positive weight
+/// reachable). [`sample`](Self::sample) takes the row from `u.y` and the column from `u.x`;
+/// [`sample_reusing`](Self::sample_reusing) takes both from one number, passing the row's
+/// reused fraction on to the column. A row whose weights are all zero is never chosen (its
+/// conditional table is built uniform, unused). Storage: [`storage_words_2d`] words.
+///
+/// ```
+/// use glam::Vec2;
+/// use vzorek::distribution::{Discrete2D, storage_words_2d};
+/// // 2 columns × 2 rows; row 0 = [1, 0], row 1 = [1, 2].
+/// let mut buffer = [0u32; storage_words_2d(2, 2)];
+/// let d = Discrete2D::new_in(2, 2, &[1.0, 0.0, 1.0, 2.0], &mut buffer[..]).unwrap();
+/// assert_eq!(d.pmf(1, 1), 0.5);
+/// let s = d.sample(Vec2::new(0.9, 0.9)); // row 1 (u.y ≥ 1/4), column 1 (u.x ≥ 1/3)
+/// assert_eq!((s.column, s.row), (1, 1));
+/// assert_eq!(d.sample(Vec2::new(0.9, 0.1)).column, 0); // row 0 has no weight in column 1
+/// ```
+#[derive(Clone, Debug)]
+pub struct Discrete2DInner<S: ?Sized> {
+    columns: usize,
+    rows: usize,
+    weight_sum: f64,
+    storage: S,
+}
+
+/// The name to use for a [`Discrete2DInner`] over storage `S`.
+pub type Discrete2D<S> = Discrete2DInner<S>;
+
+/// A [`Discrete2D`] in owned, const-capacity storage of `N` words.
+pub type Discrete2DOwned<const N: usize> = Discrete2DInner<heapless::Vec<u32, N>>;
+
+/// The unsized view of a [`Discrete2DOwned`], independent of `N`.
+pub type Discrete2DView = Discrete2DInner<heapless::VecView<u32>>;
+
+/// Words of storage a `columns × rows` [`Discrete2D`] needs: `(2·rows + 1) + rows·(2·columns
+/// + 1)` (the marginal table and one conditional table per row). Saturates at `usize::MAX`.
+///
+/// ```
+/// assert_eq!(vzorek::distribution::storage_words_2d(4, 2), 5 + 2 * 9);
+/// ```
+pub const fn storage_words_2d(columns: usize, rows: usize) -> usize {
+    match checked_words_2d(columns, rows) {
+        Some(words) => words,
+        None => usize::MAX,
+    }
+}
+
+const fn checked_words_2d(columns: usize, rows: usize) -> Option<usize> {
+    let (Some(marginal), Some(row)) = (table_len(rows), table_len(columns)) else {
+        return None;
+    };
+    match rows.checked_mul(row) {
+        Some(conditionals) => marginal.checked_add(conditionals),
+        None => None,
+    }
+}
+
+/// Checks the grid's shape against the number of values given.
+pub(crate) fn check_shape(
+    what: &'static str,
+    columns: usize,
+    rows: usize,
+    values: usize,
+) -> Result<(), Error> {
+    check_bins(what, columns)?;
+    check_bins(what, rows)?;
+    let expected = columns.checked_mul(rows).ok_or(Error::CapacityExceeded {
+        what,
+        needed: usize::MAX,
+        capacity: values,
+    })?;
+    if expected != values {
+        return Err(Error::SizeMismatch {
+            what,
+            expected,
+            actual: values,
+        });
+    }
+    Ok(())
+}
+
+impl<S: CdfStorage> Discrete2DInner<S> {
+    /// Builds the distribution of the row-major `weights` (`columns × rows` of them) in
+    /// `storage`.
+    ///
+    /// Errors: [`Error::Empty`] for a zero dimension; [`Error::SizeMismatch`] when
+    /// `weights.len() ≠ columns · rows`; [`Error::NonFinite`] / [`Error::Negative`] naming
+    /// the first bad `weights[index]`; [`Error::ZeroTotal`]; [`Error::CapacityExceeded`] with
+    /// the words needed ([`storage_words_2d`]) and available.
+    pub fn new_in(
+        columns: usize,
+        rows: usize,
+        weights: &[f32],
+        mut storage: S,
+    ) -> Result<Self, Error> {
+        let weight_sum = build_weights_into(&mut storage, columns, rows, weights)?;
+        Ok(Self {
+            columns,
+            rows,
+            weight_sum,
+            storage,
+        })
+    }
+
+    /// Builds from weights `w(c, r) = value(r · columns + c) · row_factor(r)` (validated by
+    /// the caller: finite, non-negative, one positive; `row_factor > 0`), e.g. luminance ×
+    /// the row's solid angle for an [`EnvMap`]. The factor cancels in the conditionals.
+    ///
+    /// [`EnvMap`]: super::EnvMap
+    pub(crate) fn new_with(
+        columns: usize,
+        rows: usize,
+        mut storage: S,
+        value: impl Fn(usize) -> f64,
+        row_factor: impl Fn(usize) -> f64,
+    ) -> Result<Self, Error> {
+        let weight_sum = build_2d(&mut storage, columns, rows, value, row_factor)?;
+        Ok(Self {
+            columns,
+            rows,
+            weight_sum,
+            storage,
+        })
+    }
+
+    /// The storage back, e.g. to reuse a buffer.
+    pub fn into_storage(self) -> S {
+        self.storage
+    }
+}
+
+impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
+    /// Rebuilds in place from new weights (and possibly a new shape) without reallocating
+    /// when the storage is large enough; on error the distribution is left as it was.
+    pub fn rebuild(&mut self, columns: usize, rows: usize, weights: &[f32]) -> Result<(), Error> {
+        self.weight_sum = build_weights_into(&mut self.storage, columns, rows, weights)?;
+        self.columns = columns;
+        self.rows = rows;
+        Ok(())
+    }
+
+    /// Number of columns (the x extent).
+    #[inline]
+    pub fn columns(&self) -> usize {
+        self.columns
+    }
+
+    /// Number of rows (the y extent).
+    #[inline]
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// `Σ w`, accumulated in `f64`.
+    #[inline]
+    pub fn weight_sum(&self) -> f64 {
+        self.weight_sum
+    }
+
+    fn marginal(&self) -> &[u32] {
+        let words = self.storage.words();
+        &words[..(2 * self.rows + 1).min(words.len())]
+    }
+
+    /// The words of row `row`'s conditional table (`row < rows`).
+    fn conditional(&self, row: usize) -> &[u32] {
+        let row_words = 2 * self.columns + 1;
+        let offset = 2 * self.rows + 1 + row * row_words;
+        &self.storage.words()[offset..offset + row_words]
+    }
+
+    /// Samples a cell: the row from `u.y`, the column from `u.x` (each clamped by
+    /// [`clamp_unit`](crate::fixed::clamp_unit)); `sample_bits` of their 0.32 fractions.
+    #[inline]
+    pub fn sample(&self, u: Vec2) -> Discrete2DSample {
+        self.sample_bits(UVec2::new(from_f32(u.x), from_f32(u.y)))
+    }
+
+    /// Samples a cell from 0.32 fractions: the row owning `u.y` in the marginal CDF, then the
+    /// column owning `u.x` in that row's conditional CDF. Every cell with positive weight
+    /// owns at least one pair of code points.
+    pub fn sample_bits(&self, u: UVec2) -> Discrete2DSample {
+        let (cell, reused) = self.sample_cell_bits(u);
+        self.sample_from(cell, reused)
+    }
+
+    /// Samples a cell from one number: the row from `u`, then the column from the row's
+    /// reused fraction (the lecture's reuse of the remaining randomness). `reused.y` is the
+    /// row's fraction, `reused.x` what is left after the column.
+    ///
+    /// The column then only sees as many distinct values as the row owns code points, so a
+    /// tiny cell in a narrow row may be unreachable this way; [`sample`](Self::sample) reaches
+    /// every positive cell.
+    pub fn sample_reusing(&self, u: f32) -> Discrete2DSample {
+        self.sample_reusing_bits(from_f32(u))
+    }
+
+    /// [`sample_reusing`](Self::sample_reusing) from a 0.32 fraction.
+    pub fn sample_reusing_bits(&self, u: u32) -> Discrete2DSample {
+        let row = table::find(self.marginal(), self.rows, u);
+        let row_reused = row.reused_bits(u);
+        let column = table::find(self.conditional(row.index), self.columns, row_reused);
+        let cell = UVec2::new(column.index as u32, row.index as u32);
+        let reused = UVec2::new(column.reused_bits(row_reused), row_reused);
+        self.sample_from(cell, reused)
+    }
+
+    fn sample_from(&self, cell: UVec2, reused: UVec2) -> Discrete2DSample {
+        Discrete2DSample {
+            column: cell.x as usize,
+            row: cell.y as usize,
+            pmf: self.pmf(cell.x as usize, cell.y as usize),
+            reused: Vec2::new(to_f32(reused.x), to_f32(reused.y)),
+        }
+    }
+
+    /// The cell `(column, row)` owning `u` and the reused fractions, all in full precision.
+    #[inline]
+    pub fn sample_cell_bits(&self, u: UVec2) -> (UVec2, UVec2) {
+        let row = table::find(self.marginal(), self.rows, u.y);
+        let column = table::find(self.conditional(row.index), self.columns, u.x);
+        (
+            UVec2::new(column.index as u32, row.index as u32),
+            UVec2::new(column.reused_bits(u.x), row.reused_bits(u.y)),
+        )
+    }
+
+    /// Code points of row `row` in the marginal and of `column` in that row's conditional
+    /// (`(0, 0)` out of range): the cell's probability is their product · 2⁻⁶⁴.
+    pub fn pmf_bits(&self, column: usize, row: usize) -> (u64, u64) {
+        if column >= self.columns || row >= self.rows {
+            return (0, 0);
+        }
+        let (r0, r1) = table::bin_range(self.marginal(), self.rows, row);
+        let (c0, c1) = table::bin_range(self.conditional(row), self.columns, column);
+        (r1 - r0, c1 - c0)
+    }
+
+    /// The probability of cell `(column, row)`: `p(row) · p(column | row)` (0 out of range).
+    pub fn pmf(&self, column: usize, row: usize) -> f32 {
+        let (row_width, column_width) = self.pmf_bits(column, row);
+        ((row_width as f64 * column_width as f64) * INV_2_POW_64) as f32
+    }
+
+    /// The marginal probability of row `row`, `Σ_c p(c, row)`.
+    pub fn row_pmf(&self, row: usize) -> f32 {
+        if row >= self.rows {
+            return 0.0;
+        }
+        let (r0, r1) = table::bin_range(self.marginal(), self.rows, row);
+        ((r1 - r0) as f64 / ONE_FIXED as f64) as f32
+    }
+
+    /// The `u` pair (0.32 fractions) that [`sample_bits`](Self::sample_bits) maps to cell
+    /// `(column, row)` with reused fractions `within`; indices are clamped into the grid.
+    pub fn invert_bits(&self, column: usize, row: usize, within: UVec2) -> UVec2 {
+        let (u, _, _) = self.invert_parts(column, row, within);
+        UVec2::new(u.0 as u32, u.1 as u32)
+    }
+
+    /// The `u` that [`sample`](Self::sample) maps to cell `(column, row)` with reused
+    /// fractions `within` (clamped into `[0, 1)²`), rounded to stay inside the cell's bins
+    /// when an `f32` lies there.
+    ///
+    /// ```
+    /// use glam::Vec2;
+    /// use vzorek::distribution::{Discrete2D, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(3, 2)];
+    /// let d = Discrete2D::new_in(3, 2, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0], &mut buffer[..]).unwrap();
+    /// let u = d.invert(2, 1, Vec2::new(0.25, 0.5));
+    /// let s = d.sample(u);
+    /// assert_eq!((s.column, s.row), (2, 1));
+    /// assert!((s.reused - Vec2::new(0.25, 0.5)).abs().max_element() < 1e-6);
+    /// ```
+    pub fn invert(&self, column: usize, row: usize, within: Vec2) -> Vec2 {
+        let within = UVec2::new(from_f32(within.x), from_f32(within.y));
+        let (u, (c0, c1), (r0, r1)) = self.invert_parts(column, row, within);
+        Vec2::new(
+            table::fixed_to_f32_in(u.0, c0, c1.max(c0 + 1)),
+            table::fixed_to_f32_in(u.1, r0, r1.max(r0 + 1)),
+        )
+    }
+
+    /// `(u.x, u.y)` as `u64` with the column's and the row's code-point ranges.
+    #[allow(clippy::type_complexity)]
+    fn invert_parts(
+        &self,
+        column: usize,
+        row: usize,
+        within: UVec2,
+    ) -> ((u64, u64), (u64, u64), (u64, u64)) {
+        let row = row.min(self.rows.saturating_sub(1));
+        let column = column.min(self.columns.saturating_sub(1));
+        let (r0, r1) = table::bin_range(self.marginal(), self.rows, row);
+        let (c0, c1) = table::bin_range(self.conditional(row), self.columns, column);
+        let ux = (c0 + ((within.x as u64 * (c1 - c0)) >> 32)).min(u32::MAX as u64);
+        let uy = (r0 + ((within.y as u64 * (r1 - r0)) >> 32)).min(u32::MAX as u64);
+        ((ux, uy), (c0, c1), (r0, r1))
+    }
+}
+
+impl<const N: usize> Discrete2DInner<heapless::Vec<u32, N>> {
+    /// Builds in owned storage of `N` words (at least [`storage_words_2d`]).
+    pub fn new_owned(columns: usize, rows: usize, weights: &[f32]) -> Result<Self, Error> {
+        Self::new_in(columns, rows, weights, heapless::Vec::new())
+    }
+
+    /// The unsized view, independent of `N`.
+    pub fn as_view(&self) -> &Discrete2DView {
+        self
+    }
+}
+
+#[cfg(feature = "alloc")]
+impl Discrete2DInner<alloc::vec::Vec<u32>> {
+    /// Builds in a new `Vec` (feature `alloc`); errors as [`new_in`](Self::new_in).
+    pub fn from_weights(columns: usize, rows: usize, weights: &[f32]) -> Result<Self, Error> {
+        Self::new_in(columns, rows, weights, alloc::vec::Vec::new())
+    }
+}
+
+/// Validates the row-major `weights`, then builds them; nothing is written on error.
+fn build_weights_into<S: CdfStorage + ?Sized>(
+    storage: &mut S,
+    columns: usize,
+    rows: usize,
+    weights: &[f32],
+) -> Result<f64, Error> {
+    check_shape("weights", columns, rows, weights.len())?;
+    let mut any_positive = false;
+    for (index, &value) in weights.iter().enumerate() {
+        check_weight("weights", index, value)?;
+        any_positive |= value > 0.0;
+    }
+    if !any_positive {
+        return Err(Error::ZeroTotal { what: "weights" });
+    }
+    build_2d(storage, columns, rows, |i| weights[i] as f64, |_| 1.0)
+}
+
+/// Builds the conditional tables of `value`, then the marginal over `row_factor(r) · Σ_c
+/// value`. The caller has checked the shape and the values.
+fn build_2d<S: CdfStorage + ?Sized>(
+    storage: &mut S,
+    columns: usize,
+    rows: usize,
+    value: impl Fn(usize) -> f64,
+    row_factor: impl Fn(usize) -> f64,
+) -> Result<f64, Error> {
+    let needed = checked_words_2d(columns, rows).ok_or(Error::CapacityExceeded {
+        what: "cdf storage",
+        needed: usize::MAX,
+        capacity: 0,
+    })?;
+    let words = words_for(storage, needed)?;
+    let (marginal, conditionals) = words.split_at_mut(2 * rows + 1);
+    let row_words = 2 * columns + 1;
+    for (row, region) in conditionals.chunks_exact_mut(row_words).enumerate() {
+        let base = row * columns;
+        if table::build(region, columns, |c| value(base + c)).is_none() {
+            // Never chosen (the marginal gives the row no code points); uniform keeps it valid.
+            table::build(region, columns, |_| 1.0);
+        }
+    }
+    let row_weight = |row: usize| {
+        let base = row * columns;
+        row_factor(row) * (0..columns).map(|c| value(base + c)).sum::<f64>()
+    };
+    table::build(marginal, rows, row_weight).ok_or(Error::ZeroTotal { what: "weights" })
+}

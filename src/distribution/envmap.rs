@@ -1,0 +1,304 @@
+//! [`EnvMap`]: importance sampling of directions by a latitude–longitude environment map.
+//!
+//! # Conventions
+//!
+//! * **Up is +z.** `θ ∈ [0, π]` is the polar angle from +z, `z = cos θ`.
+//! * **φ** `= atan2(y, x)` wrapped into `[0, 2π)`: φ = 0 on +x, increasing towards +y
+//!   (counter-clockwise seen from above).
+//! * **Pixel `(column, row)`** of a `width × height` map, row-major with row 0 at the top,
+//!   covers `φ ∈ [2π·column/W, 2π·(column+1)/W)` and `θ ∈ [π·row/H, π·(row+1)/H]`. Its centre
+//!   is at `((column + ½)/W, (row + ½)/H)` in `(φ/2π, θ/π)`: texel *centres* sit half a texel
+//!   in from the edges, and a direction is looked up by `⌊φ/2π · W⌋, ⌊θ/π · H⌋` (nearest,
+//!   no filtering), the same cell the sampler drew it from. (pbrt-v3 issues #62 and #63 were
+//!   a half-texel shift between lookup and sampling, and density leaking at the poles.)
+//! * **Solid angle.** Pixel `(c, r)` subtends exactly `Ω_r = (2π/W)(cos θ_r − cos θ_{r+1}) =
+//!   (4π/W) sin(π/2H) · sin θ_centre(r)`, so the weights `L · sin θ_centre(r)` are
+//!   proportional to `L · Ω`: the **rows at the poles** are small, positive-area caps cut
+//!   into wedges, neither dropped nor inflated.
+//! * **Inside a pixel** the direction is uniform in solid angle (φ linear, `cos θ` linear), so
+//!   the density per steradian is constant over the pixel, `pdf = pmf(c, r) / Ω_r`, finite at
+//!   the poles (no `1/sin θ`), and `L / pdf` is the same for every sample of one map:
+//!   sampling a piecewise-constant map this way integrates it with zero variance.
+
+use core::f64::consts::PI;
+
+use glam::{UVec2, Vec2, Vec3};
+
+use super::discrete2d::{Discrete2DInner, check_shape};
+use super::storage::CdfStorage;
+use crate::Error;
+use crate::error::check_weight;
+use crate::fixed::from_f32;
+
+/// 2⁻³² as `f64`.
+const INV_2_POW_32: f64 = 1.0 / 4_294_967_296.0;
+
+/// Rec. 709 luminance weights, `Y = 0.2126 R + 0.7152 G + 0.0722 B` (linear RGB).
+const LUMINANCE: [f64; 3] = [0.2126, 0.7152, 0.0722];
+
+/// What [`EnvMap::sample`] returns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnvMapSample {
+    /// The unit direction sampled (pointing away from the origin, towards the environment).
+    pub direction: Vec3,
+    /// Density of `direction` per steradian.
+    pub pdf: f32,
+    /// The pixel `(column, row)` it came from: look the radiance up there.
+    pub pixel: UVec2,
+}
+
+/// Importance sampling of directions by a `width × height` latitude–longitude map, stored in
+/// `S`; use it as [`EnvMap<S>`]. Conventions (up axis, φ, texels, poles): see the
+/// [module docs](self).
+///
+/// The weights are `luminance × sin θ_centre(row)` (∝ the pixel's solid angle), sampled as a
+/// [`Discrete2D`](super::Discrete2D) (row by the marginal, column by the conditional), then
+/// uniformly in solid angle inside the pixel. Storage:
+/// [`storage_words_2d`](super::storage_words_2d)`(width, height)` words.
+///
+/// ```
+/// use glam::Vec2;
+/// use vzorek::distribution::{EnvMap, storage_words_2d};
+/// // 4 × 2: a bright sky (row 0) over a dark ground.
+/// let luminance = [4.0, 4.0, 4.0, 4.0, 1.0, 1.0, 1.0, 1.0];
+/// let mut buffer = [0u32; storage_words_2d(4, 2)];
+/// let env = EnvMap::new_in(4, 2, &luminance, &mut buffer[..]).unwrap();
+/// let s = env.sample(Vec2::new(0.3, 0.5));
+/// assert!(s.direction.z > 0.0 && s.pixel.y == 0);
+/// assert!((s.pdf - env.pdf(s.direction)).abs() < 1e-5);
+/// // L / pdf = ∫ L dω = 2π (4 + 1) for every sample.
+/// let estimate = 4.0 / s.pdf;
+/// assert!((estimate - 10.0 * core::f32::consts::PI).abs() < 1e-3);
+/// ```
+#[derive(Clone, Debug)]
+pub struct EnvMapInner<S: ?Sized> {
+    cells: Discrete2DInner<S>,
+}
+
+/// The name to use for an [`EnvMapInner`] over storage `S`.
+pub type EnvMap<S> = EnvMapInner<S>;
+
+/// The unsized view of an [`EnvMap`] in owned `heapless::Vec<u32, N>` storage.
+pub type EnvMapView = EnvMapInner<heapless::VecView<u32>>;
+
+/// `cos(π · k / height)`, exact at the poles.
+fn boundary_cos(k: usize, height: usize) -> f64 {
+    if k == 0 {
+        1.0
+    } else if k >= height {
+        -1.0
+    } else {
+        libm::cos(PI * k as f64 / height as f64)
+    }
+}
+
+/// Checks the shape and that every value passes [`check_weight`] and one is positive.
+fn validate_pixels(
+    width: usize,
+    height: usize,
+    pixels: usize,
+    check: impl Fn(usize) -> Result<bool, Error>,
+) -> Result<(), Error> {
+    check_shape("pixels", width, height, pixels)?;
+    let mut any_positive = false;
+    for index in 0..pixels {
+        any_positive |= check(index)?;
+    }
+    if any_positive {
+        Ok(())
+    } else {
+        Err(Error::ZeroTotal { what: "pixels" })
+    }
+}
+
+impl<S: CdfStorage> EnvMapInner<S> {
+    /// Builds from the luminance of each pixel (row-major, `width × height`).
+    ///
+    /// Errors: [`Error::Empty`], [`Error::SizeMismatch`] (`luminance.len() ≠ width·height`),
+    /// [`Error::NonFinite`] / [`Error::Negative`] naming `pixels[index]`,
+    /// [`Error::ZeroTotal`], [`Error::CapacityExceeded`].
+    pub fn new_in(
+        width: usize,
+        height: usize,
+        luminance: &[f32],
+        storage: S,
+    ) -> Result<Self, Error> {
+        validate_pixels(width, height, luminance.len(), |i| {
+            check_weight("pixels", i, luminance[i]).map(|_| luminance[i] > 0.0)
+        })?;
+        Self::build(width, height, storage, |i| luminance[i] as f64)
+    }
+
+    /// Builds from linear RGB pixels (row-major); the weight is the Rec. 709 luminance
+    /// `0.2126 R + 0.7152 G + 0.0722 B`, computed in `f64`. A bad channel is reported as
+    /// `pixels[index]` with its value.
+    pub fn from_rgb_in(
+        width: usize,
+        height: usize,
+        rgb: &[[f32; 3]],
+        storage: S,
+    ) -> Result<Self, Error> {
+        validate_pixels(width, height, rgb.len(), |i| {
+            for channel in rgb[i] {
+                check_weight("pixels", i, channel)?;
+            }
+            Ok(rgb[i].iter().any(|&c| c > 0.0))
+        })?;
+        Self::build(width, height, storage, |i| {
+            let [r, g, b] = rgb[i];
+            LUMINANCE[0] * r as f64 + LUMINANCE[1] * g as f64 + LUMINANCE[2] * b as f64
+        })
+    }
+
+    fn build(
+        width: usize,
+        height: usize,
+        storage: S,
+        luminance: impl Fn(usize) -> f64,
+    ) -> Result<Self, Error> {
+        let sin_centre = |row: usize| libm::sin(PI * (row as f64 + 0.5) / height as f64);
+        let cells = Discrete2DInner::new_with(width, height, storage, luminance, sin_centre)?;
+        Ok(Self { cells })
+    }
+
+    /// The storage back.
+    pub fn into_storage(self) -> S {
+        self.cells.into_storage()
+    }
+}
+
+#[cfg(feature = "alloc")]
+impl EnvMapInner<alloc::vec::Vec<u32>> {
+    /// Builds from luminance in a new `Vec` (feature `alloc`).
+    pub fn from_luminance(width: usize, height: usize, luminance: &[f32]) -> Result<Self, Error> {
+        Self::new_in(width, height, luminance, alloc::vec::Vec::new())
+    }
+
+    /// Builds from linear RGB in a new `Vec` (feature `alloc`).
+    pub fn from_rgb(width: usize, height: usize, rgb: &[[f32; 3]]) -> Result<Self, Error> {
+        Self::from_rgb_in(width, height, rgb, alloc::vec::Vec::new())
+    }
+}
+
+impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
+    /// Width `W` (columns, along φ).
+    pub fn width(&self) -> usize {
+        self.cells.columns()
+    }
+
+    /// Height `H` (rows, along θ).
+    pub fn height(&self) -> usize {
+        self.cells.rows()
+    }
+
+    /// The pixel distribution underneath (weights ∝ luminance × solid angle).
+    pub fn cells(&self) -> &Discrete2DInner<S> {
+        &self.cells
+    }
+
+    /// Solid angle of one pixel of row `row`: `(2π/W)(cos θ_row − cos θ_{row+1})`.
+    pub fn pixel_solid_angle(&self, row: usize) -> f64 {
+        let height = self.height();
+        let band = boundary_cos(row, height) - boundary_cos(row + 1, height);
+        2.0 * PI / self.width() as f64 * band
+    }
+
+    /// Samples a direction: the pixel from `u` (row from `u.y`, column from `u.x`, clamped
+    /// by [`clamp_unit`](crate::fixed::clamp_unit)), then uniformly in solid angle inside it.
+    #[inline]
+    pub fn sample(&self, u: Vec2) -> EnvMapSample {
+        self.sample_bits(UVec2::new(from_f32(u.x), from_f32(u.y)))
+    }
+
+    /// [`sample`](Self::sample) from 0.32 fractions:
+    /// `φ = 2π (c + ξₓ)/W`, `cos θ = cos θ_r + ξ_y (cos θ_{r+1} − cos θ_r)`, with `ξ` the
+    /// reused fractions of the column and row choices; `pdf = pmf(c, r) / Ω_r`.
+    pub fn sample_bits(&self, u: UVec2) -> EnvMapSample {
+        let (pixel, reused) = self.cells.sample_cell_bits(u);
+        let (width, height) = (self.width(), self.height());
+        let (column, row) = (pixel.x as usize, pixel.y as usize);
+        let phi = 2.0 * PI * (column as f64 + reused.x as f64 * INV_2_POW_32) / width as f64;
+        let (z_top, z_bottom) = (boundary_cos(row, height), boundary_cos(row + 1, height));
+        let z = z_top + reused.y as f64 * INV_2_POW_32 * (z_bottom - z_top);
+        let sin_theta = libm::sqrt(((1.0 - z) * (1.0 + z)).max(0.0));
+        let (sin_phi, cos_phi) = libm::sincos(phi);
+        EnvMapSample {
+            direction: Vec3::new(
+                (sin_theta * cos_phi) as f32,
+                (sin_theta * sin_phi) as f32,
+                z as f32,
+            ),
+            pdf: self.pixel_pdf(column, row),
+            pixel,
+        }
+    }
+
+    /// Density per steradian over pixel `(column, row)`: `pmf / Ω_row`.
+    fn pixel_pdf(&self, column: usize, row: usize) -> f32 {
+        let (row_width, column_width) = self.cells.pmf_bits(column, row);
+        let pmf = row_width as f64 * INV_2_POW_32 * (column_width as f64 * INV_2_POW_32);
+        (pmf / self.pixel_solid_angle(row)) as f32
+    }
+
+    /// `(φ / 2π · W, cos θ)` of a direction, or `None` if it is zero or not finite.
+    fn spherical(&self, direction: Vec3) -> Option<(f64, f64)> {
+        let (x, y, z) = (direction.x as f64, direction.y as f64, direction.z as f64);
+        let length = libm::sqrt(x * x + y * y + z * z);
+        if !(length > 0.0 && length.is_finite()) {
+            return None;
+        }
+        let mut phi = libm::atan2(y, x);
+        if phi < 0.0 {
+            phi += 2.0 * PI;
+        }
+        let column = phi / (2.0 * PI) * self.width() as f64;
+        Some((column, (z / length).clamp(-1.0, 1.0)))
+    }
+
+    fn pixel_of(&self, column: f64, cos_theta: f64) -> UVec2 {
+        let (width, height) = (self.width(), self.height());
+        let row = libm::acos(cos_theta) / PI * height as f64;
+        UVec2::new(
+            (column as usize).min(width - 1) as u32,
+            (row as usize).min(height - 1) as u32,
+        )
+    }
+
+    /// The pixel `(column, row)` a direction looks up (any length; `None` for zero or
+    /// non-finite directions): `⌊φ/2π · W⌋, ⌊θ/π · H⌋`.
+    pub fn pixel(&self, direction: Vec3) -> Option<UVec2> {
+        let (column, cos_theta) = self.spherical(direction)?;
+        Some(self.pixel_of(column, cos_theta))
+    }
+
+    /// The density per steradian with which [`sample`](Self::sample) picks `direction`
+    /// (any length; 0 for zero or non-finite directions).
+    pub fn pdf(&self, direction: Vec3) -> f32 {
+        match self.pixel(direction) {
+            Some(pixel) => self.pixel_pdf(pixel.x as usize, pixel.y as usize),
+            None => 0.0,
+        }
+    }
+
+    /// The `u` with `sample(u) ≈ direction` (`(0, 0)` for a zero or non-finite direction).
+    pub fn invert(&self, direction: Vec3) -> Vec2 {
+        let Some((column_f, cos_theta)) = self.spherical(direction) else {
+            return Vec2::ZERO;
+        };
+        let pixel = self.pixel_of(column_f, cos_theta);
+        let (column, row) = (pixel.x as usize, pixel.y as usize);
+        let height = self.height();
+        let (z_top, z_bottom) = (boundary_cos(row, height), boundary_cos(row + 1, height));
+        let within_x = (column_f - column as f64).clamp(0.0, 1.0);
+        let within_y = ((z_top - cos_theta) / (z_top - z_bottom)).clamp(0.0, 1.0);
+        self.cells
+            .invert(column, row, Vec2::new(within_x as f32, within_y as f32))
+    }
+}
+
+impl<const N: usize> EnvMapInner<heapless::Vec<u32, N>> {
+    /// The unsized view, independent of `N`.
+    pub fn as_view(&self) -> &EnvMapView {
+        self
+    }
+}
