@@ -12,6 +12,9 @@
 //! | [`radical_inverse_permuted`] | random digit permutations per base and position |
 //! | [`radical_inverse_owen`], [`owen_scramble_base2`] | Owen's nested uniform scramble |
 //! | [`cranley_patterson`] | `(x + offset) mod 1` |
+//! | [`van_der_corput`] | `Φ₂(i)` |
+//! | [`halton`], [`halton_f32`] | `(Φ₂(i), Φ₃(i), Φ₅(i), …)` |
+//! | [`hammersley_2d`], [`hammersley`] | `(i/N, Φ₂(i), Φ₃(i), …)` |
 //!
 //! ```
 //! use vzorek::qmc::{radical_inverse, radical_inverse_f32};
@@ -19,10 +22,15 @@
 //! assert_eq!(radical_inverse(3, 2), 0xAAAA_AAAA); // ⌊2/3 · 2³²⌋
 //! ```
 
+mod points;
 mod primes;
 mod radical_inverse;
 mod scramble;
 
+pub use points::{
+    halton, halton_base, halton_f32, halton_fixed, halton_point_fixed, hammersley, hammersley_2d,
+    hammersley_first_fixed, van_der_corput, van_der_corput_f32,
+};
 pub use primes::{PRIME_COUNT, PRIMES};
 pub use radical_inverse::{
     inverse_radical_inverse, radical_inverse, radical_inverse_base, radical_inverse_f32,
