@@ -37,7 +37,7 @@ pub struct DiscreteSample {
 /// Lookup is a guide table over the CDF (one cell per bin) followed by a branchless binary
 /// search inside the cell: expected O(1), worst case O(log n). Inversion is monotone, so it
 /// keeps the stratification of its input (an alias table would not). Storage needed:
-/// [`storage_words`]`(n) = 2n + 1` words.
+/// [`storage_words`]`(n) = 2n + 2` words.
 ///
 /// ```
 /// use vzorek::distribution::{Discrete1D, storage_words};
@@ -70,11 +70,11 @@ pub type Discrete1DOwned<const N: usize> = Discrete1DInner<heapless::Vec<u32, N>
 /// `let view: &Discrete1DView = &owned;` (or [`Discrete1DInner::as_view`]).
 pub type Discrete1DView = Discrete1DInner<heapless::VecView<u32>>;
 
-/// Words of storage a distribution of `bins` bins needs: `2 · bins + 1` (the CDF, a guide
+/// Words of storage a distribution of `bins` bins needs: `2 · bins + 2` (the CDF, a guide
 /// table and one word of bookkeeping). Saturates at `usize::MAX`.
 ///
 /// ```
-/// assert_eq!(vzorek::distribution::storage_words(16), 33);
+/// assert_eq!(vzorek::distribution::storage_words(16), 34);
 /// ```
 pub const fn storage_words(bins: usize) -> usize {
     match table::table_len(bins) {
@@ -206,6 +206,13 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
             pmf: found.width() as f32 * INV_2_POW_32_F32,
             reused: to_f32(found.reused_bits(u)),
         }
+    }
+
+    /// Only the bin owning `u` (what `sample_bits(u).index` returns, without the pmf and the
+    /// reused fraction).
+    #[inline]
+    pub fn sample_index_bits(&self, u: u32) -> usize {
+        table::find(self.storage.words(), self.len, u).index
     }
 
     /// The bin owning `u` and the reused fraction as 0.32 fixed point (full precision).

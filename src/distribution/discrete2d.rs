@@ -67,11 +67,11 @@ pub type Discrete2DOwned<const N: usize> = Discrete2DInner<heapless::Vec<u32, N>
 /// The unsized view of a [`Discrete2DOwned`], independent of `N`.
 pub type Discrete2DView = Discrete2DInner<heapless::VecView<u32>>;
 
-/// Words of storage a `columns × rows` [`Discrete2D`] needs: `(2·rows + 1) + rows·(2·columns
-/// + 1)` (the marginal table and one conditional table per row). Saturates at `usize::MAX`.
+/// Words of storage a `columns × rows` [`Discrete2D`] needs: `(2·rows + 2) + rows·(2·columns
+/// + 2)` (the marginal table and one conditional table per row). Saturates at `usize::MAX`.
 ///
 /// ```
-/// assert_eq!(vzorek::distribution::storage_words_2d(4, 2), 5 + 2 * 9);
+/// assert_eq!(vzorek::distribution::storage_words_2d(4, 2), 6 + 2 * 10);
 /// ```
 pub const fn storage_words_2d(columns: usize, rows: usize) -> usize {
     match checked_words_2d(columns, rows) {
@@ -194,13 +194,13 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
 
     fn marginal(&self) -> &[u32] {
         let words = self.storage.words();
-        &words[..(2 * self.rows + 1).min(words.len())]
+        &words[..(2 * self.rows + 2).min(words.len())]
     }
 
     /// The words of row `row`'s conditional table (`row < rows`).
     fn conditional(&self, row: usize) -> &[u32] {
-        let row_words = 2 * self.columns + 1;
-        let offset = 2 * self.rows + 1 + row * row_words;
+        let row_words = 2 * self.columns + 2;
+        let offset = 2 * self.rows + 2 + row * row_words;
         &self.storage.words()[offset..offset + row_words]
     }
 
@@ -388,8 +388,8 @@ fn build_2d<S: CdfStorage + ?Sized>(
         capacity: 0,
     })?;
     let words = words_for(storage, needed)?;
-    let (marginal, conditionals) = words.split_at_mut(2 * rows + 1);
-    let row_words = 2 * columns + 1;
+    let (marginal, conditionals) = words.split_at_mut(2 * rows + 2);
+    let row_words = 2 * columns + 2;
     for (row, region) in conditionals.chunks_exact_mut(row_words).enumerate() {
         let base = row * columns;
         if table::build(region, columns, |c| value(base + c)).is_none() {

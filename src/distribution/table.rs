@@ -1,31 +1,36 @@
 //! The one CDF table every distribution in this module is made of, as free functions over a
 //! `&[u32]` region so that 1D, 2D and environment-map distributions share one implementation.
 //!
-//! A table of `n ≥ 1` bins occupies [`table_len`]`(n) = 2n + 1` words:
+//! A table of `n ≥ 1` bins occupies [`table_len`]`(n) = 2n + 2` words:
 //!
 //! | words | content |
 //! |---|---|
 //! | `0 .. n` | `start[i]`: first code point of bin `i` (0.32 fixed point); bins past the last positive one are not stored (they start at 2³²) |
 //! | `n .. 2n` | `guide[j]`: the bin holding code point `⌈j · 2³² / n⌉` (Chen & Asau's guide table) |
 //! | `2n` | `last`: the index of the last bin with a positive weight |
+//! | `2n + 1` | `steps`: `⌈log₂⌉` of the most bins any guide cell spans |
 //!
 //! Bin `i` owns the code points `[start[i], end[i])` with `end[i] = start[i+1]` (or 2³² for the
 //! last positive bin), so the widths sum to exactly 2³². A sample `u` belongs to the *largest*
 //! `i ≤ last` with `start[i] ≤ u`; a zero-weight bin has `start[i] = start[i+1]`, so a larger
 //! index always qualifies too and the empty bin is never chosen, not even on a tie.
 //!
-//! Lookup: `j = ⌊u · n / 2³²⌋`, then a branchless binary search over `guide[j] ..= guide[j+1]`,
-//! which holds one or two bins on average whatever the weights (expected O(1), worst case
-//! O(log n)); see L. Devroye, *Non-Uniform Random Variate Generation* (1986), §III.2.4, for
-//! the guide-table ("indexed search") method.
+//! Lookup: `j = ⌊u · n / 2³²⌋`, then a branchless binary search ("binary lifting") over
+//! `guide[j] ..= guide[j+1]` with the same number of steps, `steps`, for every sample, so the
+//! loop branch is always predicted. A cell spans one or two bins on average whatever the
+//! weights (so `steps` is small unless many tiny weights crowd one cell; worst case
+//! `⌈log₂ n⌉`, a plain binary search). See L. Devroye, *Non-Uniform Random Variate
+//! Generation* (1986), §III.2.4, for the guide-table ("indexed search") method.
+
+use core::hint::select_unpredictable;
 
 /// 2³² as `u64`: the end of the last positive bin.
 pub(crate) const ONE_FIXED: u64 = 1 << 32;
 
-/// Words a table of `bins` bins needs: `2 · bins + 1`; `None` if that overflows `usize`.
+/// Words a table of `bins` bins needs: `2 · bins + 2`; `None` if that overflows `usize`.
 pub(crate) const fn table_len(bins: usize) -> Option<usize> {
     match bins.checked_mul(2) {
-        Some(twice) => twice.checked_add(1),
+        Some(twice) => twice.checked_add(2),
         None => None,
     }
 }
@@ -39,11 +44,24 @@ pub(crate) struct Found {
 }
 
 impl Found {
-    /// `(u − start) / (end − start)` as a 0.32 fraction; `< 2³²` because `u < end`.
+    /// `⌊(u − start) · 2³² / (end − start)⌋`, the 0.32 fraction of `u` inside the bin;
+    /// `< 2³²` because `u < end`. Exact: an `f64` quotient (off by at most one, since its
+    /// relative error is ~2⁻⁵³ and the result is below 2³²) corrected with integer products,
+    /// which is several times faster than a 64-bit integer division.
     #[inline]
     pub fn reused_bits(&self, u: u32) -> u32 {
-        let width = self.end - self.start;
-        ((((u as u64).wrapping_sub(self.start)) << 32) / width.max(1)) as u32
+        let width = (self.end - self.start).max(1);
+        let offset = (u as u64).saturating_sub(self.start).min(width - 1);
+        let numerator = offset << 32;
+        let estimate = (offset as f64 / width as f64 * ONE_FIXED as f64) as u64;
+        let mut quotient = estimate.min(u32::MAX as u64);
+        let product = quotient * width;
+        if product > numerator {
+            quotient -= 1;
+        } else if numerator - product >= width {
+            quotient += 1;
+        }
+        quotient.min(u32::MAX as u64) as u32
     }
 
     /// Code points owned by the bin.
@@ -80,13 +98,14 @@ pub(crate) fn find(words: &[u32], n: usize, u: u32) -> Found {
     let cell = ((u as u64 * n as u64) >> 32) as usize;
     let mut base = rest[cell] as usize;
     let high = rest[cell + 1] as usize;
-    let mut size = high + 1 - base;
-    // Invariant: starts[base] <= u, and the answer lies in base .. base + size.
-    while size > 1 {
-        let half = size / 2;
-        let mid = base + half;
-        base = if starts[mid] <= u { mid } else { base };
-        size -= half;
+    // Invariant: starts[base] <= u; the answer lies in base ..= high, high - base < 2^steps.
+    for step in (0..rest[n + 1]).rev() {
+        // `select_unpredictable` keeps these as conditional moves: a branch here would be
+        // mispredicted half the time.
+        let probe = base + (1 << step);
+        let inside = probe <= high;
+        let below = starts[select_unpredictable(inside, probe, high)] <= u;
+        base = select_unpredictable(inside & below, probe, base);
     }
     let last = rest[n] as usize;
     let start = starts[base] as u64;
@@ -149,19 +168,22 @@ fn write_starts(
     last
 }
 
-/// The guide pass of [`build`]: `guide[j]` = the bin of `c_j = ⌈j · 2³² / n⌉`, `guide[n] = last`.
+/// The guide pass of [`build`]: `guide[j]` = the bin of `c_j = ⌈j · 2³² / n⌉`, `guide[n] =
+/// last`, `guide[n + 1]` = the search steps the widest cell needs.
 fn write_guide(words: &mut [u32], n: usize, last: usize) {
     let (starts, guide) = words.split_at_mut(n);
     // c_j = q + (r > 0) with j · 2³² = q · n + r, advanced without a division per cell.
     let (step, step_rem) = (ONE_FIXED / n as u64, ONE_FIXED % n as u64);
     let (mut q, mut r) = (0u64, 0u64);
-    let mut bin = 0usize;
+    let (mut bin, mut previous, mut widest) = (0usize, 0usize, 0usize);
     for slot in guide[..n].iter_mut() {
         let code = q + (r > 0) as u64;
         while bin < last && starts[bin + 1] as u64 <= code {
             bin += 1;
         }
         *slot = bin as u32;
+        widest = widest.max(bin - previous);
+        previous = bin;
         q += step;
         r += step_rem;
         if r >= n as u64 {
@@ -169,7 +191,10 @@ fn write_guide(words: &mut [u32], n: usize, last: usize) {
             r -= n as u64;
         }
     }
+    widest = widest.max(last - previous);
     guide[n] = last as u32;
+    // Cell j searches guide[j] ..= guide[j + 1]: `widest + 1` bins, ⌈log₂(widest + 1)⌉ steps.
+    guide[n + 1] = usize::BITS - widest.leading_zeros();
 }
 
 /// A fixed-point `u` (as `u64` in `[lo, hi)`) converted to the `f32` nearest it that
@@ -219,6 +244,39 @@ mod tests {
         assert_eq!(find(&words, 6, u32::MAX).index, 4);
         assert_eq!(find(&words, 6, 1 << 30).index, 4);
         assert_eq!(find(&words, 6, (1 << 30) - 1).index, 1);
+    }
+
+    #[test]
+    fn reused_bits_equals_the_integer_quotient() {
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..200_000 {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            let width = (state >> 31) % ONE_FIXED + 1;
+            let start = (state >> 7) % (ONE_FIXED - width + 1);
+            let u = start + (state.rotate_left(17) % width);
+            let found = Found {
+                index: 0,
+                start,
+                end: start + width,
+            };
+            let exact = (((u - start) as u128) << 32) / width as u128;
+            assert_eq!(
+                found.reused_bits(u as u32) as u128,
+                exact,
+                "{start} {width} {u}"
+            );
+        }
+        for width in [1u64, 2, 3, ONE_FIXED - 1, ONE_FIXED] {
+            let found = Found {
+                index: 0,
+                start: 0,
+                end: width,
+            };
+            let exact = (((width - 1) as u128) << 32) / width as u128;
+            assert_eq!(found.reused_bits((width - 1) as u32) as u128, exact);
+        }
     }
 
     #[test]
