@@ -322,7 +322,8 @@ fn rebuild_reuses_the_storage_and_keeps_the_old_table_on_error() {
     assert_eq!((d.len(), d.sample(0.0).index), (2, 1));
     assert!(d.rebuild(&[1.0, f32::NAN]).is_err());
     assert_eq!((d.len(), d.sample(0.0).index), (2, 1));
-    assert_eq!(d.into_storage().as_ptr(), pointer);
+    let storage = d.into_storage();
+    assert_eq!(storage.as_ptr(), pointer);
 }
 
 #[test]
