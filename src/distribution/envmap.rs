@@ -14,7 +14,8 @@
 //! * **Solid angle.** Pixel `(c, r)` subtends exactly `Ω_r = (2π/W)(cos θ_r − cos θ_{r+1}) =
 //!   (4π/W) sin(π/2H) · sin θ_centre(r)`, so the weights `L · sin θ_centre(r)` are
 //!   proportional to `L · Ω`: the **rows at the poles** are small, positive-area caps cut
-//!   into wedges, neither dropped nor inflated.
+//!   into wedges, neither dropped nor inflated. A direction exactly on the axis (x = y = 0,
+//!   either sign of zero) looks up column 0.
 //! * **Inside a pixel** the direction is uniform in solid angle (φ linear, `cos θ` linear), so
 //!   the density per steradian is constant over the pixel, `pdf = pmf(c, r) / Ω_r`, finite at
 //!   the poles (no `1/sin θ`), and `L / pdf` is the same for every sample of one map:
@@ -247,7 +248,8 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         if !(length > 0.0 && length.is_finite()) {
             return None;
         }
-        let mut phi = libm::atan2(y, x);
+        // `+ 0.0` turns -0 into +0, so the poles (x = y = ±0) get φ = 0, column 0.
+        let mut phi = libm::atan2(y + 0.0, x + 0.0);
         if phi < 0.0 {
             phi += 2.0 * PI;
         }

@@ -1,0 +1,332 @@
+//! EnvMap: χ² over (φ, cos θ), the Monte Carlo integral of the map, ∫ pdf dω = 1, the
+//! documented conventions (z up, φ from +x towards +y, rows from the north pole), inversion
+//! and bad input.
+
+mod distribution_support;
+
+use std::f64::consts::PI;
+
+use distribution_support::{chi2_p_value, log_normal_weights};
+use glam::{UVec2, Vec2, Vec3};
+use vzorek::Error;
+use vzorek::distribution::EnvMap;
+use vzorek::rng::Pcg32;
+
+/// Significance level of the χ² tests.
+const ALPHA: f64 = 0.01;
+
+/// A direction's coordinates in `f64`.
+struct Wide {
+    x: f64,
+    y: f64,
+    z: f64,
+}
+
+impl Wide {
+    fn of(v: Vec3) -> Self {
+        Self {
+            x: v.x as f64,
+            y: v.y as f64,
+            z: v.z as f64,
+        }
+    }
+    fn length(&self) -> f64 {
+        (self.x * self.x + self.y * self.y + self.z * self.z).sqrt()
+    }
+}
+
+fn direction(phi: f64, z: f64) -> Vec3 {
+    let s = (1.0 - z * z).max(0.0).sqrt();
+    Vec3::new((s * phi.cos()) as f32, (s * phi.sin()) as f32, z as f32)
+}
+
+/// Expected counts per (φ, z) histogram cell: Σ over texels of density × overlap area in
+/// (φ, z), where texel (c, r) spans φ ∈ [2πc/W, 2π(c+1)/W) and z ∈ [z(r+1), z(r)] given by
+/// `row_z`, and its density is `pdf(c, r)`.
+fn expected_counts(
+    (width, height): (usize, usize),
+    (cells_phi, cells_z): (usize, usize),
+    samples: f64,
+    row_z: &dyn Fn(usize) -> f64,
+    pdf: &dyn Fn(usize, usize) -> f64,
+) -> Vec<f64> {
+    let overlap = |a0: f64, a1: f64, b0: f64, b1: f64| (a1.min(b1) - a0.max(b0)).max(0.0);
+    let mut expected = vec![0.0; cells_phi * cells_z];
+    for j in 0..cells_z {
+        let (z0, z1) = (
+            -1.0 + 2.0 * j as f64 / cells_z as f64,
+            -1.0 + 2.0 * (j + 1) as f64 / cells_z as f64,
+        );
+        for i in 0..cells_phi {
+            let (p0, p1) = (
+                2.0 * PI * i as f64 / cells_phi as f64,
+                2.0 * PI * (i + 1) as f64 / cells_phi as f64,
+            );
+            let mut mass = 0.0;
+            for r in 0..height {
+                let dz = overlap(z0, z1, row_z(r + 1), row_z(r));
+                if dz == 0.0 {
+                    continue;
+                }
+                for c in 0..width {
+                    let (t0, t1) = (
+                        2.0 * PI * c as f64 / width as f64,
+                        2.0 * PI * (c + 1) as f64 / width as f64,
+                    );
+                    mass += pdf(c, r) * dz * overlap(p0, p1, t0, t1);
+                }
+            }
+            expected[j * cells_phi + i] = (mass * samples).max(1e-9);
+        }
+    }
+    expected
+}
+
+/// χ² at α = 0.01 over a 48 × 24 (φ, cos θ) histogram, 2²⁰ samples (seed 51), 32 × 16
+/// log-normal map with one very bright texel at the north pole; expected counts from
+/// `EnvMap::pdf` at each texel's centre.
+#[test]
+fn chi2_accepts_env_map_directions_binned_over_phi_and_cos_theta() {
+    let (width, height) = (32, 16);
+    let mut luminance = log_normal_weights(width * height, 5);
+    luminance[7] = 5000.0; // row 0: the polar cap
+    let env = EnvMap::from_luminance(width, height, &luminance).unwrap();
+    let (cells_phi, cells_z) = (48, 24);
+    let samples = 1 << 20;
+    let mut observed = vec![0.0; cells_phi * cells_z];
+    let mut rng = Pcg32::new(51, 0);
+    for _ in 0..samples {
+        let s = env.sample_bits(UVec2::new(rng.next_u32(), rng.next_u32()));
+        let d = Wide::of(s.direction);
+        assert!((d.length() - 1.0).abs() < 1e-5);
+        let phi = d.y.atan2(d.x).rem_euclid(2.0 * PI);
+        let i = ((phi / (2.0 * PI) * cells_phi as f64) as usize).min(cells_phi - 1);
+        let j = (((d.z + 1.0) / 2.0 * cells_z as f64) as usize).min(cells_z - 1);
+        observed[j * cells_phi + i] += 1.0;
+    }
+    let true_z = |r: usize| (PI * r as f64 / height as f64).cos();
+    let pdf = |c: usize, r: usize| {
+        let phi = 2.0 * PI * (c as f64 + 0.5) / width as f64;
+        let z = (PI * (r as f64 + 0.5) / height as f64).cos();
+        env.pdf(direction(phi, z)) as f64
+    };
+    let expected = expected_counts(
+        (width, height),
+        (cells_phi, cells_z),
+        samples as f64,
+        &true_z,
+        &pdf,
+    );
+    let p = chi2_p_value(&observed, &expected);
+    assert!(p > ALPHA, "p = {p}");
+    // Fixture: a map sampled as if rows were equal in z (the forgotten sin θ) is rejected.
+    let flat_z = |r: usize| 1.0 - 2.0 * r as f64 / height as f64;
+    let flat_pdf = |c: usize, r: usize| {
+        let omega = 2.0 * PI / width as f64 * (2.0 / height as f64);
+        env.cells().pmf(c, r) as f64 / omega
+    };
+    let wrong = expected_counts(
+        (width, height),
+        (cells_phi, cells_z),
+        samples as f64,
+        &flat_z,
+        &flat_pdf,
+    );
+    assert!(chi2_p_value(&observed, &wrong) < ALPHA);
+}
+
+/// 2048 × 1024, log-normal texels (six decades) under a sky ten times brighter near the
+/// zenith, so that an error in the rows' solid angles shows in the integral.
+fn hdr_map() -> (usize, usize, Vec<f32>) {
+    let (width, height) = (2048, 1024);
+    let mut luminance = log_normal_weights(width * height, 77);
+    for (i, l) in luminance.iter_mut().enumerate() {
+        let theta = PI * ((i / width) as f64 + 0.5) / height as f64;
+        *l *= (1.0 + 9.0 * theta.cos().max(0.0)) as f32;
+    }
+    (width, height, luminance)
+}
+
+/// 2¹⁶ samples (seed 61): the estimate of ∫ L dω matches Σ L · Ω over pixels within 0.5 %.
+#[test]
+fn monte_carlo_integral_matches_the_pixel_sum_within_half_a_percent() {
+    let (width, height, luminance) = hdr_map();
+    let env = EnvMap::from_luminance(width, height, &luminance).unwrap();
+    let reference: f64 = (0..width * height)
+        .map(|i| luminance[i] as f64 * env.pixel_solid_angle(i / width))
+        .sum();
+    let analytic_sphere: f64 = (0..height)
+        .map(|r| env.pixel_solid_angle(r) * width as f64)
+        .sum();
+    assert!((analytic_sphere - 4.0 * PI).abs() < 1e-9);
+    let mut rng = Pcg32::new(61, 0);
+    let samples = 1 << 16;
+    let mut sum = 0.0;
+    for _ in 0..samples {
+        let s = env.sample_bits(UVec2::new(rng.next_u32(), rng.next_u32()));
+        let pixel = env.pixel(s.direction).unwrap();
+        let l = luminance[pixel.y as usize * width + pixel.x as usize] as f64;
+        sum += l / env.pdf(s.direction) as f64;
+    }
+    let estimate = sum / samples as f64;
+    let error = (estimate - reference).abs() / reference;
+    println!("relative error of the estimate: {error:e}");
+    assert!(
+        error < 0.005,
+        "estimate {estimate}, reference {reference}, error {error}"
+    );
+}
+
+/// ∫ pdf dω over the sphere by a 1024 × 1024 midpoint rule in (φ, z), and exactly as
+/// Σ pdf · Ω over texels.
+#[test]
+fn pdf_integrates_to_one_over_the_sphere() {
+    let (width, height) = (64, 32);
+    let luminance = log_normal_weights(width * height, 8);
+    let env = EnvMap::from_luminance(width, height, &luminance).unwrap();
+    let n = 1024;
+    let mut integral = 0.0;
+    for j in 0..n {
+        let z = -1.0 + 2.0 * (j as f64 + 0.5) / n as f64;
+        for i in 0..n {
+            let phi = 2.0 * PI * (i as f64 + 0.5) / n as f64;
+            integral += env.pdf(direction(phi, z)) as f64;
+        }
+    }
+    integral *= 2.0 * PI / n as f64 * 2.0 / n as f64;
+    assert!((integral - 1.0).abs() < 2e-3, "{integral}");
+    let exact: f64 = (0..width * height)
+        .map(|i| {
+            let (c, r) = (i % width, i / width);
+            let phi = 2.0 * PI * (c as f64 + 0.5) / width as f64;
+            let z = (PI * (r as f64 + 0.5) / height as f64).cos();
+            env.pdf(direction(phi, z)) as f64 * env.pixel_solid_angle(r)
+        })
+        .sum();
+    assert!((exact - 1.0).abs() < 1e-5, "{exact}");
+}
+
+#[test]
+fn conventions_z_up_phi_from_x_towards_y_rows_from_the_north_pole() {
+    let (width, height) = (8, 4);
+    let mut luminance = vec![0.0; width * height];
+    luminance[2] = 1.0; // column 2 of row 0: φ ∈ [π/2, 3π/4), θ ∈ [0, π/4]
+    let env = EnvMap::from_luminance(width, height, &luminance).unwrap();
+    let mut rng = Pcg32::new(9, 9);
+    let omega = env.pixel_solid_angle(0);
+    assert!((omega - PI / 4.0 * (1.0 - (PI / 4.0).cos())).abs() < 1e-12);
+    for _ in 0..10_000 {
+        let s = env.sample(Vec2::new(rng.next_f32(), rng.next_f32()));
+        assert_eq!(s.pixel, UVec2::new(2, 0));
+        let d = Wide::of(s.direction);
+        let phi = d.y.atan2(d.x).rem_euclid(2.0 * PI);
+        assert!(
+            (PI / 2.0 - 1e-6..3.0 * PI / 4.0 + 1e-6).contains(&phi),
+            "φ = {phi}"
+        );
+        assert!(d.z >= (PI / 4.0).cos() - 1e-6, "z = {}", d.z);
+        assert!((s.pdf as f64 - 1.0 / omega).abs() < 1e-5 / omega);
+    }
+    assert_eq!(env.pixel(Vec3::Z), Some(UVec2::new(0, 0)));
+    assert_eq!(env.pixel(-Vec3::Z), Some(UVec2::new(0, 3)));
+    assert_eq!(env.pixel(Vec3::X), Some(UVec2::new(0, 2)));
+    assert_eq!(env.pixel(Vec3::Y), Some(UVec2::new(2, 2)));
+    assert_eq!(env.pixel(-Vec3::Y), Some(UVec2::new(6, 2)));
+    assert_eq!(env.pixel(Vec3::new(0.0, 0.0, 0.0)), None);
+    assert_eq!(env.pdf(-Vec3::Z), 0.0);
+}
+
+#[test]
+fn invert_round_trips_samples_and_directions() {
+    let (width, height) = (64, 32);
+    let luminance = log_normal_weights(width * height, 10);
+    let env = EnvMap::from_luminance(width, height, &luminance).unwrap();
+    let mut rng = Pcg32::new(2, 2);
+    for _ in 0..20_000 {
+        let u = Vec2::new(rng.next_f32(), rng.next_f32());
+        let s = env.sample(u);
+        let back = env.invert(s.direction);
+        assert!((back - u).abs().max_element() < 1e-4, "{u} -> {back}");
+        let again = env.sample(back);
+        assert!(again.direction.dot(s.direction) > 1.0 - 1e-6);
+    }
+    assert_eq!(env.invert(Vec3::new(f32::NAN, 0.0, 1.0)), Vec2::ZERO);
+}
+
+#[test]
+fn env_map_accepts_every_input_without_panicking() {
+    let env = EnvMap::from_rgb(4, 2, &[[1.0, 0.5, 0.0]; 8]).unwrap();
+    let specials = [
+        f32::NAN,
+        f32::INFINITY,
+        -f32::INFINITY,
+        -0.0,
+        0.0,
+        1.0,
+        2.0,
+        1e-45,
+        -1.0,
+    ];
+    for &a in &specials {
+        for &b in &specials {
+            let s = env.sample(Vec2::new(a, b));
+            assert!(s.direction.is_finite() && s.pdf.is_finite() && s.pdf > 0.0);
+            let d = Vec3::new(a, b, 0.5);
+            let pdf = env.pdf(d);
+            assert!(pdf.is_finite() && pdf >= 0.0);
+            let u = env.invert(d);
+            assert!((0.0..1.0).contains(&u.x) && (0.0..1.0).contains(&u.y));
+        }
+    }
+}
+
+#[test]
+fn bad_pixels_are_errors_naming_index_and_value() {
+    assert_eq!(
+        EnvMap::from_luminance(4, 2, &[1.0; 7]).unwrap_err(),
+        Error::SizeMismatch {
+            what: "pixels",
+            expected: 8,
+            actual: 7
+        }
+    );
+    let mut lum = [1.0f32; 8];
+    lum[5] = -2.0;
+    assert_eq!(
+        EnvMap::from_luminance(4, 2, &lum).unwrap_err(),
+        Error::Negative {
+            what: "pixels",
+            index: 5,
+            value: -2.0
+        }
+    );
+    let mut rgb = [[1.0f32; 3]; 8];
+    rgb[6][1] = f32::INFINITY;
+    assert_eq!(
+        EnvMap::from_rgb(4, 2, &rgb).unwrap_err(),
+        Error::NonFinite {
+            what: "pixels",
+            index: 6,
+            value: f32::INFINITY
+        }
+    );
+    assert_eq!(
+        EnvMap::from_luminance(4, 2, &[0.0; 8]).unwrap_err(),
+        Error::ZeroTotal { what: "pixels" }
+    );
+    assert_eq!(
+        EnvMap::from_luminance(0, 2, &[]).unwrap_err(),
+        Error::Empty { what: "pixels" }
+    );
+    let mut buffer = [0u32; 10];
+    assert!(matches!(
+        EnvMap::new_in(4, 2, &[1.0; 8], &mut buffer[..]).unwrap_err(),
+        Error::CapacityExceeded {
+            what: "cdf storage",
+            capacity: 10,
+            ..
+        }
+    ));
+    let env = EnvMap::from_luminance(2, 1, &[f32::MAX, f32::MAX]).unwrap();
+    assert!(env.sample(Vec2::new(0.7, 0.2)).pdf > 0.0);
+}
