@@ -1,1 +1,22 @@
-//! Estimators: running statistics, stratified and control-variate estimators, MIS weights.
+//! Estimators: running statistics, the plain Monte Carlo, stratified and control-variate
+//! estimators, importance-sampling weights and the MIS heuristics.
+//!
+//! | estimator | item | variance per sample |
+//! |---|---|---|
+//! | plain MC, `(1/N) Σ f(Xᵢ)/p(Xᵢ)` | [`monte_carlo`], [`RunningStats`], [`importance_weight`] | `Var[f/p]` |
+//! | stratified, `Σ Vₖ m̄ₖ` | [`stratified`] | `Σ Vₖ² σₖ² / nₖ` ≤ plain MC's |
+//! | control variate, `f̄ − β(ḡ − ∫g)` | [`ControlVariate`] | `Var f − 2β Cov + β² Var g` |
+//! | MIS weights | [`balance_heuristic`], [`power_heuristic`] and their `_n` forms | — |
+//!
+//! The statistics are kept in `f64` (the values are sums of many `f32` contributions), and
+//! merge exactly, so partial renders can be pooled.
+
+mod control_variate;
+mod mis;
+mod running;
+mod stratified;
+
+pub use control_variate::ControlVariate;
+pub use mis::{balance_heuristic, balance_heuristic_n, power_heuristic, power_heuristic_n};
+pub use running::{Estimate, RunningStats, importance_weight, monte_carlo};
+pub use stratified::stratified;
