@@ -80,8 +80,15 @@ pub fn power_heuristic_n(
     } else {
         2.0
     };
-    let chosen = n_chosen as f64 * density(pdf_chosen) as f64;
-    let other = n_other as f64 * density(pdf_other) as f64;
+    // A technique with no samples contributes nothing (and 0 · ∞ must not become NaN).
+    let weighted = |n: u32, pdf: f32| {
+        if n == 0 {
+            0.0
+        } else {
+            n as f64 * density(pdf) as f64
+        }
+    };
+    let (chosen, other) = (weighted(n_chosen, pdf_chosen), weighted(n_other, pdf_other));
     if chosen == f64::INFINITY {
         return 1.0;
     }
