@@ -8,7 +8,7 @@ use vzorek::qmc::radical_inverse;
 use vzorek::rng::Pcg32;
 use vzorek::sampler::{
     Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, SampleKey, SamplePattern,
-    Sampler, Stratified,
+    Sampler, Sobol, Stratified, sobol_2d,
 };
 use vzorek::stratify::shuffle;
 
@@ -137,6 +137,7 @@ fn samplers_reject_zero_samples_per_pixel() {
     assert!(LatinHypercube::new(0, 1).is_err());
     assert!(Halton::new(0, 1).is_err());
     assert!(Hammersley::new(0, 1).is_err());
+    assert!(Sobol::new(0, 1).is_err());
     assert!(Halton::with_resolution(4, 1, UVec2::new(0, 5)).is_err());
 }
 
@@ -463,4 +464,32 @@ fn halton_dimensions_past_the_prime_table_are_scrambled_copies() {
         plain.sample_1d_bits(key),
         plain.sample_1d_bits(key.with_dimension(1024))
     );
+}
+
+#[test]
+fn unscrambled_sobol_blocks_are_zero_m_two_nets() {
+    for m in [1u32, 3, 6, 10] {
+        for block in [0u32, 1, 5, 1000] {
+            let points: Vec<UVec2> = (0..1u32 << m).map(|i| sobol_2d((block << m) + i)).collect();
+            assert!(is_zero_m_two_net(&points, m), "m = {m}, block {block}");
+        }
+    }
+}
+
+#[test]
+fn every_power_of_two_prefix_of_a_sobol_pixel_is_a_net_in_every_pair() {
+    let sampler = Sobol::new(1024, 12).unwrap();
+    for pixel in [UVec2::ZERO, UVec2::new(640, 480)] {
+        for dimension in [0u32, 2, 7, 100] {
+            for m in [0u32, 2, 5, 10] {
+                let points: Vec<UVec2> = (0..1u32 << m)
+                    .map(|i| sampler.sample_2d_bits(SampleKey::new(pixel, i, dimension)))
+                    .collect();
+                assert!(
+                    is_zero_m_two_net(&points, m),
+                    "{pixel} d = {dimension} m = {m}"
+                );
+            }
+        }
+    }
 }

@@ -15,10 +15,11 @@ use glam::UVec2;
 /// drawn per (pixel, dimension) as in [`crate::sampler::Stratified`]. The point is
 /// randomised without losing its structure: `x` is jittered inside its column `[j/n, (j+1)/n)`,
 /// and `y = Φ₂(j)` is Owen-scrambled ([`crate::qmc::owen_scramble_base2`], seed per pixel and
-/// pair). So every column holds one point, and for `n = 2^m` the set stays a (0, m, 2)-net
-/// in base 2 (Owen scrambling and jitter inside the finest column both keep every elementary
-/// interval's count), while each point is uniformly distributed, which makes estimates
-/// unbiased. 1D dimensions are stratified into `n` strata.
+/// pair); for `n = 2^m`, `x` is Owen-scrambled too (columns map onto columns). So every
+/// column holds one point, and for `n = 2^m` the set is a fully Owen-scrambled (0, m, 2)-net
+/// in base 2 (RMSE ~ `N^-1.5` on smooth integrands, against `N^-1` with jitter alone), while
+/// each point is uniformly distributed, which makes estimates unbiased. 1D dimensions are
+/// stratified into `n` strata.
 ///
 /// Past `samples_per_pixel`, each round of `n` indices is another padded set with its own
 /// shuffles and scrambles.
@@ -72,7 +73,15 @@ impl SamplePattern for Hammersley {
         let point = stratum_of(self.seed, count, key);
         let round = key.index / count;
         let scramble = hash_key(self.seed, salt::SCRAMBLE, key.pixel, key.dimension, round);
-        let x = jittered(point, count, jitter_of(self.seed, key) as u32);
+        let jittered_x = jittered(point, count, jitter_of(self.seed, key) as u32);
+        // For n = 2^m the column index is the leading m bits of x, so an Owen scramble of x
+        // moves whole columns onto columns and keeps one point in each: the pair becomes a
+        // fully scrambled (0, m, 2)-net. Other n keep the jittered columns.
+        let x = if count.is_power_of_two() {
+            owen_scramble_base2(jittered_x, scramble as u32)
+        } else {
+            jittered_x
+        };
         let y = owen_scramble_base2(radical_inverse(2, point as u64), (scramble >> 32) as u32);
         UVec2::new(x, y)
     }

@@ -32,6 +32,12 @@
 //! | [`LatinHypercube`] | as stratified | N-rooks: each coordinate shuffled on its own | as stratified |
 //! | [`Halton`] | Owen-scrambled Halton, one global sequence over the pixel tile | the same, two primes | the global sequence continues |
 //! | [`Hammersley`] | stratified | padded 2D Hammersley, shuffled per pixel and pair, Owen-scrambled | a new shuffle and scramble per round |
+//! | [`Sobol`] | Owen-scrambled Sobol, index shuffled per pixel and dimension | padded 2D Sobol, the same | the sequence continues (2³² points) |
+//!
+//! On smooth 2D integrands the RMSE over scrambles falls as about `N^-1.5` for [`Sobol`] and
+//! [`Hammersley`] (fully scrambled (0, m, 2)-nets), `N^-1` for [`Stratified`] and [`Halton`],
+//! and `N^-1/2` for [`Independent`] and [`LatinHypercube`] (which removes only the additive
+//! part of the error); `examples/convergence.rs` draws it.
 //!
 //! ```
 //! use glam::UVec2;
@@ -54,12 +60,14 @@ mod halton;
 mod hammersley;
 mod independent;
 mod latin_hypercube;
+mod sobol;
 mod stratified;
 
 pub use halton::{Halton, HaltonScramble};
 pub use hammersley::Hammersley;
 pub use independent::Independent;
 pub use latin_hypercube::LatinHypercube;
+pub use sobol::{Sobol, sobol_2d};
 pub use stratified::Stratified;
 
 /// Which sample value: pixel, sample index within the pixel, and dimension.
@@ -209,4 +217,6 @@ pub(crate) mod salt {
     pub const JITTER: u64 = 0xbb67_ae85_84ca_a73b;
     /// Owen scrambles (per tile or pixel, dimension and round).
     pub const SCRAMBLE: u64 = 0x3c6e_f372_fe94_f82b;
+    /// Index shuffle and scrambles of [`super::Sobol`] (per pixel and dimension).
+    pub const SOBOL: u64 = 0xa54f_f53a_5f1d_36f1;
 }

@@ -104,7 +104,10 @@ fn closest_factor_below_root(n: u32) -> u32 {
     while root > 1 && (root as u64 * root as u64) > n as u64 {
         root -= 1;
     }
-    (1..=root.max(1)).rev().find(|d| n.is_multiple_of(*d)).unwrap_or(1)
+    (1..=root.max(1))
+        .rev()
+        .find(|d| n.is_multiple_of(*d))
+        .unwrap_or(1)
 }
 
 impl SamplePattern for Stratified {
