@@ -2,7 +2,10 @@
 //!
 //! Deterministic (fixed seeds); run in `--release` (the README's test command does).
 
+use std::sync::OnceLock;
+
 use glam::{UVec2, Vec2};
+use vzorek::discrepancy::star_discrepancy_2d;
 use vzorek::sampler::{
     Halton, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
 };
@@ -57,35 +60,43 @@ fn convergence<S: Sampler>(make: impl Fn(u32, u64) -> S) -> (Vec<(u32, f64)>, f6
     (points, slope)
 }
 
+type Curve = (Vec<(u32, f64)>, f64);
+
+/// Each sampler's curve, computed once and shared by the tests that compare them.
+macro_rules! cached_curve {
+    ($fn_name:ident, $sampler:ident) => {
+        fn $fn_name() -> &'static Curve {
+            static CURVE: OnceLock<Curve> = OnceLock::new();
+            CURVE.get_or_init(|| convergence(|n, seed| $sampler::new(n, seed).unwrap()))
+        }
+    };
+}
+cached_curve!(independent, Independent);
+cached_curve!(stratified, Stratified);
+cached_curve!(latin_hypercube, LatinHypercube);
+cached_curve!(halton, Halton);
+cached_curve!(hammersley, Hammersley);
+cached_curve!(sobol, Sobol);
+
 #[test]
 fn independent_rmse_falls_as_n_to_the_minus_one_half() {
     // Expected slope −0.5; with 32 scrambles the RMSE at each N has ~12 % relative noise,
     // which over six points spanning a factor of 1 024 moves the fitted slope by < 0.05.
-    let (points, slope) = convergence(|n, seed| Independent::new(n, seed).unwrap());
-    assert!((-0.6..=-0.4).contains(&slope), "slope {slope}: {points:?}");
+    let (points, slope) = independent();
+    assert!((-0.6..=-0.4).contains(slope), "slope {slope}: {points:?}");
 }
 
 #[test]
 fn qmc_and_stratified_rmse_falls_at_least_as_n_to_the_minus_0_9() {
-    let (independent, _) = convergence(|n, seed| Independent::new(n, seed).unwrap());
-    let results = [
-        (
-            "Halton",
-            convergence(|n, seed| Halton::new(n, seed).unwrap()),
-        ),
-        (
-            "Hammersley",
-            convergence(|n, seed| Hammersley::new(n, seed).unwrap()),
-        ),
-        (
-            "Stratified",
-            convergence(|n, seed| Stratified::new(n, seed).unwrap()),
-        ),
-        ("Sobol", convergence(|n, seed| Sobol::new(n, seed).unwrap())),
-    ];
-    for (name, (points, slope)) in results {
-        assert!(slope <= -0.9, "{name}: slope {slope}: {points:?}");
-        for ((n, e), (_, e_mc)) in points.iter().zip(&independent) {
+    let (mc, _) = independent();
+    for (name, (points, slope)) in [
+        ("Halton", halton()),
+        ("Hammersley", hammersley()),
+        ("Stratified", stratified()),
+        ("Sobol", sobol()),
+    ] {
+        assert!(*slope <= -0.9, "{name}: slope {slope}: {points:?}");
+        for ((n, e), (_, e_mc)) in points.iter().zip(mc) {
             assert!(e < e_mc, "{name} at N = {n}: {e} ≥ Independent's {e_mc}");
         }
     }
@@ -95,9 +106,8 @@ fn qmc_and_stratified_rmse_falls_at_least_as_n_to_the_minus_0_9() {
 fn latin_hypercube_rmse_is_below_independent_at_every_n() {
     // N-rooks only removes the additive part of the error, so its slope stays near −0.5;
     // but its constant is smaller than independent sampling's.
-    let (independent, _) = convergence(|n, seed| Independent::new(n, seed).unwrap());
-    let (points, _) = convergence(|n, seed| LatinHypercube::new(n, seed).unwrap());
-    for ((n, e), (_, e_mc)) in points.iter().zip(&independent) {
+    let ((mc, _), (points, _)) = (independent(), latin_hypercube());
+    for ((n, e), (_, e_mc)) in points.iter().zip(mc) {
         assert!(e < e_mc, "N = {n}: {e} ≥ {e_mc}");
     }
 }
@@ -107,22 +117,50 @@ fn fully_scrambled_nets_beat_scrambled_halton_on_a_smooth_integrand() {
     // The measurement behind shipping a Sobol sampler: Owen-scrambled (0, m, 2)-nets
     // (Sobol, padded Hammersley at N = 2^m) fall as ~N^-1.5 on smooth integrands, scrambled
     // Halton's pixel subsequence as ~N^-1.
-    let (halton, halton_slope) = convergence(|n, seed| Halton::new(n, seed).unwrap());
-    for (name, (points, slope)) in [
-        ("Sobol", convergence(|n, seed| Sobol::new(n, seed).unwrap())),
-        (
-            "Hammersley",
-            convergence(|n, seed| Hammersley::new(n, seed).unwrap()),
-        ),
-    ] {
+    let (halton_points, halton_slope) = halton();
+    for (name, (points, slope)) in [("Sobol", sobol()), ("Hammersley", hammersley())] {
         assert!(
-            slope < halton_slope - 0.2,
+            *slope < halton_slope - 0.2,
             "{name}: slope {slope} vs Halton {halton_slope}"
         );
-        let (last, halton_last) = (points.last().unwrap().1, halton.last().unwrap().1);
+        let (last, halton_last) = (points.last().unwrap().1, halton_points.last().unwrap().1);
         assert!(
             last < 0.2 * halton_last,
             "{name} at 2^16: {last} vs Halton {halton_last}"
         );
+    }
+}
+
+/// The first 2D value of samples `0..n` of one pixel.
+fn first_points<S: Sampler>(mut sampler: S, n: u32) -> Vec<Vec2> {
+    (0..n)
+        .map(|i| {
+            sampler.start_pixel_sample(UVec2::new(3, 3), i);
+            sampler.next_2d()
+        })
+        .collect()
+}
+
+#[test]
+fn qmc_samplers_have_lower_star_discrepancy_than_independent_at_every_n() {
+    // Exact 2D star discrepancy, one fixed seed per sampler.
+    for n in [16u32, 64, 256, 1024, 4096] {
+        let mc = star_discrepancy_2d(&first_points(Independent::new(n, 1).unwrap(), n));
+        for (name, d) in [
+            (
+                "Halton",
+                star_discrepancy_2d(&first_points(Halton::new(n, 1).unwrap(), n)),
+            ),
+            (
+                "Hammersley",
+                star_discrepancy_2d(&first_points(Hammersley::new(n, 1).unwrap(), n)),
+            ),
+            (
+                "Sobol",
+                star_discrepancy_2d(&first_points(Sobol::new(n, 1).unwrap(), n)),
+            ),
+        ] {
+            assert!(d < mc, "{name} at N = {n}: D* = {d} ≥ Independent's {mc}");
+        }
     }
 }
