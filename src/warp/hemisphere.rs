@@ -75,7 +75,7 @@ pub fn invert_uniform_hemisphere(w: Vec3) -> Vec2 {
 /// **This is the default cosine-weighted map** (see the [module docs](self)): the concentric
 /// disk keeps strata compact, which matters for stratified and QMC input.
 /// `z` is computed as `√((1 − r)(1 + r))` from the concentric map's radius, which is at most
-/// `1 − 2⁻²¹`, so `z ≥ 2⁻¹⁰` and the pdf of the returned direction is never 0.
+/// `1 − 2⁻²¹`, so `z ≥ 2^-10.5 ≈ 7·10⁻⁴` and the pdf of the returned direction is never 0.
 ///
 /// ```
 /// use glam::{Vec2, Vec3};

@@ -7,12 +7,12 @@
 //!
 //! | family | sample | measure of the pdf |
 //! |---|---|---|
-//! | [disk](disk) | [`sample_uniform_disk_polar`], [`sample_uniform_disk_concentric`] | area |
-//! | [hemisphere](hemisphere) | [`sample_uniform_hemisphere`], [`sample_cosine_hemisphere`], [`sample_cosine_hemisphere_polar`] | solid angle |
-//! | [sphere](sphere) | [`sample_uniform_sphere`] | solid angle |
-//! | [cone](cone) | [`sample_uniform_cone`] | solid angle |
-//! | [Phong lobe](phong_lobe) | [`sample_phong_lobe`] | solid angle |
-//! | [triangle](triangle) | [`sample_uniform_triangle`] | area of the reference triangle |
+//! | [`disk`] | [`sample_uniform_disk_polar`], [`sample_uniform_disk_concentric`] | area |
+//! | [`hemisphere`] | [`sample_uniform_hemisphere`], [`sample_cosine_hemisphere`], [`sample_cosine_hemisphere_polar`] | solid angle |
+//! | [`sphere`] | [`sample_uniform_sphere`] | solid angle |
+//! | [`cone`] | [`sample_uniform_cone`] | solid angle |
+//! | [`phong_lobe`] | [`sample_phong_lobe`] | solid angle |
+//! | [`triangle`] | [`sample_uniform_triangle`] | area of the reference triangle |
 //!
 //! ## The contract at the edges
 //!
