@@ -13,6 +13,14 @@
 //!   `cos θ = √u₁`, `sin θ = √(1 − u₁)`. It is the polar disk lifted (with `r = √(1 − u₁)`),
 //!   so a row of strata becomes a thin ring and a column a thin wedge that all meet at
 //!   the pole; for independent random `u` the two are equally good.
+//!
+//! **Float resolution at the ends.** An `f32` `u` is spaced 2⁻²⁴ apart near 1, so the
+//! concentric lift, which reaches the horizon along the square's edges (`|2u − 1| → 1`),
+//! resolves grazing directions coarsely: `z = √((1 − r)(1 + r))` moves in steps of about
+//! `2⁻²³ / z` there (≈ 6·10⁻⁶ at `z = 0.02`), and its smallest `z` is `2^-10.5`. The polar
+//! map has the fine end at the horizon (`cos θ = √u₁`, `u₁ → 0`) and the coarse one at the
+//! pole. Neither matters for a pdf-weighted estimate (the cosine weight vanishes at the
+//! horizon), but a caller that needs grazing directions precisely should use the polar map.
 
 use core::f32::consts::FRAC_1_PI;
 
