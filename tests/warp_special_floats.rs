@@ -182,3 +182,50 @@ fn direction_pdfs_and_inverses_accept_special_vectors() {
         }
     }
 }
+
+#[test]
+fn arbitrary_f32_bit_patterns_give_finite_in_domain_results() {
+    // 2·10⁵ random bit patterns (NaNs with payloads, subnormals, huge values, negatives).
+    let mut rng = vzorek::rng::Pcg32::new(99, 3);
+    let mut any = || f32::from_bits(rng.next_u32());
+    for _ in 0..200_000 {
+        let u = Vec2::new(any(), any());
+        let n = any();
+        let w = Vec3::new(any(), any(), any());
+        assert!(sample_uniform_disk_polar(u).length_squared() <= 1.0);
+        assert!(sample_uniform_disk_concentric(u).length_squared() <= 1.0);
+        for d in [
+            sample_uniform_hemisphere(u),
+            sample_cosine_hemisphere(u),
+            sample_cosine_hemisphere_polar(u),
+            sample_phong_lobe(u, n),
+        ] {
+            assert_unit_direction(d, "hemisphere family");
+            assert!(d.z > 0.0, "{u} -> {d}");
+        }
+        assert_unit_direction(sample_uniform_sphere(u), "sphere");
+        let cone = sample_uniform_cone(u, n);
+        assert_unit_direction(cone, "cone");
+        assert!(pdf_uniform_cone(cone, n) > 0.0, "cone {n}: {u} -> {cone}");
+        let pdf = pdf_phong_lobe(sample_phong_lobe(u, n), n);
+        assert!(pdf > 0.0 && pdf.is_finite(), "n = {n}");
+        for pdf in [
+            pdf_phong_lobe(w, n),
+            pdf_uniform_cone(w, n),
+            pdf_cosine_hemisphere(w),
+            pdf_uniform_triangle(w),
+        ] {
+            assert!(pdf.is_finite() && pdf >= 0.0);
+        }
+        for back in [
+            invert_phong_lobe(w, n),
+            invert_uniform_cone(w, n),
+            invert_cosine_hemisphere(w),
+            invert_uniform_sphere(w),
+            invert_uniform_triangle(w),
+            invert_uniform_disk_concentric(u),
+        ] {
+            assert_unit_square(back, "inverse");
+        }
+    }
+}
