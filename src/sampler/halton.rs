@@ -1,6 +1,6 @@
 //! The pixel-indexed, scrambled global Halton sampler.
 
-use super::{SampleKey, SamplePattern, check_samples_per_pixel, hash_key, salt};
+use super::{SampleKey, SamplePattern, Sampler, check_samples_per_pixel, hash_key, salt};
 use crate::Error;
 use crate::qmc::{
     PRIMES, inverse_radical_inverse, radical_inverse, radical_inverse_owen,
@@ -67,6 +67,8 @@ pub struct Halton {
     /// `(3^k)⁻¹ mod 2^j` and `(2^j)⁻¹ mod 3^k`.
     inverses: UVec2,
     key: SampleKey,
+    /// The global index of `key`'s pixel sample (set by `start_pixel_sample`).
+    global: u64,
 }
 
 impl Halton {
@@ -105,7 +107,7 @@ impl Halton {
             modular_inverse(tile.y as u64 % tile.x as u64, tile.x as u64),
             modular_inverse(tile.x as u64 % tile.y as u64, tile.y as u64),
         );
-        Ok(Halton {
+        let mut halton = Halton {
             samples_per_pixel,
             seed,
             scramble: HaltonScramble::Owen,
@@ -113,7 +115,10 @@ impl Halton {
             tile,
             inverses,
             key: SampleKey::default(),
-        })
+            global: 0,
+        };
+        halton.global = halton.global_index(UVec2::ZERO, 0);
+        Ok(halton)
     }
 
     /// The same sampler with another randomisation.
@@ -220,7 +225,34 @@ impl SamplePattern for Halton {
     }
 }
 
-super::sampler_over_pattern!(Halton);
+impl Sampler for Halton {
+    fn samples_per_pixel(&self) -> u32 {
+        self.samples_per_pixel
+    }
+
+    /// Also finds the global index once, so each further value costs only its radical
+    /// inverse.
+    fn start_pixel_sample(&mut self, pixel: UVec2, index: u32) {
+        self.key = SampleKey::new(pixel, index, 0);
+        self.global = self.global_index(pixel, index);
+    }
+
+    fn next_bits(&mut self) -> u32 {
+        let bits = self.dimension_bits(self.global, self.key);
+        self.key.dimension = self.key.dimension.wrapping_add(1);
+        bits
+    }
+
+    fn next_2d_bits(&mut self) -> UVec2 {
+        let next = self.key.with_dimension(self.key.dimension.wrapping_add(1));
+        let bits = UVec2::new(
+            self.dimension_bits(self.global, self.key),
+            self.dimension_bits(self.global, next),
+        );
+        self.key.dimension = self.key.dimension.wrapping_add(2);
+        bits
+    }
+}
 
 #[cfg(test)]
 mod tests {

@@ -5,28 +5,17 @@ use crate::Error;
 use crate::qmc::owen_scramble_base2;
 use glam::UVec2;
 
-/// Direction numbers of Sobol's second dimension as 0.32 fractions: primitive polynomial
-/// `x + 1` (Joe and Kuo's table: s = 1, a = 0, m₁ = 1), so `m_k = m_{k−1} ⊕ 2 m_{k−1}`
-/// (the rows of Pascal's triangle mod 2) and `v_k = m_k · 2^{-k}`.
-const SECOND_DIMENSION: [u32; 32] = second_dimension_directions();
-
-const fn second_dimension_directions() -> [u32; 32] {
-    let mut directions = [0u32; 32];
-    let mut m: u64 = 1;
-    let mut k = 0;
-    while k < 32 {
-        // m has k + 1 bits, so the shifted value fits in 32 bits.
-        directions[k] = (m << (31 - k)) as u32;
-        m ^= m << 1;
-        k += 1;
-    }
-    directions
-}
-
 /// The `index`-th point of the first two Sobol dimensions, unscrambled, as 0.32 fractions:
-/// `x = Φ₂(index)` (the bit reversal), `y = ⊕_{bit k of index set} v_k`.
+/// `x = Φ₂(index)` (the bit reversal) and `y = ⊕_{bit k of index set} v_k`, with the
+/// direction numbers of the primitive polynomial `x + 1` (Joe and Kuo's table: s = 1, a = 0,
+/// m₁ = 1, so `m_k = m_{k−1} ⊕ 2 m_{k−1}`, the rows of Pascal's triangle mod 2, and
+/// `v_k = m_k · 2^{-k}`).
 ///
-/// Every aligned block of `2^m` consecutive points is a (0, m, 2)-net in base 2.
+/// By Lucas' theorem `C(j, i)` is odd exactly when the bits of `i` are a subset of those of
+/// `j`, so digit `i + 1` of `y` is the XOR of the index bits `j ⊇ i`: a superset-XOR
+/// transform over the five bits of a bit position, done in five shift-and-mask steps, then
+/// reversed into a fraction. Every aligned block of `2^m` consecutive points is a
+/// (0, m, 2)-net in base 2.
 ///
 /// ```
 /// use vzorek::sampler::sobol_2d;
@@ -36,17 +25,19 @@ const fn second_dimension_directions() -> [u32; 32] {
 /// ```
 #[inline]
 pub fn sobol_2d(index: u32) -> UVec2 {
-    let mut y = 0u32;
-    let mut bits = index;
-    let mut k = 0;
-    while bits != 0 {
-        if bits & 1 != 0 {
-            y ^= SECOND_DIMENSION[k];
-        }
-        bits >>= 1;
-        k += 1;
+    // Masks of the bit positions p whose bit k (of p itself) is 0.
+    const POSITIONS_WITHOUT_BIT: [u32; 5] = [
+        0x5555_5555,
+        0x3333_3333,
+        0x0f0f_0f0f,
+        0x00ff_00ff,
+        0x0000_ffff,
+    ];
+    let mut digits = index;
+    for (k, mask) in POSITIONS_WITHOUT_BIT.iter().enumerate() {
+        digits ^= (digits >> (1 << k)) & mask;
     }
-    UVec2::new(index.reverse_bits(), y)
+    UVec2::new(index.reverse_bits(), digits.reverse_bits())
 }
 
 /// Padded Sobol samples with Owen scrambling (Burley, *Practical Hash-based Owen
@@ -129,3 +120,31 @@ impl SamplePattern for Sobol {
 }
 
 super::sampler_over_pattern!(Sobol);
+
+#[cfg(test)]
+mod tests {
+    use super::sobol_2d;
+
+    /// The second dimension from its direction numbers, the textbook way.
+    fn sobol_y_from_direction_numbers(index: u32) -> u32 {
+        let (mut y, mut m) = (0u32, 1u64);
+        for k in 0..32 {
+            if index >> k & 1 == 1 {
+                y ^= (m << (31 - k)) as u32;
+            }
+            m ^= m << 1;
+        }
+        y
+    }
+
+    #[test]
+    fn superset_transform_matches_the_direction_numbers() {
+        for index in (0..1u32 << 16).chain([u32::MAX, 0x8000_0000, 0xdead_beef, 0x1234_5678]) {
+            assert_eq!(
+                sobol_2d(index).y,
+                sobol_y_from_direction_numbers(index),
+                "{index}"
+            );
+        }
+    }
+}
