@@ -51,11 +51,14 @@ fn next_2d(c: &mut Criterion) {
         "vzorek LatinHypercube",
         LatinHypercube::new(spp, 1).unwrap(),
     );
-    bench_sampler(
-        &mut group,
-        "vzorek Halton (Owen)",
-        Halton::new(spp, 1).unwrap(),
-    );
+    let halton = Halton::new(spp, 1).unwrap();
+    bench_sampler(&mut group, "vzorek Halton (Owen)", halton.clone());
+    let permuted = halton
+        .clone()
+        .with_scramble(HaltonScramble::DigitPermutation);
+    bench_sampler(&mut group, "vzorek Halton (digit permutation)", permuted);
+    let plain = halton.with_scramble(HaltonScramble::None);
+    bench_sampler(&mut group, "vzorek Halton (unscrambled)", plain);
     bench_sampler(
         &mut group,
         "vzorek Hammersley",
