@@ -292,3 +292,54 @@ fn importance_weight_drops_impossible_and_non_finite_samples() {
     }
     assert_eq!(importance_weight(f64::INFINITY, 1.0), 0.0);
 }
+
+/// Mean over `replicates` fixed-seed runs of N-sample control-variate estimates of
+/// `∫₀¹ x³ dx = 1/4` with `g(x) = x` (`∫g = 1/2`): the errors of the means with the
+/// estimated β and with a fixed β = 1.5, and their standard errors.
+fn control_variate_means(n: usize, replicates: u64) -> (f64, f64, f64, f64) {
+    let (mut optimal, mut fixed) = (RunningStats::new(), RunningStats::new());
+    for seed in 0..replicates {
+        let mut rng = Pcg32::new(seed, 31);
+        let mut cv = ControlVariate::new();
+        for _ in 0..n {
+            let x = rng.next_f64();
+            cv.push(x * x * x, x);
+        }
+        optimal.push(cv.estimate_optimal(0.5).value);
+        fixed.push(cv.estimate(0.5, 1.5).value);
+    }
+    let (se_optimal, se_fixed) = (optimal.standard_error(), fixed.standard_error());
+    (
+        optimal.mean() - 0.25,
+        fixed.mean() - 0.25,
+        se_optimal,
+        se_fixed,
+    )
+}
+
+#[test]
+fn estimated_optimal_coefficient_is_biased_by_order_one_over_n() {
+    // 400 000 fixed-seed replicates of N = 8 and N = 32. With β̂ from the same samples the
+    // mean estimate misses 1/4 by many standard errors, and the miss shrinks about 4× when N
+    // grows 4× (O(1/N)); a fixed β stays unbiased. (Measured: −0.0179 at N = 8, −0.0034 at N = 32, standard errors
+    // 8e-5 and 3e-5.)
+    let (bias_8, fixed_8, se_8, fixed_se_8) = control_variate_means(8, 400_000);
+    let (bias_32, fixed_32, _, fixed_se_32) = control_variate_means(32, 400_000);
+    assert!(
+        bias_8.abs() > 6.0 * se_8,
+        "N = 8: bias {bias_8} (se {se_8})"
+    );
+    assert!(
+        fixed_8.abs() < 4.0 * fixed_se_8,
+        "fixed β, N = 8: {fixed_8}"
+    );
+    assert!(
+        fixed_32.abs() < 4.0 * fixed_se_32,
+        "fixed β, N = 32: {fixed_32}"
+    );
+    let shrink = bias_8 / bias_32;
+    assert!(
+        (3.0..6.0).contains(&shrink),
+        "bias {bias_8} → {bias_32}: ×{shrink}"
+    );
+}

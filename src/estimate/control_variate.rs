@@ -16,7 +16,8 @@ use super::running::Estimate;
 /// from the *same* samples. `β̂` is correlated with `ḡ − G`, so
 /// `E[β̂ (ḡ − G)] ≠ β* E[ḡ − G] = 0`: the estimate is biased, with a bias of order `1/N`
 /// (it vanishes as N grows, and is small against the `1/√N` noise, but it does not average
-/// out over many independent runs). To stay unbiased, estimate `β` from a pilot run (or from
+/// out over many independent runs; for `f = x³`, `g = x` the mean error is −0.018 at N = 8
+/// and −0.0034 at N = 32, see `tests/estimate.rs`). To stay unbiased, estimate `β` from a pilot run (or from
 /// the previous pass of a progressive render) and pass it to [`ControlVariate::estimate`].
 ///
 /// Pairs are accumulated with the bivariate form of Welford's update, and partial results
