@@ -493,3 +493,19 @@ fn every_power_of_two_prefix_of_a_sobol_pixel_is_a_net_in_every_pair() {
         }
     }
 }
+
+#[test]
+fn borrowed_and_boxed_samplers_give_the_same_values_as_the_sampler() {
+    fn first_value(mut sampler: impl Sampler) -> Vec2 {
+        sampler.start_pixel_sample(UVec2::new(4, 2), 3);
+        sampler.next_2d()
+    }
+    let mut sobol = Sobol::new(8, 1).unwrap();
+    let direct = first_value(sobol.clone());
+    assert_eq!(first_value(&mut sobol), direct);
+    #[cfg(feature = "alloc")]
+    {
+        let boxed: Box<dyn Sampler> = Box::new(sobol);
+        assert_eq!(first_value(boxed), direct);
+    }
+}

@@ -146,6 +146,48 @@ pub trait Sampler {
     }
 }
 
+/// A borrowed sampler is a sampler, so generic code can take `&mut dyn Sampler` or `&mut S`.
+impl<S: Sampler + ?Sized> Sampler for &mut S {
+    #[inline]
+    fn samples_per_pixel(&self) -> u32 {
+        (**self).samples_per_pixel()
+    }
+    #[inline]
+    fn start_pixel_sample(&mut self, pixel: UVec2, index: u32) {
+        (**self).start_pixel_sample(pixel, index)
+    }
+    #[inline]
+    fn next_bits(&mut self) -> u32 {
+        (**self).next_bits()
+    }
+    #[inline]
+    fn next_2d_bits(&mut self) -> UVec2 {
+        (**self).next_2d_bits()
+    }
+}
+
+/// With feature `alloc`, a boxed sampler (e.g. `Box<dyn Sampler + Send>` chosen at run time)
+/// is a sampler.
+#[cfg(feature = "alloc")]
+impl<S: Sampler + ?Sized> Sampler for alloc::boxed::Box<S> {
+    #[inline]
+    fn samples_per_pixel(&self) -> u32 {
+        (**self).samples_per_pixel()
+    }
+    #[inline]
+    fn start_pixel_sample(&mut self, pixel: UVec2, index: u32) {
+        (**self).start_pixel_sample(pixel, index)
+    }
+    #[inline]
+    fn next_bits(&mut self) -> u32 {
+        (**self).next_bits()
+    }
+    #[inline]
+    fn next_2d_bits(&mut self) -> UVec2 {
+        (**self).next_2d_bits()
+    }
+}
+
 /// Implements [`Sampler`] for a [`SamplePattern`] with a `key: SampleKey` field.
 macro_rules! sampler_over_pattern {
     ($name:ty) => {
