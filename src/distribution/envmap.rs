@@ -1,25 +1,6 @@
 //! [`EnvMap`]: importance sampling of directions by a latitude–longitude environment map.
 //!
-//! # Conventions
-//!
-//! * **Up is +z.** `θ ∈ [0, π]` is the polar angle from +z, `z = cos θ`.
-//! * **φ** `= atan2(y, x)` wrapped into `[0, 2π)`: φ = 0 on +x, increasing towards +y
-//!   (counter-clockwise seen from above).
-//! * **Pixel `(column, row)`** of a `width × height` map, row-major with row 0 at the top,
-//!   covers `φ ∈ [2π·column/W, 2π·(column+1)/W)` and `θ ∈ [π·row/H, π·(row+1)/H]`. Its centre
-//!   is at `((column + ½)/W, (row + ½)/H)` in `(φ/2π, θ/π)`: texel *centres* sit half a texel
-//!   in from the edges, and a direction is looked up by `⌊φ/2π · W⌋, ⌊θ/π · H⌋` (nearest,
-//!   no filtering), the same cell the sampler drew it from. (pbrt-v3 issues #62 and #63 were
-//!   a half-texel shift between lookup and sampling, and density leaking at the poles.)
-//! * **Solid angle.** Pixel `(c, r)` subtends exactly `Ω_r = (2π/W)(cos θ_r − cos θ_{r+1}) =
-//!   (4π/W) sin(π/2H) · sin θ_centre(r)`, so the weights `L · sin θ_centre(r)` are
-//!   proportional to `L · Ω`: the **rows at the poles** are small, positive-area caps cut
-//!   into wedges, neither dropped nor inflated. A direction exactly on the axis (x = y = 0,
-//!   either sign of zero) looks up column 0.
-//! * **Inside a pixel** the direction is uniform in solid angle (φ linear, `cos θ` linear), so
-//!   the density per steradian is constant over the pixel, `pdf = pmf(c, r) / Ω_r`, finite at
-//!   the poles (no `1/sin θ`), and `L / pdf` is the same for every sample of one map:
-//!   sampling a piecewise-constant map this way integrates it with zero variance.
+//! See [`EnvMapInner`] for the conventions.
 
 use core::f64::consts::PI;
 
@@ -49,8 +30,28 @@ pub struct EnvMapSample {
 }
 
 /// Importance sampling of directions by a `width × height` latitude–longitude map, stored in
-/// `S`; use it as [`EnvMap<S>`]. Conventions (up axis, φ, texels, poles): see the
-/// [module docs](self).
+/// `S`; use it as [`EnvMap<S>`].
+///
+/// # Conventions
+///
+/// * **Up is +z.** `θ ∈ [0, π]` is the polar angle from +z, `z = cos θ`.
+/// * **φ** `= atan2(y, x)` wrapped into `[0, 2π)`: φ = 0 on +x, increasing towards +y
+///   (counter-clockwise seen from above).
+/// * **Pixel `(column, row)`** of a `width × height` map, row-major with row 0 at the top,
+///   covers `φ ∈ [2π·column/W, 2π·(column+1)/W)` and `θ ∈ [π·row/H, π·(row+1)/H]`. Its centre
+///   is at `((column + ½)/W, (row + ½)/H)` in `(φ/2π, θ/π)`: texel *centres* sit half a texel
+///   in from the edges, and a direction is looked up by `⌊φ/2π · W⌋, ⌊θ/π · H⌋` (nearest,
+///   no filtering), the same cell the sampler drew it from. (pbrt-v3 issues #62 and #63 were
+///   a half-texel shift between lookup and sampling, and density leaking at the poles.)
+/// * **Solid angle.** Pixel `(c, r)` subtends exactly `Ω_r = (2π/W)(cos θ_r − cos θ_{r+1}) =
+///   (4π/W) sin(π/2H) · sin θ_centre(r)`, so the weights `L · sin θ_centre(r)` are
+///   proportional to `L · Ω`: the **rows at the poles** are small, positive-area caps cut
+///   into wedges, neither dropped nor inflated. A direction exactly on the axis (x = y = 0,
+///   either sign of zero) looks up column 0.
+/// * **Inside a pixel** the direction is uniform in solid angle (φ linear, `cos θ` linear), so
+///   the density per steradian is constant over the pixel, `pdf = pmf(c, r) / Ω_r`, finite at
+///   the poles (no `1/sin θ`), and `L / pdf` is the same for every sample of one map:
+///   sampling a piecewise-constant map this way integrates it with zero variance.
 ///
 /// The weights are `luminance × sin θ_centre(row)` (∝ the pixel's solid angle), sampled as a
 /// [`Discrete2D`](super::Discrete2D) (row by the marginal, column by the conditional), then
