@@ -3,10 +3,16 @@
 //! environment map. Every sampler in a group is driven by the same `Pcg32` stream.
 //!
 //! `cargo bench --bench distribution --all-features -- --warm-up-time 1 --measurement-time 2`
+//!
+//! With `DISTRIBUTION_LOOP=<sampler>:<n>:<samples>:<builds>` set, the binary instead builds
+//! the named sampler `builds` times and draws `samples` from it, for instruction and cache
+//! counts under `valgrind --tool=callgrind` (the differences of two runs give the cost per
+//! sample or per build, free of set-up costs). Samplers: `vzorek`, `vzorek_index`,
+//! `WeightedIndex`, `WeightedAliasIndex`, `envmap` (n ignored, 2048 × 1024).
 
 use std::hint::black_box;
 
-use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::{BenchmarkId, Criterion, criterion_group};
 use glam::UVec2;
 use rand::distr::Distribution;
 use rand_distr::weighted::{WeightedAliasIndex, WeightedIndex};
@@ -89,5 +95,75 @@ fn envmap(c: &mut Criterion) {
     group.finish();
 }
 
+/// One sampler, built `builds` times, then sampled `samples` times (see the crate docs above).
+fn counted_loop(spec: &str) {
+    let parts: Vec<&str> = spec.split(':').collect();
+    let [name, n, samples, builds] = parts[..] else {
+        panic!("DISTRIBUTION_LOOP=<sampler>:<n>:<samples>:<builds>, got {spec}");
+    };
+    let (n, samples, builds): (usize, usize, usize) = (
+        n.parse().unwrap(),
+        samples.parse().unwrap(),
+        builds.parse().unwrap(),
+    );
+    let weights = uniform_weights(n);
+    let mut rng = Pcg32::new(1, 2);
+    let mut checksum = 0usize;
+    match name {
+        "vzorek" | "vzorek_index" => {
+            let mut d = Discrete1D::from_weights(&weights).unwrap();
+            for _ in 1..builds {
+                d.rebuild(black_box(&weights)).unwrap();
+            }
+            for _ in 0..samples {
+                checksum += if name == "vzorek" {
+                    black_box(d.sample_bits(rng.next_u32())).index
+                } else {
+                    black_box(d.sample_index_bits(rng.next_u32()))
+                };
+            }
+        }
+        "WeightedIndex" => {
+            let mut index = WeightedIndex::new(&weights).unwrap();
+            for _ in 1..builds {
+                index = black_box(WeightedIndex::new(black_box(&weights)).unwrap());
+            }
+            for _ in 0..samples {
+                checksum += black_box(index.sample(&mut rng));
+            }
+        }
+        "WeightedAliasIndex" => {
+            let mut alias = WeightedAliasIndex::new(weights.clone()).unwrap();
+            for _ in 1..builds {
+                alias = black_box(WeightedAliasIndex::new(black_box(weights.clone())).unwrap());
+            }
+            for _ in 0..samples {
+                checksum += black_box(alias.sample(&mut rng));
+            }
+        }
+        "envmap" => {
+            let luminance = uniform_weights(2048 * 1024);
+            let mut env = EnvMap::from_luminance(2048, 1024, &luminance).unwrap();
+            for _ in 1..builds {
+                env = black_box(EnvMap::from_luminance(2048, 1024, &luminance).unwrap());
+            }
+            for _ in 0..samples {
+                let s = env.sample_bits(UVec2::new(rng.next_u32(), rng.next_u32()));
+                checksum += black_box(s).pixel.x as usize;
+            }
+        }
+        _ => panic!("unknown sampler {name}"),
+    }
+    println!("{spec}: checksum {checksum}");
+}
+
 criterion_group!(benches, sample, build, envmap);
-criterion_main!(benches);
+
+fn main() {
+    if let Ok(spec) = std::env::var("DISTRIBUTION_LOOP") {
+        counted_loop(&spec);
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

@@ -83,16 +83,18 @@ pub const fn storage_words(bins: usize) -> usize {
     }
 }
 
-/// Checks `weights` and that one is positive; the shared first step of every build.
-pub(crate) fn validate_weights(what: &'static str, weights: &[f32]) -> Result<(), Error> {
+/// Checks `weights` and that one is positive; returns their sum (in index order, `f64`) and
+/// the number of positive ones.
+pub(crate) fn validate_weights(what: &'static str, weights: &[f32]) -> Result<(f64, u64), Error> {
     check_bins(what, weights.len())?;
-    let mut any_positive = false;
+    let (mut total, mut positives) = (0.0f64, 0u64);
     for (index, &value) in weights.iter().enumerate() {
         check_weight(what, index, value)?;
-        any_positive |= value > 0.0;
+        total += value as f64;
+        positives += (value > 0.0) as u64;
     }
-    if any_positive {
-        Ok(())
+    if positives > 0 {
+        Ok((total, positives))
     } else {
         Err(Error::ZeroTotal { what })
     }
@@ -203,7 +205,7 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
         let found = table::find(self.storage.words(), self.len, u);
         DiscreteSample {
             index: found.index,
-            pmf: found.width() as f32 * INV_2_POW_32_F32,
+            pmf: found.width() as i64 as f32 * INV_2_POW_32_F32,
             reused: to_f32(found.reused_bits(u)),
         }
     }
@@ -326,8 +328,9 @@ impl Discrete1DInner<alloc::vec::Vec<u32>> {
 
 /// Validates, then builds `weights` into `storage`; nothing is written on error.
 fn build_into<S: CdfStorage + ?Sized>(storage: &mut S, weights: &[f32]) -> Result<f64, Error> {
-    validate_weights("weights", weights)?;
+    let (total, positives) = validate_weights("weights", weights)?;
     let n = weights.len();
     let words = words_for(storage, storage_words(n))?;
-    table::build(words, n, |i| weights[i] as f64).ok_or(Error::ZeroTotal { what: "weights" })
+    table::build_with_total(words, n, total, positives, |i| weights[i] as f64)
+        .ok_or(Error::ZeroTotal { what: "weights" })
 }

@@ -53,7 +53,9 @@ impl Found {
         let width = (self.end - self.start).max(1);
         let offset = (u as u64).saturating_sub(self.start).min(width - 1);
         let numerator = offset << 32;
-        let estimate = (offset as f64 / width as f64 * ONE_FIXED as f64) as u64;
+        // Through i64: both fit, and signed conversions are single instructions on x86-64.
+        let estimate =
+            (offset as i64 as f64 / width as i64 as f64 * ONE_FIXED as f64) as i64 as u64;
         let mut quotient = estimate.min(u32::MAX as u64);
         let product = quotient * width;
         if product > numerator {
@@ -92,22 +94,21 @@ pub(crate) fn bin_range(words: &[u32], n: usize, index: usize) -> (u64, u64) {
 }
 
 /// The bin owning code point `u`.
-#[inline]
+#[inline(always)]
 pub(crate) fn find(words: &[u32], n: usize, u: u32) -> Found {
     let (starts, rest) = words.split_at(n);
     let cell = ((u as u64 * n as u64) >> 32) as usize;
-    let mut base = rest[cell] as usize;
-    let high = rest[cell + 1] as usize;
-    // Invariant: starts[base] <= u; the answer lies in base ..= high, high - base < 2^steps.
-    for step in (0..rest[n + 1]).rev() {
-        // `select_unpredictable` keeps these as conditional moves: a branch here would be
-        // mispredicted half the time.
-        let probe = base + (1 << step);
-        let inside = probe <= high;
-        let below = starts[select_unpredictable(inside, probe, high)] <= u;
-        base = select_unpredictable(inside & below, probe, base);
-    }
     let last = rest[n] as usize;
+    let mut base = rest[cell] as usize;
+    // Invariant: starts[base] <= u, and the answer lies in base .. base + 2^step. A probe past
+    // the cell's last bin `guide[cell + 1]` fails by itself (that bin's successor starts
+    // after u), so only `last` needs clamping. `select_unpredictable` keeps the steps as
+    // conditional moves: a branch here would be mispredicted half the time.
+    for step in (0..rest[n + 1]).rev() {
+        let probe = base + (1 << step);
+        let probe = select_unpredictable(probe < last, probe, last);
+        base = select_unpredictable(starts[probe] <= u, probe, base);
+    }
     let start = starts[base] as u64;
     let end = if base < last {
         starts[base + 1] as u64
@@ -135,6 +136,18 @@ pub(crate) fn build(words: &mut [u32], n: usize, weight: impl Fn(usize) -> f64) 
         total += w;
         positives += (w > 0.0) as u64;
     }
+    build_with_total(words, n, total, positives, weight)
+}
+
+/// [`build`] when the caller already summed the weights (`total`, in index order) and
+/// counted the positive ones.
+pub(crate) fn build_with_total(
+    words: &mut [u32],
+    n: usize,
+    total: f64,
+    positives: u64,
+    weight: impl Fn(usize) -> f64,
+) -> Option<f64> {
     if positives == 0 || total <= 0.0 || !total.is_finite() {
         return None;
     }
@@ -161,7 +174,7 @@ fn write_starts(
             last = i;
             remaining -= 1;
             cumulative += w;
-            let ideal = (cumulative * scale) as u64;
+            let ideal = (cumulative * scale) as i64 as u64;
             start = ideal.max(start + 1).min(ONE_FIXED - remaining);
         }
     }
@@ -170,31 +183,31 @@ fn write_starts(
 
 /// The guide pass of [`build`]: `guide[j]` = the bin of `c_j = ⌈j · 2³² / n⌉`, `guide[n] =
 /// last`, `guide[n + 1]` = the search steps the widest cell needs.
+///
+/// Bin `i` starts at or before `c_j` exactly when `j ≥ a_i = ⌊(start_i · n + 2³² − n) / 2³²⌋`
+/// (the first cell whose first code point it owns or precedes), so `guide[j] = max{i : a_i ≤
+/// j}`: scatter `i` to `guide[a_i]`, then take running maxima. Both passes are free of
+/// data-dependent branches and of loop-carried memory dependencies.
 fn write_guide(words: &mut [u32], n: usize, last: usize) {
     let (starts, guide) = words.split_at_mut(n);
-    // c_j = q + (r > 0) with j · 2³² = q · n + r, advanced without a division per cell.
-    let (step, step_rem) = (ONE_FIXED / n as u64, ONE_FIXED % n as u64);
-    let (mut q, mut r) = (0u64, 0u64);
-    let (mut bin, mut previous, mut widest) = (0usize, 0usize, 0usize);
-    for slot in guide[..n].iter_mut() {
-        let code = q + (r > 0) as u64;
-        while bin < last && starts[bin + 1] as u64 <= code {
-            bin += 1;
-        }
-        *slot = bin as u32;
-        widest = widest.max(bin - previous);
-        previous = bin;
-        q += step;
-        r += step_rem;
-        if r >= n as u64 {
-            q += 1;
-            r -= n as u64;
-        }
+    let n64 = n as u64;
+    guide[..=n].fill(0);
+    for (i, &start) in starts.iter().enumerate().take(last + 1).skip(1) {
+        // start · n + 2³² − n < 2⁶⁴ because start, n < 2³².
+        let first_cell = ((start as u64 * n64 + (ONE_FIXED - n64)) >> 32) as usize;
+        guide[first_cell.min(n)] = i as u32;
     }
-    widest = widest.max(last - previous);
+    let (mut running, mut previous, mut widest) = (0u32, 0u32, 0u32);
+    for slot in guide[..n].iter_mut() {
+        running = running.max(*slot);
+        *slot = running;
+        widest = widest.max(running - previous);
+        previous = running;
+    }
+    widest = widest.max(last as u32 - previous);
     guide[n] = last as u32;
     // Cell j searches guide[j] ..= guide[j + 1]: `widest + 1` bins, ⌈log₂(widest + 1)⌉ steps.
-    guide[n + 1] = usize::BITS - widest.leading_zeros();
+    guide[n + 1] = u32::BITS - widest.leading_zeros();
 }
 
 /// A fixed-point `u` (as `u64` in `[lo, hi)`) converted to the `f32` nearest it that
@@ -276,6 +289,38 @@ mod tests {
             };
             let exact = (((width - 1) as u128) << 32) / width as u128;
             assert_eq!(found.reused_bits((width - 1) as u32) as u128, exact);
+        }
+    }
+
+    #[test]
+    fn find_agrees_with_a_linear_scan() {
+        let mut state = 12345u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 32) as u32
+        };
+        let mut words = [0u32; 2 * 40 + 2];
+        for round in 0..300 {
+            let n = 1 + round % 40;
+            let weights: [f64; 40] = core::array::from_fn(|_| match next() % 4 {
+                0 => 0.0,
+                1 => (next() as f64 / 4e9).powi(8),
+                _ => next() as f64,
+            });
+            if build(&mut words, n, |i| weights[i]).is_none() {
+                continue;
+            }
+            let starts: [u64; 40] = core::array::from_fn(|i| bin_range(&words, n, i).0);
+            for _ in 0..500 {
+                let u = next();
+                let expected = (0..n)
+                    .filter(|&i| weights[i] > 0.0 && starts[i] <= u as u64)
+                    .max()
+                    .unwrap();
+                assert_eq!(find(&words, n, u).index, expected, "round {round} u {u}");
+            }
         }
     }
 
