@@ -115,12 +115,14 @@ fn counted_loop(spec: &str) {
             for _ in 1..builds {
                 d.rebuild(black_box(&weights)).unwrap();
             }
-            for _ in 0..samples {
-                checksum += if name == "vzorek" {
-                    black_box(d.sample_bits(rng.next_u32())).index
-                } else {
-                    black_box(d.sample_index_bits(rng.next_u32()))
-                };
+            if name == "vzorek" {
+                for _ in 0..samples {
+                    checksum += black_box(d.sample_bits(rng.next_u32())).index;
+                }
+            } else {
+                for _ in 0..samples {
+                    checksum += black_box(d.sample_index_bits(rng.next_u32()));
+                }
             }
         }
         "WeightedIndex" => {

@@ -214,7 +214,7 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
     /// reused fraction).
     #[inline]
     pub fn sample_index_bits(&self, u: u32) -> usize {
-        table::find(self.storage.words(), self.len, u).index
+        table::find_index(self.storage.words(), self.len, u)
     }
 
     /// The bin owning `u` and the reused fraction as 0.32 fixed point (full precision).

@@ -93,9 +93,23 @@ pub(crate) fn bin_range(words: &[u32], n: usize, index: usize) -> (u64, u64) {
     }
 }
 
-/// The bin owning code point `u`.
+/// The bin owning code point `u`, with its code points.
 #[inline(always)]
 pub(crate) fn find(words: &[u32], n: usize, u: u32) -> Found {
+    let index = find_index(words, n, u);
+    let (starts, rest) = words.split_at(n);
+    let start = starts[index] as u64;
+    let end = if index < rest[n] as usize {
+        starts[index + 1] as u64
+    } else {
+        ONE_FIXED
+    };
+    Found { index, start, end }
+}
+
+/// The index of the bin owning code point `u`.
+#[inline(always)]
+pub(crate) fn find_index(words: &[u32], n: usize, u: u32) -> usize {
     let (starts, rest) = words.split_at(n);
     let cell = ((u as u64 * n as u64) >> 32) as usize;
     let last = rest[n] as usize;
@@ -109,17 +123,7 @@ pub(crate) fn find(words: &[u32], n: usize, u: u32) -> Found {
         let probe = select_unpredictable(probe < last, probe, last);
         base = select_unpredictable(starts[probe] <= u, probe, base);
     }
-    let start = starts[base] as u64;
-    let end = if base < last {
-        starts[base + 1] as u64
-    } else {
-        ONE_FIXED
-    };
-    Found {
-        index: base,
-        start,
-        end,
-    }
+    base
 }
 
 /// Builds a table of `n ≥ 1` bins into `words[..table_len(n)]` from non-negative finite
