@@ -360,3 +360,23 @@ fn sampling_accepts_every_input_without_panicking() {
         assert!((0.0..1.0).contains(&back));
     }
 }
+
+/// Golden values derived by hand (exact integer arithmetic, not by running the code):
+/// weights [1, 2, 3, 4] start at ⌊2³² · [0, 0.1, 0.3, 0.6]⌋ = [0, 429 496 729,
+/// 1 288 490 188, 2 576 980 377]; u = 0x9000_0000 lies in bin 2 (width 1 288 490 189), with
+/// reused = ⌊(u − start) · 2³² / width⌋ = 0xE000_0002. Any platform must give these bits.
+#[test]
+fn golden_values_match_exact_integer_arithmetic() {
+    let d = Discrete1D::from_weights(&[1.0, 2.0, 3.0, 4.0]).unwrap();
+    assert_eq!(d.cdf_bits(0), 429_496_729);
+    assert_eq!(d.cdf_bits(1), 1_288_490_188);
+    assert_eq!(d.cdf_bits(2), 2_576_980_377);
+    assert_eq!(
+        d.sample_index_and_reused_bits(0x9000_0000),
+        (2, 0xE000_0002)
+    );
+    let s = d.sample_bits(0x9000_0000);
+    assert_eq!(s.pmf, (1_288_490_189.0f64 / 4_294_967_296.0) as f32);
+    assert_eq!(s.reused, vzorek::fixed::to_f32(0xE000_0002));
+    assert_eq!(d.invert_bits(2, 0xE000_0002), 0x9000_0000 - 1);
+}
