@@ -10,7 +10,9 @@
 //!   the accepted fraction, is `∫p / ((b − a) · MAX)`; [`RejectionTally`] measures it.
 //!
 //! Inversion is always the more efficient of the two, but needs the CDF; rejection needs
-//! only a bound.
+//! only a bound. For tabulated densities use [`crate::distribution`] instead; a new
+//! strategy for analytic densities belongs in this file, with its tests in
+//! `tests/continuous.rs`.
 //!
 //! ```
 //! use vzorek::continuous::{CdfInversion, RejectionSampler, RejectionTally};
@@ -64,6 +66,13 @@ pub struct InversionSample {
 
 impl CdfInversion {
     /// Inversion on `[a, b]`. Fails if a bound is not finite or `a ≥ b`.
+    ///
+    /// ```
+    /// use vzorek::{Error, continuous::CdfInversion};
+    /// assert!(CdfInversion::new(0.0, 1.0).is_ok());
+    /// assert!(matches!(CdfInversion::new(0.0, f64::NAN), Err(Error::NonFinite { index: 1, .. })));
+    /// assert!(matches!(CdfInversion::new(1.0, 1.0), Err(Error::Invalid { .. })));
+    /// ```
     pub fn new(a: f64, b: f64) -> Result<CdfInversion, Error> {
         for (index, value) in [a, b].into_iter().enumerate() {
             if !value.is_finite() {
@@ -117,6 +126,17 @@ impl CdfInversion {
     /// derivative; a `pdf` that is wrong, zero or NaN only slows convergence down to
     /// bisection. `u` is clamped into `[0, 1)` (NaN → 0). If `F(b) ≤ F(a)` or either is not
     /// finite, the result is `a + u (b − a)` with `converged = false`.
+    ///
+    /// ```
+    /// use vzorek::continuous::CdfInversion;
+    /// // p(x) = 2x on [0, 1]: F(x) = x², so F⁻¹(u) = √u.
+    /// let inversion = CdfInversion::new(0.0, 1.0).unwrap();
+    /// let s = inversion.sample(0.25, |x| x * x, |x| 2.0 * x);
+    /// assert!(s.converged && (s.x - 0.5).abs() < 1e-12);
+    /// // A constant "CDF" cannot be inverted: the linear guess, not converged.
+    /// let flat = inversion.sample(0.25, |_| 1.0, |_| 0.0);
+    /// assert_eq!((flat.x, flat.converged), (0.25, false));
+    /// ```
     pub fn sample<C, P>(&self, u: f64, cdf: C, pdf: P) -> InversionSample
     where
         C: Fn(f64) -> f64,
@@ -200,6 +220,14 @@ impl RejectionSampler {
     /// Sampling on `[a, b]` under the box of height `bound` (the lecture's MAX), giving up
     /// after `max_tries` proposals. Fails if a value is not finite, `a ≥ b`, `bound ≤ 0` or
     /// `max_tries = 0`.
+    ///
+    /// ```
+    /// use vzorek::continuous::RejectionSampler;
+    /// assert!(RejectionSampler::new(0.0, 1.0, 2.0, 64).is_ok());
+    /// assert!(RejectionSampler::new(0.0, 1.0, 0.0, 64).is_err()); // bound must be positive
+    /// assert!(RejectionSampler::new(0.0, 1.0, 2.0, 0).is_err());
+    /// assert!(RejectionSampler::new(-f32::MAX, f32::MAX, 1.0, 8).is_err()); // b − a overflows
+    /// ```
     pub fn new(a: f32, b: f32, bound: f32, max_tries: u32) -> Result<RejectionSampler, Error> {
         for (index, value) in [a, b, bound].into_iter().enumerate() {
             if !value.is_finite() {
@@ -241,6 +269,17 @@ impl RejectionSampler {
     ///
     /// A `density` above `bound` somewhere makes the samples follow `min(p, bound)` instead
     /// of `p`; a NaN density rejects.
+    ///
+    /// ```
+    /// use vzorek::{continuous::RejectionSampler, rng::Pcg32};
+    /// // p(x) = 2x on [0, 1], bounded by 2: every accepted x is in [0, 1].
+    /// let sampler = RejectionSampler::new(0.0, 1.0, 2.0, 100).unwrap();
+    /// let mut rng = Pcg32::new(3, 0);
+    /// let s = sampler.sample(&mut rng, |x| 2.0 * x).unwrap();
+    /// assert!((0.0..=1.0).contains(&s.x) && s.tries >= 1);
+    /// // A density that is 0 everywhere never accepts.
+    /// assert!(sampler.sample(&mut rng, |_| 0.0).is_none());
+    /// ```
     pub fn sample<R, D>(&self, rng: &mut R, density: D) -> Option<RejectionSample>
     where
         R: RandomBits + ?Sized,

@@ -9,6 +9,9 @@
 //! `(1 + s·x²·a, s·b, −s·x)` and `(b, s + y²·a, −y)`. It is exact at `n = ±z` and has no
 //! singularity anywhere (Frisvad's 2012 version loses precision near `−z`).
 //!
+//! Its properties (orthonormality, right-handedness, round trips) are tested in
+//! `tests/frame.rs`.
+//!
 //! ```
 //! use glam::Vec3;
 //! use vzorek::frame::Frame;

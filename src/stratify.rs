@@ -1,7 +1,10 @@
 //! Stratified jitter, N-rooks / Latin hypercube sets and the shuffles used for padding.
 //!
 //! Everything here works in 0.32 fixed point ([`crate::fixed`]) and fills a slice the caller
-//! owns; nothing allocates.
+//! owns; nothing allocates. These are the point-set builders; the per-pixel streams built
+//! from them are in [`crate::sampler`]. A new point-set construction goes in this file as a
+//! function filling a caller's slice (returning [`Error`] for a bad shape), with its
+//! stratification property tested in `tests/stratify.rs`.
 //!
 //! **Why fixed point.** A jittered sample in stratum `s` of `n` is `(s + ξ) / n`. Computed in
 //! `f32`, as PBRT-v4's and Mitsuba 3's stratified samplers do, the sum `s + ξ` rounds to `n`

@@ -38,6 +38,10 @@
 //! # Ok::<(), vzorek::Error>(())
 //! ```
 
+//! A new BRDF goes in its own file here with `eval`, `pdf` and `sample` side by side (the
+//! density per unit solid angle, the value not multiplied by the cosine), a validating
+//! constructor, and χ², albedo and unbiasedness tests in `tests/brdf_*.rs`.
+
 mod albedo;
 mod phong;
 mod selection;

@@ -286,6 +286,18 @@ impl Phong {
     /// [`Phong::selection_probabilities`], 0 below the surface. For the two reflectance
     /// strategies this is bit for bit the `pdf` of the sample that produced `wi`; for
     /// [`Selection::Value`] it is the deterministic MIS stand-in described there.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// use vzorek::brdf::{Phong, Selection};
+    /// let p = Phong::new(Vec3::splat(0.5), Vec3::splat(0.5), 10.0)?;
+    /// let (wo, mirror) = (Vec3::new(0.6, 0.0, 0.8), Vec3::new(-0.6, 0.0, 0.8));
+    /// // At the mirror direction: ½ · cos θ/π + ½ · (n+1)/(2π).
+    /// let expected = 0.5 * 0.8 / core::f32::consts::PI + 0.5 * 11.0 / core::f32::consts::TAU;
+    /// assert!((p.pdf(wo, mirror, Vec3::Z, Selection::Reflectance) - expected).abs() < 1e-5);
+    /// assert_eq!(p.pdf(wo, -mirror, Vec3::Z, Selection::Reflectance), 0.0);
+    /// # Ok::<(), vzorek::Error>(())
+    /// ```
     pub fn pdf(&self, wo: Vec3, wi: Vec3, n: Vec3, selection: Selection) -> f32 {
         match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
             Some(d) => self.combined_pdf(&d, selection),

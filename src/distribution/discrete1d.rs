@@ -136,6 +136,16 @@ impl<S: CdfStorage> Discrete1DInner<S> {
     /// naming the first bad `weights[index]` and its value; [`Error::ZeroTotal`] when all are
     /// zero; [`Error::CapacityExceeded`] (needed and available words) when `storage` is too
     /// small for [`storage_words`]`(weights.len())`.
+    ///
+    /// ```
+    /// use vzorek::{Error, distribution::{Discrete1D, storage_words}};
+    /// let mut buffer = [0u32; storage_words(3)];
+    /// let e = Discrete1D::new_in(&[1.0, f32::NAN, 2.0], &mut buffer[..]).unwrap_err();
+    /// assert!(matches!(e, Error::NonFinite { what: "weights", index: 1, .. }));
+    /// assert!(matches!(Discrete1D::new_in(&[0.0; 3], &mut buffer[..]), Err(Error::ZeroTotal { .. })));
+    /// let mut small = [0u32; 4];
+    /// assert!(matches!(Discrete1D::new_in(&[1.0; 3], &mut small[..]), Err(Error::CapacityExceeded { .. })));
+    /// ```
     pub fn new_in(weights: &[f32], mut storage: S) -> Result<Self, Error> {
         let weight_sum = build_into(&mut storage, weights)?;
         Ok(Self {
@@ -200,6 +210,16 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
 
     /// Samples the bin owning code point `u` (a 0.32 fraction): the largest `i` with
     /// `cdf(i − 1) ≤ u`, among bins with positive weight.
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete1D, storage_words};
+    /// // A weight of 10⁻³⁰ next to 1 owns one code point: only `sample_bits` can reach it.
+    /// let mut buffer = [0u32; storage_words(2)];
+    /// let d = Discrete1D::new_in(&[1.0, 1.0e-30], &mut buffer[..]).unwrap();
+    /// assert_eq!(d.sample_bits(u32::MAX).index, 1);
+    /// assert_eq!(d.sample(1.0).index, 0);
+    /// assert_eq!(d.pmf_bits(1), 1);
+    /// ```
     #[inline]
     pub fn sample_bits(&self, u: u32) -> DiscreteSample {
         let found = table::find(self.storage.words(), self.len, u);

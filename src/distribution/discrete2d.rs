@@ -214,6 +214,17 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     /// Samples a cell from 0.32 fractions: the row owning `u.y` in the marginal CDF, then the
     /// column owning `u.x` in that row's conditional CDF. Every cell with positive weight
     /// owns at least one pair of code points.
+    ///
+    /// ```
+    /// use glam::UVec2;
+    /// use vzorek::distribution::{Discrete2D, storage_words_2d};
+    /// // Row 0 = [1, 1], row 1 = [0, 2]: p(row 1) = ½, p(column 1 | row 1) = 1.
+    /// let mut buffer = [0u32; storage_words_2d(2, 2)];
+    /// let d = Discrete2D::new_in(2, 2, &[1.0, 1.0, 0.0, 2.0], &mut buffer[..]).unwrap();
+    /// let s = d.sample_bits(UVec2::new(0, u32::MAX));
+    /// assert_eq!((s.column, s.row, s.pmf), (1, 1, 0.5));
+    /// assert_eq!(d.sample_bits(UVec2::ZERO).pmf, 0.25);
+    /// ```
     pub fn sample_bits(&self, u: UVec2) -> Discrete2DSample {
         let (cell, reused) = self.sample_cell_bits(u);
         self.sample_from(cell, reused)
@@ -226,6 +237,16 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     /// The column then only sees as many distinct values as the row owns code points, so a
     /// tiny cell in a narrow row may be unreachable this way; [`sample`](Self::sample) reaches
     /// every positive cell.
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete2D, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(2, 2)];
+    /// let d = Discrete2D::new_in(2, 2, &[1.0, 1.0, 1.0, 1.0], &mut buffer[..]).unwrap();
+    /// // u = 0.875: row 1 (u ≥ ½) with reused 0.75, then column 1 (0.75 ≥ ½) with reused ½.
+    /// let s = d.sample_reusing(0.875);
+    /// assert_eq!((s.column, s.row), (1, 1));
+    /// assert_eq!((s.reused.x, s.reused.y), (0.5, 0.75));
+    /// ```
     pub fn sample_reusing(&self, u: f32) -> Discrete2DSample {
         self.sample_reusing_bits(from_f32(u))
     }
@@ -272,6 +293,13 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     }
 
     /// The probability of cell `(column, row)`: `p(row) · p(column | row)` (0 out of range).
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete2D, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(2, 1)];
+    /// let d = Discrete2D::new_in(2, 1, &[1.0, 3.0], &mut buffer[..]).unwrap();
+    /// assert_eq!((d.pmf(0, 0), d.pmf(1, 0), d.pmf(2, 0)), (0.25, 0.75, 0.0));
+    /// ```
     pub fn pmf(&self, column: usize, row: usize) -> f32 {
         let (row_width, column_width) = self.pmf_bits(column, row);
         ((row_width as f64 * column_width as f64) * INV_2_POW_64) as f32

@@ -276,6 +276,17 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
 
     /// The density per steradian with which [`sample`](Self::sample) picks `direction`
     /// (any length; 0 for zero or non-finite directions).
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// use vzorek::distribution::EnvMap;
+    /// // A uniform map is the uniform sphere, 1/(4π) everywhere.
+    /// let env = EnvMap::from_luminance(8, 4, &[1.0; 32]).unwrap();
+    /// for w in [Vec3::Z, -Vec3::Z, Vec3::new(1.0, 2.0, -0.5)] {
+    ///     assert!((env.pdf(w) - 0.25 / core::f32::consts::PI).abs() < 1e-6);
+    /// }
+    /// assert_eq!(env.pdf(Vec3::ZERO), 0.0);
+    /// ```
     pub fn pdf(&self, direction: Vec3) -> f32 {
         match self.pixel(direction) {
             Some(pixel) => self.pixel_pdf(pixel.x as usize, pixel.y as usize),
@@ -284,6 +295,14 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     }
 
     /// The `u` with `sample(u) ≈ direction` (`(0, 0)` for a zero or non-finite direction).
+    ///
+    /// ```
+    /// use glam::Vec2;
+    /// use vzorek::distribution::EnvMap;
+    /// let env = EnvMap::from_luminance(4, 2, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]).unwrap();
+    /// let u = Vec2::new(0.3, 0.7);
+    /// assert!((env.invert(env.sample(u).direction) - u).length() < 1e-5);
+    /// ```
     pub fn invert(&self, direction: Vec3) -> Vec2 {
         let Some((column_f, cos_theta)) = self.spherical(direction) else {
             return Vec2::ZERO;

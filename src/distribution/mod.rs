@@ -20,6 +20,12 @@
 //! Inversion (not an alias table) on purpose: it is monotone, so stratified and low-discrepancy
 //! input points stay well distributed, every sample can be inverted back to its `u`
 //! (`invert`), and the same table gives the pmf.
+//!
+//! **Adding a distribution.** Build it on [`Discrete1DInner`] or [`Discrete2DInner`] (as
+//! [`PiecewiseConstant1D`] and [`EnvMap`] do) in its own file here, generic over
+//! [`CdfStorage`], with `sample`/`sample_bits`, `pdf` (or `pmf`) and `invert` side by side.
+//! Give it a row in the table above, a χ² or exact-pmf test in `tests/distribution_*.rs`,
+//! and special inputs (NaN, `u = 1`, `u32::MAX`) in the same file.
 
 mod discrete1d;
 mod discrete2d;

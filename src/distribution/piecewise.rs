@@ -102,6 +102,15 @@ impl<S: CdfStorage + ?Sized> PiecewiseConstant1DInner<S> {
     }
 
     /// [`sample`](Self::sample) from a 0.32 fraction.
+    ///
+    /// ```
+    /// use vzorek::distribution::PiecewiseConstant1D;
+    /// // f = [0, 1]: all mass on [½, 1), density 2.
+    /// let p = PiecewiseConstant1D::from_values(&[0.0, 1.0]).unwrap();
+    /// assert_eq!(p.sample_bits(0), (0.5, 2.0));
+    /// assert_eq!(p.sample_bits(0x8000_0000), (0.75, 2.0));
+    /// assert!(p.sample_bits(u32::MAX).0 < 1.0);
+    /// ```
     pub fn sample_bits(&self, u: u32) -> (f32, f32) {
         let n = self.bins.len();
         let (index, reused) = self.bins.sample_index_and_reused_bits(u);

@@ -9,7 +9,7 @@ use super::running::Estimate;
 /// It is unbiased for every fixed `β`, with per-sample variance
 /// `Var f − 2β Cov(f, g) + β² Var g`. The lecture's form is `β = 1`
 /// (`∫(f − g) + ∫g`, [`ControlVariate::estimate_difference`]); the variance-minimising
-/// coefficient is `β* = Cov(f, g) / Var g`, which divides the variance by `1 / (1 − ρ²)` where
+/// coefficient is `β* = Cov(f, g) / Var g`, which multiplies the variance by `1 − ρ²`, where
 /// `ρ` is the correlation of `f` and `g`.
 ///
 /// **Bias of the estimated optimum.** [`ControlVariate::estimate_optimal`] uses `β̂`, estimated
@@ -136,6 +136,17 @@ impl ControlVariate {
 
     /// The variance-minimising coefficient `β̂ = Cov(f, g) / Var g` estimated from the pairs
     /// (0 when `g` did not vary).
+    ///
+    /// ```
+    /// use vzorek::estimate::ControlVariate;
+    /// let mut cv = ControlVariate::new();
+    /// for x in [0.0, 1.0, 2.0, 3.0] {
+    ///     cv.push(2.0 * x + 1.0, x); // f = 2g + 1: β* = 2, all variance removed
+    /// }
+    /// assert_eq!(cv.optimal_coefficient(), 2.0);
+    /// assert_eq!(cv.variance_ratio(2.0), 0.0);
+    /// assert_eq!(cv.estimate(1.5, 2.0).value, 4.0); // f̄ − 2 (ḡ − 1.5) = 4 − 0
+    /// ```
     pub fn optimal_coefficient(&self) -> f64 {
         if self.m2_g > 0.0 {
             self.comoment / self.m2_g

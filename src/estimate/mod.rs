@@ -10,6 +10,10 @@
 //!
 //! The statistics are kept in `f64` (the values are sums of many `f32` contributions), and
 //! merge exactly, so partial renders can be pooled.
+//!
+//! A new estimator goes in its own file here, re-exported below with a row in the table
+//! (its formula and its variance); its unbiasedness and variance claims get a fixed-seed
+//! test in `tests/estimate.rs`.
 
 mod control_variate;
 mod mis;

@@ -116,7 +116,17 @@ impl RunningStats {
         }
     }
 
-    /// The estimate with its standard error.
+    /// The estimate with its standard error: `value` = the mean `m`, `standard_error` =
+    /// `√(M₂ / ((n − 1) n))`, `count` = `n`.
+    ///
+    /// ```
+    /// use vzorek::estimate::RunningStats;
+    /// let stats: RunningStats = [1.0, 2.0, 3.0, 4.0].into_iter().collect();
+    /// let e = stats.estimate();
+    /// assert_eq!((e.value, e.count), (2.5, 4));
+    /// assert!((e.standard_error - (5.0f64 / 12.0).sqrt()).abs() < 1e-15); // √((5/3) / 4)
+    /// assert_eq!(RunningStats::new().estimate().standard_error, 0.0);
+    /// ```
     pub fn estimate(&self) -> Estimate {
         Estimate {
             value: self.mean(),

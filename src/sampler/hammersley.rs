@@ -43,10 +43,22 @@ pub struct Hammersley {
 }
 
 impl Hammersley {
-    /// A padded Hammersley sampler.
+    /// A padded Hammersley sampler: 2D pairs are the `samples_per_pixel`-point Hammersley set
+    /// `(i/n, Φ₂(i))` (jittered in x, Owen-scrambled), shuffled per pixel and pair.
     ///
     /// # Errors
     /// [`Error::Invalid`] if `samples_per_pixel` is 0.
+    ///
+    /// ```
+    /// use vzorek::sampler::{Hammersley, Sampler};
+    /// assert!(Hammersley::new(0, 1).is_err());
+    /// let mut s = Hammersley::new(16, 1).unwrap();
+    /// let mut columns: Vec<u32> = (0..16)
+    ///     .map(|i| { s.start_pixel_sample(glam::UVec2::ZERO, i); (s.next_2d().x * 16.0) as u32 })
+    ///     .collect();
+    /// columns.sort();
+    /// assert_eq!(columns, (0..16).collect::<Vec<_>>()); // one point per column
+    /// ```
     pub fn new(samples_per_pixel: u32, seed: u64) -> Result<Hammersley, Error> {
         check_samples_per_pixel(samples_per_pixel)?;
         Ok(Hammersley {

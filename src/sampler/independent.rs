@@ -31,10 +31,21 @@ pub struct Independent {
 const STREAM: u64 = 0x5851_f42d_4c95_7f2d;
 
 impl Independent {
-    /// An independent sampler.
+    /// An independent sampler: every value is the output of a PCG32 stream seeded by a hash
+    /// of `(seed, pixel, index)`, advanced to the dimension, so values are independent and
+    /// uniform on the 2²⁴ `f32` fractions of [0, 1).
     ///
     /// # Errors
     /// [`Error::Invalid`] if `samples_per_pixel` is 0.
+    ///
+    /// ```
+    /// use vzorek::sampler::{Independent, Sampler};
+    /// assert!(Independent::new(0, 1).is_err());
+    /// let mut s = Independent::new(4, 1).unwrap();
+    /// s.start_pixel_sample(glam::UVec2::new(7, 9), 3);
+    /// let (a, b) = (s.next_1d(), s.next_1d());
+    /// assert!(a < 1.0 && b < 1.0 && a != b);
+    /// ```
     pub fn new(samples_per_pixel: u32, seed: u64) -> Result<Independent, Error> {
         check_samples_per_pixel(samples_per_pixel)?;
         Ok(Independent {

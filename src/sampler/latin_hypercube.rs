@@ -34,10 +34,27 @@ pub struct LatinHypercube {
 }
 
 impl LatinHypercube {
-    /// A Latin hypercube sampler.
+    /// A Latin hypercube sampler: each coordinate of each dimension is one jittered sample
+    /// in each of `samples_per_pixel` strata, shuffled on its own.
     ///
     /// # Errors
     /// [`Error::Invalid`] if `samples_per_pixel` is 0.
+    ///
+    /// ```
+    /// use vzorek::sampler::{LatinHypercube, Sampler};
+    /// assert!(LatinHypercube::new(0, 1).is_err());
+    /// let mut s = LatinHypercube::new(4, 1).unwrap();
+    /// let (mut xs, mut ys) = (Vec::new(), Vec::new());
+    /// for i in 0..4 {
+    ///     s.start_pixel_sample(glam::UVec2::ZERO, i);
+    ///     let p = s.next_2d();
+    ///     xs.push((p.x * 4.0) as u32);
+    ///     ys.push((p.y * 4.0) as u32);
+    /// }
+    /// xs.sort();
+    /// ys.sort();
+    /// assert_eq!((xs, ys), (vec![0, 1, 2, 3], vec![0, 1, 2, 3])); // N rooks
+    /// ```
     pub fn new(samples_per_pixel: u32, seed: u64) -> Result<LatinHypercube, Error> {
         check_samples_per_pixel(samples_per_pixel)?;
         Ok(LatinHypercube {

@@ -52,6 +52,15 @@
 //! sampler.start_pixel_sample(UVec2::new(3, 5), 2);
 //! assert_eq!(sampler.next_2d(), film);
 //! ```
+//!
+//! # Adding a sampler
+//!
+//! A new sampler goes in its own file here: a struct with a `key: SampleKey` field and a
+//! `new(samples_per_pixel, seed) -> Result<_, Error>` constructor (validated with
+//! `check_samples_per_pixel`), an implementation of [`SamplePattern`] that is a pure function
+//! of the key (random bits from `hash_key` with a salt of its own in `salt`), and
+//! `sampler_over_pattern!` for the [`Sampler`] layer. It gets a row in the table above and
+//! its properties (range, order independence, stratification) in `tests/sampler.rs`.
 
 use crate::fixed;
 use glam::{UVec2, Vec2};

@@ -78,10 +78,27 @@ pub struct Sobol {
 }
 
 impl Sobol {
-    /// A padded Owen-scrambled Sobol sampler.
+    /// A padded Owen-scrambled Sobol sampler: each 2D pair is the first two Sobol dimensions
+    /// ([`sobol_2d`](super::sobol_2d)), Owen-scrambled, with the index shuffled per pixel and
+    /// pair.
     ///
     /// # Errors
     /// [`Error::Invalid`] if `samples_per_pixel` is 0.
+    ///
+    /// ```
+    /// use vzorek::sampler::{Sampler, Sobol};
+    /// assert!(Sobol::new(0, 1).is_err());
+    /// let mut s = Sobol::new(4, 1).unwrap();
+    /// let mut quadrants: Vec<u32> = (0..4)
+    ///     .map(|i| {
+    ///         s.start_pixel_sample(glam::UVec2::ZERO, i);
+    ///         let p = s.next_2d();
+    ///         (p.x * 2.0) as u32 + 2 * (p.y * 2.0) as u32
+    ///     })
+    ///     .collect();
+    /// quadrants.sort();
+    /// assert_eq!(quadrants, [0, 1, 2, 3]); // a (0, 2, 2)-net: one point per quadrant
+    /// ```
     pub fn new(samples_per_pixel: u32, seed: u64) -> Result<Sobol, Error> {
         check_samples_per_pixel(samples_per_pixel)?;
         Ok(Sobol {

@@ -46,10 +46,22 @@ pub struct Stratified {
 }
 
 impl Stratified {
-    /// A jittered stratified sampler.
+    /// A jittered stratified sampler of `samples_per_pixel = n` strata per dimension (`nx ×
+    /// ny = n` cells per 2D pair, see [`Stratified::grid`]).
     ///
     /// # Errors
     /// [`Error::Invalid`] if `samples_per_pixel` is 0.
+    ///
+    /// ```
+    /// use vzorek::sampler::{Sampler, Stratified};
+    /// assert!(Stratified::new(0, 1).is_err());
+    /// let mut s = Stratified::new(8, 1).unwrap();
+    /// let mut strata: Vec<u32> = (0..8)
+    ///     .map(|i| { s.start_pixel_sample(glam::UVec2::ZERO, i); (s.next_1d() * 8.0) as u32 })
+    ///     .collect();
+    /// strata.sort();
+    /// assert_eq!(strata, [0, 1, 2, 3, 4, 5, 6, 7]); // one sample per stratum
+    /// ```
     pub fn new(samples_per_pixel: u32, seed: u64) -> Result<Stratified, Error> {
         check_samples_per_pixel(samples_per_pixel)?;
         let nx = closest_factor_below_root(samples_per_pixel);

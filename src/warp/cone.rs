@@ -51,6 +51,16 @@ pub fn sample_uniform_cone(u: Vec2, cos_theta_max: f32) -> Vec3 {
 
 /// The density of [`sample_uniform_cone`] per unit solid angle: `1/(2π(1 − cos θ_max))` for
 /// `w.z ≥ cos θ_max`, 0 otherwise (and for NaN). `w` must be a unit vector.
+///
+/// ```
+/// use glam::Vec3;
+/// use vzorek::warp::pdf_uniform_cone;
+/// // The cap cos θ ≥ 0.5 has solid angle 2π · 0.5 = π.
+/// assert!((pdf_uniform_cone(Vec3::Z, 0.5) - 1.0 / core::f32::consts::PI).abs() < 1e-7);
+/// assert_eq!(pdf_uniform_cone(Vec3::X, 0.5), 0.0); // outside the cap
+/// // cos θ_max = −1 is the whole sphere.
+/// assert!((pdf_uniform_cone(-Vec3::Z, -1.0) - 0.25 / core::f32::consts::PI).abs() < 1e-7);
+/// ```
 #[inline]
 pub fn pdf_uniform_cone(w: Vec3, cos_theta_max: f32) -> f32 {
     let (c, height) = cap(cos_theta_max);
@@ -61,6 +71,16 @@ pub fn pdf_uniform_cone(w: Vec3, cos_theta_max: f32) -> f32 {
 ///
 /// `w` is normalized first; zero or non-finite `w` gives `(0, 0)`; directions outside the
 /// cone give `u₁` clamped to `ONE_MINUS_EPSILON`.
+///
+/// ```
+/// use glam::{Vec2, Vec3};
+/// use vzorek::warp::invert_uniform_cone;
+/// assert_eq!(invert_uniform_cone(Vec3::Z, 0.9), Vec2::ZERO); // the axis
+/// // cos θ = 0.95 in the cap cos θ ≥ 0.9 at φ = π: u = ((1 − 0.95)/0.1, 0.5).
+/// let w = Vec3::new(-(1.0f32 - 0.95 * 0.95).sqrt(), 0.0, 0.95);
+/// assert!((invert_uniform_cone(w, 0.9) - Vec2::new(0.5, 0.5)).length() < 1e-5);
+/// assert_eq!(invert_uniform_cone(-Vec3::Z, 0.9).x, vzorek::ONE_MINUS_EPSILON); // outside
+/// ```
 #[inline]
 pub fn invert_uniform_cone(w: Vec3, cos_theta_max: f32) -> Vec2 {
     let Some(w) = unit_or_none(w) else {

@@ -6,7 +6,7 @@
 //! circumference `2πr`, so an equal share of samples per unit radius means a density of
 //! `1/(2πr)` per unit area, which grows without bound at the centre; samples cluster there.
 //! The RIGHT map inverts the radial CDF `P(r) = r²` (the area fraction inside radius `r`):
-//! `r = √u₂` (the lecture's slide; `tests/warp_chi2.rs` keeps the wrong one as a fixture the
+//! `r = √u₂` (the lecture's slide; `tests/chi2_warps.rs` keeps the wrong one as a fixture the
 //! χ² harness must reject).
 //!
 //! **Polar versus concentric.** The polar map squeezes the square's `u₁ = 0` edge onto the
@@ -69,6 +69,15 @@ pub fn pdf_uniform_disk(p: Vec2) -> f32 {
 /// Points outside the disk give `u₂` clamped to `ONE_MINUS_EPSILON`; non-finite points give
 /// `(0, 0)`. The map is not one-to-one at the centre (every `u₁` gives it) and along `φ = 0`
 /// (`u₁ = 0` and `u₁ → 1` meet).
+///
+/// ```
+/// use glam::Vec2;
+/// use vzorek::warp::invert_uniform_disk_polar;
+/// // Radius 0.5 at φ = π: u = (0.5, 0.25).
+/// assert!((invert_uniform_disk_polar(Vec2::new(-0.5, 0.0)) - Vec2::new(0.5, 0.25)).length() < 1e-6);
+/// assert_eq!(invert_uniform_disk_polar(Vec2::new(3.0, 0.0)).y, vzorek::ONE_MINUS_EPSILON);
+/// assert_eq!(invert_uniform_disk_polar(Vec2::NAN), Vec2::ZERO);
+/// ```
 #[inline]
 pub fn invert_uniform_disk_polar(p: Vec2) -> Vec2 {
     if !p.is_finite() {
@@ -124,6 +133,15 @@ pub fn sample_uniform_disk_concentric(u: Vec2) -> Vec2 {
 /// `ψ` tells which of `a = ±R`, `b = ±R` holds, and the other coordinate follows from the
 /// forward formula for `φ`; then `u = ((a + 1)/2, (b + 1)/2)`. Points outside the disk are
 /// pulled onto its rim; non-finite points give `(0, 0)`.
+///
+/// ```
+/// use glam::Vec2;
+/// use vzorek::warp::invert_uniform_disk_concentric;
+/// assert_eq!(invert_uniform_disk_concentric(Vec2::ZERO), Vec2::splat(0.5));
+/// // On the +y axis at radius 0.4: b = 0.4, a = 0, so u = (0.5, 0.7).
+/// assert!((invert_uniform_disk_concentric(Vec2::new(0.0, 0.4)) - Vec2::new(0.5, 0.7)).length() < 1e-6);
+/// assert_eq!(invert_uniform_disk_concentric(Vec2::new(f32::INFINITY, 0.0)), Vec2::ZERO);
+/// ```
 #[inline]
 pub fn invert_uniform_disk_concentric(p: Vec2) -> Vec2 {
     if !p.is_finite() {

@@ -59,6 +59,14 @@ pub fn sample_uniform_hemisphere(u: Vec2) -> Vec3 {
 
 /// The density of [`sample_uniform_hemisphere`] per unit solid angle: `1/(2π)` for `w.z > 0`,
 /// 0 otherwise (and for NaN).
+///
+/// ```
+/// use glam::Vec3;
+/// use vzorek::warp::pdf_uniform_hemisphere;
+/// assert_eq!(pdf_uniform_hemisphere(Vec3::new(0.6, 0.0, 0.8)), 0.5 / core::f32::consts::PI);
+/// assert_eq!(pdf_uniform_hemisphere(Vec3::new(0.6, 0.0, -0.8)), 0.0); // below the horizon
+/// assert_eq!(pdf_uniform_hemisphere(Vec3::NAN), 0.0);
+/// ```
 #[inline]
 pub fn pdf_uniform_hemisphere(w: Vec3) -> f32 {
     if w.z > 0.0 { INV_TWO_PI } else { 0.0 }
@@ -68,6 +76,17 @@ pub fn pdf_uniform_hemisphere(w: Vec3) -> f32 {
 ///
 /// `w` is normalized first; zero or non-finite `w` gives `(0, 0)`. Directions below the
 /// horizon give `u₁` clamped to `ONE_MINUS_EPSILON`.
+///
+/// ```
+/// use glam::{Vec2, Vec3};
+/// use vzorek::warp::invert_uniform_hemisphere;
+/// // The pole is u₁ = 0; any length is accepted.
+/// assert_eq!(invert_uniform_hemisphere(Vec3::new(0.0, 0.0, 5.0)), Vec2::ZERO);
+/// // cos θ = 0.5 at φ = π/2: u = (0.5, 0.25).
+/// let w = Vec3::new(0.0, 0.75f32.sqrt(), 0.5);
+/// assert!((invert_uniform_hemisphere(w) - Vec2::new(0.5, 0.25)).length() < 1e-6);
+/// assert_eq!(invert_uniform_hemisphere(Vec3::ZERO), Vec2::ZERO);
+/// ```
 #[inline]
 pub fn invert_uniform_hemisphere(w: Vec3) -> Vec2 {
     let Some(w) = unit_or_none(w) else {
@@ -105,6 +124,14 @@ pub fn sample_cosine_hemisphere(u: Vec2) -> Vec3 {
 
 /// The density of both cosine-weighted maps per unit solid angle: `cos θ / π = w.z / π` for
 /// `w.z > 0`, 0 otherwise (and for NaN). `w` must be a unit vector.
+///
+/// ```
+/// use glam::Vec3;
+/// use vzorek::warp::pdf_cosine_hemisphere;
+/// assert_eq!(pdf_cosine_hemisphere(Vec3::Z), 1.0 / core::f32::consts::PI);
+/// assert!((pdf_cosine_hemisphere(Vec3::new(0.8, 0.0, 0.6)) - 0.6 / core::f32::consts::PI).abs() < 1e-7);
+/// assert_eq!(pdf_cosine_hemisphere(Vec3::new(1.0, 0.0, 0.0)), 0.0); // the horizon
+/// ```
 #[inline]
 pub fn pdf_cosine_hemisphere(w: Vec3) -> f32 {
     if w.z > 0.0 {
@@ -119,6 +146,15 @@ pub fn pdf_cosine_hemisphere(w: Vec3) -> f32 {
 ///
 /// `w` is normalized first; zero or non-finite `w` gives `(0, 0)`. A direction below the
 /// horizon maps to the same `u` as its mirror image above it.
+///
+/// ```
+/// use glam::{Vec2, Vec3};
+/// use vzorek::warp::{invert_cosine_hemisphere, sample_cosine_hemisphere};
+/// assert_eq!(invert_cosine_hemisphere(Vec3::Z), Vec2::splat(0.5)); // the square's centre
+/// let u = Vec2::new(0.7, 0.1);
+/// assert!((invert_cosine_hemisphere(sample_cosine_hemisphere(u)) - u).length() < 1e-5);
+/// assert_eq!(invert_cosine_hemisphere(Vec3::splat(f32::NAN)), Vec2::ZERO);
+/// ```
 #[inline]
 pub fn invert_cosine_hemisphere(w: Vec3) -> Vec2 {
     let Some(w) = unit_or_none(w) else {
@@ -154,6 +190,15 @@ pub fn sample_cosine_hemisphere_polar(u: Vec2) -> Vec3 {
 ///
 /// `w` is normalized first; zero or non-finite `w` gives `(0, 0)`; directions below the
 /// horizon give `u₁ = 0`.
+///
+/// ```
+/// use glam::{Vec2, Vec3};
+/// use vzorek::warp::invert_cosine_hemisphere_polar;
+/// // cos θ = 0.6 at φ = π: u = (0.36, 0.5).
+/// let u = invert_cosine_hemisphere_polar(Vec3::new(-0.8, 0.0, 0.6));
+/// assert!((u - Vec2::new(0.36, 0.5)).length() < 1e-6);
+/// assert_eq!(invert_cosine_hemisphere_polar(Vec3::new(1.0, 0.0, -1.0)).x, 0.0);
+/// ```
 #[inline]
 pub fn invert_cosine_hemisphere_polar(w: Vec3) -> Vec2 {
     let Some(w) = unit_or_none(w) else {

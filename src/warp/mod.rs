@@ -29,6 +29,14 @@
 //!
 //! Local frame: directions are expressed with `+z` as the normal (or lobe axis); use
 //! [`crate::frame::Frame`] to move them into the world.
+//!
+//! ## Adding a warp
+//!
+//! A new warp goes in its own file here (or next to its family), as a `sample_`/`pdf_`/
+//! `invert_` trio whose doc comments state the formulas, with a runnable example each. It is
+//! re-exported below, gets a row in the table above, a χ² test in `tests/chi2_warps.rs`, a
+//! round trip in `tests/warp_round_trip.rs`, a pdf integral in `tests/warp_pdf_integral.rs`,
+//! special floats in `tests/warp_special_floats.rs` and golden bits in `tests/warp_golden.rs`.
 
 pub mod cone;
 pub mod disk;

@@ -65,6 +65,16 @@ pub fn sample_phong_lobe(u: Vec2, exponent: f32) -> Vec3 {
 ///
 /// `cosⁿ α` is evaluated as `exp(n/2 · ln(1 − sin² α))` with `sin² α = x² + y²` near the axis,
 /// so sharp lobes (`n` up to 10⁶ and more) keep full precision.
+///
+/// ```
+/// use glam::Vec3;
+/// use vzorek::warp::pdf_phong_lobe;
+/// let tau = core::f32::consts::TAU;
+/// assert!((pdf_phong_lobe(Vec3::Z, 10.0) - 11.0 / tau).abs() < 1e-6); // the peak, (n+1)/2π
+/// let w = Vec3::new(0.6, 0.0, 0.8);
+/// assert!((pdf_phong_lobe(w, 10.0) - 11.0 / tau * 0.8f32.powi(10)).abs() < 1e-6);
+/// assert_eq!(pdf_phong_lobe(-Vec3::Z, 10.0), 0.0);
+/// ```
 #[inline]
 pub fn pdf_phong_lobe(w: Vec3, exponent: f32) -> f32 {
     // Written so that NaN takes the zero branch.
@@ -82,6 +92,15 @@ pub fn pdf_phong_lobe(w: Vec3, exponent: f32) -> f32 {
 /// `log1p(−(x² + y²))` near the axis so that sharp lobes invert accurately. `w` is normalized
 /// first; zero or non-finite `w` gives `(0, 0)`; directions on or below the horizon give
 /// `u₁ = 0`.
+///
+/// ```
+/// use glam::{Vec2, Vec3};
+/// use vzorek::warp::invert_phong_lobe;
+/// // cos α = 0.8 at φ = 0 with n = 1: u₁ = 0.8² = 0.64.
+/// let u = invert_phong_lobe(Vec3::new(0.6, 0.0, 0.8), 1.0);
+/// assert!((u - Vec2::new(0.64, 0.0)).length() < 1e-6);
+/// assert_eq!(invert_phong_lobe(Vec3::X, 1.0).x, 0.0); // the horizon
+/// ```
 #[inline]
 pub fn invert_phong_lobe(w: Vec3, exponent: f32) -> Vec2 {
     let Some(w) = unit_or_none(w) else {

@@ -31,6 +31,15 @@ pub fn sample_uniform_sphere(u: Vec2) -> Vec3 {
 
 /// The density of [`sample_uniform_sphere`] per unit solid angle: `1/(4π)` for every
 /// direction (0 for a `w` with a NaN component).
+///
+/// ```
+/// use glam::Vec3;
+/// use vzorek::warp::pdf_uniform_sphere;
+/// let expected = 0.25 / core::f32::consts::PI;
+/// assert_eq!(pdf_uniform_sphere(Vec3::Z), expected);
+/// assert_eq!(pdf_uniform_sphere(-Vec3::Y), expected);
+/// assert_eq!(pdf_uniform_sphere(Vec3::new(f32::NAN, 0.0, 1.0)), 0.0);
+/// ```
 #[inline]
 pub fn pdf_uniform_sphere(w: Vec3) -> f32 {
     if w.is_nan() { 0.0 } else { 0.25 / PI }
@@ -39,6 +48,15 @@ pub fn pdf_uniform_sphere(w: Vec3) -> f32 {
 /// The inverse of [`sample_uniform_sphere`]: `u₁ = (1 − cos θ)/2`, `u₂ = φ/2π`.
 ///
 /// `w` is normalized first; zero or non-finite `w` gives `(0, 0)`.
+///
+/// ```
+/// use glam::{Vec2, Vec3};
+/// use vzorek::warp::invert_uniform_sphere;
+/// assert_eq!(invert_uniform_sphere(Vec3::Z), Vec2::ZERO); // north pole: u₁ = 0
+/// // The equator at φ = π/2: u = (0.5, 0.25).
+/// assert!((invert_uniform_sphere(Vec3::Y) - Vec2::new(0.5, 0.25)).length() < 1e-6);
+/// assert!(invert_uniform_sphere(-Vec3::Z).x < 1.0); // south pole, clamped below 1
+/// ```
 #[inline]
 pub fn invert_uniform_sphere(w: Vec3) -> Vec2 {
     let Some(w) = unit_or_none(w) else {

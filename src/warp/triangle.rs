@@ -45,6 +45,14 @@ pub fn sample_uniform_triangle(u: Vec2) -> Vec3 {
 
 /// The density of [`sample_uniform_triangle`] over the reference triangle (area ½): 2 when
 /// every `bᵢ ≥ 0` and `|b₀ + b₁ + b₂ − 1| ≤ 10⁻⁵`, 0 otherwise (and for NaN).
+///
+/// ```
+/// use glam::Vec3;
+/// use vzorek::warp::pdf_uniform_triangle;
+/// assert_eq!(pdf_uniform_triangle(Vec3::new(0.2, 0.3, 0.5)), 2.0);
+/// assert_eq!(pdf_uniform_triangle(Vec3::new(-0.1, 0.6, 0.5)), 0.0); // outside
+/// assert_eq!(pdf_uniform_triangle(Vec3::new(0.2, 0.3, 0.6)), 0.0); // not barycentric
+/// ```
 #[inline]
 pub fn pdf_uniform_triangle(b: Vec3) -> f32 {
     let inside = b.x >= 0.0 && b.y >= 0.0 && b.z >= 0.0;
@@ -60,6 +68,14 @@ pub fn pdf_uniform_triangle(b: Vec3) -> f32 {
 ///
 /// Only `b₀` and `b₁` are read; negative ones count as 0 and non-finite ones give `(0, 0)`;
 /// the result is clamped into the unit square.
+///
+/// ```
+/// use glam::{Vec2, Vec3};
+/// use vzorek::warp::invert_uniform_triangle;
+/// // b₀ ≥ b₁: u = (b₀ + b₁, 2b₁).
+/// assert!((invert_uniform_triangle(Vec3::new(0.5, 0.25, 0.25)) - Vec2::new(0.75, 0.5)).length() < 1e-6);
+/// assert_eq!(invert_uniform_triangle(Vec3::new(f32::NAN, 0.0, 1.0)), Vec2::ZERO);
+/// ```
 #[inline]
 pub fn invert_uniform_triangle(b: Vec3) -> Vec2 {
     if !(b.x.is_finite() && b.y.is_finite()) {
