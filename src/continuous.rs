@@ -144,7 +144,7 @@ impl CdfInversion {
     {
         let u = clamp_unit_f64(u);
         let (fa, fb) = (cdf(self.a), cdf(self.b));
-        let linear_guess = (self.a + u * (self.b - self.a)).min(self.b);
+        let linear_guess = self.interpolate(u);
         if !(fa.is_finite() && fb.is_finite() && fb > fa) {
             return InversionSample {
                 x: linear_guess,
@@ -172,7 +172,7 @@ impl CdfInversion {
             }
             if bracket_collapsed(lo, hi) {
                 return InversionSample {
-                    x: 0.5 * (lo + hi),
+                    x: midpoint(lo, hi),
                     iterations: iteration,
                     converged: true,
                 };
@@ -181,7 +181,7 @@ impl CdfInversion {
             x = if newton > lo && newton < hi {
                 newton
             } else {
-                0.5 * (lo + hi)
+                midpoint(lo, hi)
             };
         }
         InversionSample {
@@ -189,6 +189,30 @@ impl CdfInversion {
             iterations: self.max_iterations,
             converged: false,
         }
+    }
+}
+
+impl CdfInversion {
+    /// The point at fraction `u ∈ [0, 1)` of `[a, b]`: `a + u (b − a)`, or
+    /// `(1 − u) a + u b` when `b − a` overflows (bounds of opposite signs near `f64::MAX`).
+    fn interpolate(&self, u: f64) -> f64 {
+        let width = self.b - self.a;
+        let x = if width.is_finite() {
+            self.a + u * width
+        } else {
+            (1.0 - u) * self.a + u * self.b
+        };
+        x.min(self.b)
+    }
+}
+
+/// `(lo + hi)/2`, halving each bound first when their sum overflows (both near `f64::MAX`).
+fn midpoint(lo: f64, hi: f64) -> f64 {
+    let mid = 0.5 * (lo + hi);
+    if mid.is_finite() {
+        mid
+    } else {
+        0.5 * lo + 0.5 * hi
     }
 }
 
@@ -302,9 +326,17 @@ impl RejectionSampler {
     }
 
     /// The efficiency to expect for a density with total mass `area_under_density`:
-    /// `area / box_area` (the probability that one proposal is accepted).
+    /// `area / box_area` (the probability that one proposal is accepted). When the `f32`
+    /// box area underflows to 0 or overflows to ∞, the quotient is taken in `f64`, so it is
+    /// NaN only for a NaN `area_under_density`.
     pub fn expected_efficiency(&self, area_under_density: f32) -> f32 {
-        area_under_density / self.box_area()
+        let box_area = self.box_area();
+        if box_area > 0.0 && box_area.is_finite() {
+            area_under_density / box_area
+        } else {
+            let wide_box = (self.b - self.a) as f64 * self.bound as f64;
+            (area_under_density as f64 / wide_box) as f32
+        }
     }
 
     /// The bound on tries.

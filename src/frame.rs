@@ -44,7 +44,8 @@ impl Frame {
     /// [`Vec3::any_orthonormal_pair`] (Duff et al. 2017).
     ///
     /// A zero or non-finite `n` gives the identity frame, so this never panics and never
-    /// returns NaN.
+    /// returns NaN; any other `n`, however long or short (`10⁻³⁰ · x`, `f32::MAX · y`), gives
+    /// the frame around its direction.
     ///
     /// ```
     /// use glam::Vec3;
@@ -56,7 +57,7 @@ impl Frame {
     /// ```
     #[inline]
     pub fn from_normal(n: Vec3) -> Frame {
-        let z = n.normalize_or(Vec3::Z);
+        let z = unit_direction(n).unwrap_or(Vec3::Z);
         let (x, y) = z.any_orthonormal_pair();
         Frame { x, y, z }
     }
@@ -79,6 +80,33 @@ impl Frame {
     pub fn to_world(&self, v: Vec3) -> Vec3 {
         self.x * v.x + self.y * v.y + self.z * v.z
     }
+}
+
+/// 2¹⁰⁰, the rescaling [`unit_direction`] applies when `|v|²` leaves the normal range.
+const TWO_POW_100: f32 = f32::from_bits((127 + 100) << 23);
+
+/// `v / |v|`, or `None` for a zero or non-finite `v`.
+///
+/// Where `|v|²` is a normal `f32` this is bit for bit `v.normalize_or_zero()`. Elsewhere glam
+/// gets it wrong for finite non-zero vectors: `|v|²` overflows to ∞ for components above
+/// ≈ 1.8·10¹⁹ (glam then returns zero), underflows to 0 below ≈ 10⁻²³ (zero again), and in
+/// between is subnormal, with so few digits that the result is up to a few % off unit length.
+/// So `v` is first scaled by 2⁻¹⁰⁰ or 2¹⁰⁰ (exactly), which brings `|v|²` into the normal
+/// range for every finite non-zero `v`.
+#[inline]
+pub(crate) fn unit_direction(v: Vec3) -> Option<Vec3> {
+    let length_squared = v.length_squared();
+    let v = if length_squared.is_normal() {
+        v
+    } else if !v.is_finite() {
+        return None;
+    } else if length_squared == f32::INFINITY {
+        v * (1.0 / TWO_POW_100)
+    } else {
+        v * TWO_POW_100
+    };
+    let unit = v.normalize_or_zero();
+    if unit == Vec3::ZERO { None } else { Some(unit) }
 }
 
 impl Default for Frame {

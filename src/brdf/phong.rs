@@ -81,8 +81,7 @@ fn unit_within_tolerance(v: Vec3) -> Option<Vec3> {
     if (length_squared - 1.0).abs() <= 1e-5 {
         return Some(v);
     }
-    let unit = v.normalize_or_zero();
-    if unit == Vec3::ZERO { None } else { Some(unit) }
+    crate::frame::unit_direction(v)
 }
 
 /// A unit vector at angle `acos(cos)` from `+z`, for the warps' pdfs (which read `z`).
@@ -120,10 +119,7 @@ impl Shading {
     /// `None` when `wo` or `n` is degenerate or `wo` is on or below the surface.
     #[inline]
     pub(super) fn new(wo: Vec3, n: Vec3) -> Option<Shading> {
-        let n = n.normalize_or_zero();
-        if n == Vec3::ZERO {
-            return None;
-        }
+        let n = crate::frame::unit_direction(n)?;
         let wo = unit_within_tolerance(wo)?;
         let cos_o = wo.dot(n).min(1.0);
         if cos_o.is_nan() || cos_o <= 0.0 {

@@ -124,7 +124,8 @@ pub fn sidak_alpha(alpha: f64, tests: usize) -> f64 {
 /// Cells are visited in order of increasing expected count and merged until each pooled
 /// cell expects at least `min_expected` samples (5 is the usual rule); a trailing remainder
 /// is merged into the last pooled cell. The statistic `Σ (O − E)² / E` over the pooled cells
-/// has `cells − 1` degrees of freedom. Cells with zero expected count must also have zero
+/// has `cells − 1` degrees of freedom (a pooled cell always expects more than 0, whatever
+/// `min_expected`). Cells with zero expected count must also have zero
 /// observed count; the caller checks that (a sample in a zero-pdf cell is a failure by
 /// itself, whatever the statistic says).
 ///
@@ -164,7 +165,9 @@ pub fn pearson_test(
     for &i in order.iter() {
         pooled_observed += observed[i];
         pooled_expected += expected[i];
-        if pooled_expected >= min_expected {
+        // `> 0` too: with `min_expected ≤ 0`, a cell expecting nothing must not close on its
+        // own (its term would be 0/0); it merges into the next one instead.
+        if pooled_expected > 0.0 && pooled_expected >= min_expected {
             statistic += pearson_term(pooled_observed, pooled_expected);
             cells += 1;
             last_observed = pooled_observed;

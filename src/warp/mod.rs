@@ -93,11 +93,12 @@ pub(crate) fn spherical_direction(sin_theta: f32, cos_theta: f32, u_phi: f32) ->
     Vec3::new(ring.x, ring.y, cos_theta)
 }
 
-/// `w` scaled to unit length, or `None` when that is impossible (zero, NaN, infinite).
+/// `w` scaled to unit length, or `None` when that is impossible (zero, NaN, infinite); also
+/// right for finite vectors whose squared length leaves the `f32` range
+/// ([`crate::frame::unit_direction`]).
 #[inline]
 pub(crate) fn unit_or_none(w: Vec3) -> Option<Vec3> {
-    let n = w.normalize_or_zero();
-    if n == Vec3::ZERO { None } else { Some(n) }
+    crate::frame::unit_direction(w)
 }
 
 /// `1 − z` for a unit vector, computed without cancellation near `z = 1`: there it equals
