@@ -190,9 +190,7 @@ impl CdfInversion {
             converged: false,
         }
     }
-}
 
-impl CdfInversion {
     /// The point at fraction `u ∈ [0, 1)` of `[a, b]`: `a + u (b − a)`, or
     /// `(1 − u) a + u b` when `b − a` overflows (bounds of opposite signs near `f64::MAX`).
     fn interpolate(&self, u: f64) -> f64 {

@@ -67,9 +67,9 @@ pub(super) struct Densities {
     pub(super) wi: Vec3,
     pub(super) cos_i: f32,
     /// `pdf_cosine_hemisphere` of `wi`: `cos θ_i / π`.
-    pub(super) diffuse: f32,
+    pub(super) diffuse_pdf: f32,
     /// `pdf_phong_lobe` of `wi` around `ω_r`: `(n+1)/(2π) cosⁿ α`, 0 for `cos α ≤ 0`.
-    pub(super) glossy: f32,
+    pub(super) glossy_pdf: f32,
 }
 
 /// `v` itself if its squared length is within `1e-5` of 1, else `v` normalised; `None` when
@@ -272,7 +272,7 @@ impl Phong {
     /// ```
     pub fn eval(&self, wo: Vec3, wi: Vec3, n: Vec3) -> Vec3 {
         match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
-            Some(d) => self.diffuse_value() + self.glossy_value(d.glossy),
+            Some(d) => self.diffuse_value() + self.glossy_value(d.glossy_pdf),
             None => Vec3::ZERO,
         }
     }
@@ -327,7 +327,7 @@ impl Phong {
         match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
             Some(d) => match component {
                 Component::Diffuse => self.diffuse_value(),
-                Component::Glossy => self.glossy_value(d.glossy),
+                Component::Glossy => self.glossy_value(d.glossy_pdf),
             },
             None => Vec3::ZERO,
         }
@@ -338,8 +338,8 @@ impl Phong {
     pub fn pdf_component(&self, component: Component, wo: Vec3, wi: Vec3, n: Vec3) -> f32 {
         match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
             Some(d) => match component {
-                Component::Diffuse => d.diffuse,
-                Component::Glossy => d.glossy,
+                Component::Diffuse => d.diffuse_pdf,
+                Component::Glossy => d.glossy_pdf,
             },
             None => 0.0,
         }
@@ -392,15 +392,15 @@ impl Phong {
         if cos_i.is_nan() || cos_i <= 0.0 {
             return None;
         }
-        let glossy = match lobe_offset_squared(shading, wi, cos_i) {
+        let glossy_pdf = match lobe_offset_squared(shading, wi, cos_i) {
             d2 if d2 < 2.0 => pdf_phong_lobe(lobe_direction(d2), self.exponent),
             _ => 0.0,
         };
         Some(Densities {
             wi,
             cos_i,
-            diffuse: pdf_cosine_hemisphere(direction_at_cosine(cos_i)),
-            glossy,
+            diffuse_pdf: pdf_cosine_hemisphere(direction_at_cosine(cos_i)),
+            glossy_pdf,
         })
     }
 
@@ -408,7 +408,7 @@ impl Phong {
     #[inline]
     pub(super) fn combined_pdf(&self, d: &Densities, selection: Selection) -> f32 {
         let (c_d, c_s) = self.selection_probabilities(selection);
-        c_d * d.diffuse + c_s * d.glossy
+        c_d * d.diffuse_pdf + c_s * d.glossy_pdf
     }
 
     /// `ρ_d / π`.

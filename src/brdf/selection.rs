@@ -85,7 +85,7 @@ impl Phong {
         };
         let d = self.draw(component, shading, u)?;
         let pdf = self.combined_pdf(&d, selection);
-        let value = self.diffuse_value() + self.glossy_value(d.glossy);
+        let value = self.diffuse_value() + self.glossy_value(d.glossy_pdf);
         finished_sample(&d, pdf, value, component)
     }
 
@@ -104,10 +104,14 @@ impl Phong {
             None
         };
         let w_d = diffuse.map_or(0.0, |d| {
-            candidate_weight(channel_sum(self.diffuse_value()), d.cos_i, d.diffuse)
+            candidate_weight(channel_sum(self.diffuse_value()), d.cos_i, d.diffuse_pdf)
         });
         let w_s = glossy.map_or(0.0, |d| {
-            candidate_weight(channel_sum(self.glossy_value(d.glossy)), d.cos_i, d.glossy)
+            candidate_weight(
+                channel_sum(self.glossy_value(d.glossy_pdf)),
+                d.cos_i,
+                d.glossy_pdf,
+            )
         });
         let total = w_d + w_s;
         if !(total > 0.0 && total.is_finite()) {
@@ -121,7 +125,7 @@ impl Phong {
             (Some(d), _) => (Component::Diffuse, d),
             (None, _) => return None,
         };
-        let value = self.diffuse_value() + self.glossy_value(chosen.glossy);
+        let value = self.diffuse_value() + self.glossy_value(chosen.glossy_pdf);
         let pdf = channel_sum(value) * chosen.cos_i / total;
         finished_sample(&chosen, pdf, value, component)
     }

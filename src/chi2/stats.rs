@@ -156,7 +156,28 @@ pub fn pearson_test(
         *slot = i;
     }
     order.sort_unstable_by(|&i, &j| expected[i].total_cmp(&expected[j]));
+    let (statistic, cells) = pooled_statistic(order, observed, expected, min_expected)?;
+    if cells < 2 {
+        return None;
+    }
+    let degrees_of_freedom = cells - 1;
+    Some(Chi2Outcome {
+        statistic,
+        degrees_of_freedom,
+        p_value: chi2_survival(statistic, degrees_of_freedom),
+    })
+}
 
+/// Pearson's statistic `Σ (O − E)² / E` and the number of pooled cells, visiting the cells
+/// in `order` and closing a pooled cell once it expects at least `min_expected` (and more
+/// than 0); a remainder is folded into the last closed cell. `None` if no cell closes
+/// although some count remains.
+fn pooled_statistic(
+    order: &[usize],
+    observed: &[f64],
+    expected: &[f64],
+    min_expected: f64,
+) -> Option<(f64, usize)> {
     let mut statistic = 0.0;
     let mut cells = 0usize;
     let (mut pooled_observed, mut pooled_expected) = (0.0, 0.0);
@@ -186,15 +207,7 @@ pub fn pearson_test(
             last_expected + pooled_expected,
         );
     }
-    if cells < 2 {
-        return None;
-    }
-    let degrees_of_freedom = cells - 1;
-    Some(Chi2Outcome {
-        statistic,
-        degrees_of_freedom,
-        p_value: chi2_survival(statistic, degrees_of_freedom),
-    })
+    Some((statistic, cells))
 }
 
 fn pearson_term(observed: f64, expected: f64) -> f64 {

@@ -317,8 +317,8 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     /// The `u` pair (0.32 fractions) that [`sample_bits`](Self::sample_bits) maps to cell
     /// `(column, row)` with reused fractions `within`; indices are clamped into the grid.
     pub fn invert_bits(&self, column: usize, row: usize, within: UVec2) -> UVec2 {
-        let (u, _, _) = self.invert_parts(column, row, within);
-        UVec2::new(u.0 as u32, u.1 as u32)
+        let cell = self.invert_cell(column, row, within);
+        UVec2::new(cell.u.0 as u32, cell.u.1 as u32)
     }
 
     /// The `u` that [`sample`](Self::sample) maps to cell `(column, row)` with reused
@@ -337,29 +337,41 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     /// ```
     pub fn invert(&self, column: usize, row: usize, within: Vec2) -> Vec2 {
         let within = UVec2::new(from_f32(within.x), from_f32(within.y));
-        let (u, (c0, c1), (r0, r1)) = self.invert_parts(column, row, within);
+        let InvertedCell {
+            u,
+            columns: (c0, c1),
+            rows: (r0, r1),
+        } = self.invert_cell(column, row, within);
         Vec2::new(
             table::fixed_to_f32_in(u.0, c0, c1.max(c0 + 1)),
             table::fixed_to_f32_in(u.1, r0, r1.max(r0 + 1)),
         )
     }
 
-    /// `(u.x, u.y)` as `u64` with the column's and the row's code-point ranges.
-    #[allow(clippy::type_complexity)]
-    fn invert_parts(
-        &self,
-        column: usize,
-        row: usize,
-        within: UVec2,
-    ) -> ((u64, u64), (u64, u64), (u64, u64)) {
+    /// The code points that sample cell `(column, row)` (clamped into the grid) with reused
+    /// fractions `within`, with the cell's code-point ranges.
+    fn invert_cell(&self, column: usize, row: usize, within: UVec2) -> InvertedCell {
         let row = row.min(self.rows.saturating_sub(1));
         let column = column.min(self.columns.saturating_sub(1));
         let (r0, r1) = table::bin_range(self.marginal(), self.rows, row);
         let (c0, c1) = table::bin_range(self.conditional(row), self.columns, column);
         let ux = (c0 + ((within.x as u64 * (c1 - c0)) >> 32)).min(u32::MAX as u64);
         let uy = (r0 + ((within.y as u64 * (r1 - r0)) >> 32)).min(u32::MAX as u64);
-        ((ux, uy), (c0, c1), (r0, r1))
+        InvertedCell {
+            u: (ux, uy),
+            columns: (c0, c1),
+            rows: (r0, r1),
+        }
     }
+}
+
+/// What [`Discrete2DInner::invert_cell`] finds: the code-point pair `u = (x, y)` and the
+/// half-open code-point ranges of the column (in its row's conditional CDF) and of the row
+/// (in the marginal CDF) it lies in.
+struct InvertedCell {
+    u: (u64, u64),
+    columns: (u64, u64),
+    rows: (u64, u64),
 }
 
 impl<const N: usize> Discrete2DInner<heapless::Vec<u32, N>> {
