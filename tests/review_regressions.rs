@@ -5,6 +5,7 @@ use glam::{Vec2, Vec3};
 use vzorek::brdf::{Phong, Selection};
 use vzorek::chi2::pearson_test;
 use vzorek::continuous::{CdfInversion, RejectionSampler};
+use vzorek::distribution::EnvMap;
 use vzorek::frame::Frame;
 use vzorek::warp::{
     invert_cosine_hemisphere, invert_phong_lobe, invert_uniform_cone, invert_uniform_hemisphere,
@@ -191,4 +192,30 @@ fn pearson_test_with_min_expected_zero_ignores_empty_zero_expectation_cells() {
         outcome.p_value > 0.5 && outcome.p_value <= 1.0,
         "{outcome:?}"
     );
+}
+
+/// A sample whose reused fraction is 0 lies on its pixel's top edge (or at the pole), and the
+/// `f32` rounding of that direction put it in the neighbouring pixel: `pdf(s.direction)` was
+/// 0 for a direction `sample` had just returned with `pdf > 0` (e.g. 1 × 5 map, pixel (0, 1)
+/// lit, `u = (0, 0)`: `z = cos(π/5)` rounds up into row 0; 4 × 3 map, pixel (1, 0) lit:
+/// `z = 1` is the pole, which looks up column 0). Stratified and QMC inputs hit these edges
+/// on every pass.
+#[test]
+fn env_map_samples_on_pixel_edges_look_up_their_own_pixel_and_pdf() {
+    for (width, height) in [(2, 2), (4, 3), (8, 6), (1, 5), (3, 7)] {
+        let mut luminance = vec![0.0f32; width * height];
+        for lit in 0..width * height {
+            luminance.fill(0.0);
+            luminance[lit] = 1.0;
+            let env = EnvMap::from_luminance(width, height, &luminance).unwrap();
+            for k in 0..64 {
+                let u = Vec2::new((k % 8) as f32 / 8.0, (k / 8) as f32 / 8.0);
+                let s = env.sample(u);
+                let context = format!("{width}×{height}, pixel {lit} lit, u = {u}: {s:?}");
+                assert_eq!(env.pixel(s.direction), Some(s.pixel), "{context}");
+                assert_eq!(env.pdf(s.direction), s.pdf, "{context}");
+                assert!((s.direction.length() - 1.0).abs() < 1e-6, "{context}");
+            }
+        }
+    }
 }

@@ -94,6 +94,17 @@ fn boundary_cos(k: usize, height: usize) -> f64 {
     }
 }
 
+/// The unit direction at azimuth `phi` and `cos θ = z`, rounded to `f32`.
+fn spherical_to_direction(phi: f64, z: f64) -> Vec3 {
+    let sin_theta = libm::sqrt(((1.0 - z) * (1.0 + z)).max(0.0));
+    let (sin_phi, cos_phi) = libm::sincos(phi);
+    Vec3::new(
+        (sin_theta * cos_phi) as f32,
+        (sin_theta * sin_phi) as f32,
+        z as f32,
+    )
+}
+
 /// Checks the shape and that every value passes [`check_weight`] and one is positive.
 fn validate_pixels(
     width: usize,
@@ -207,6 +218,20 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
 
     /// Samples a direction: the pixel from `u` (row from `u.y`, column from `u.x`, clamped
     /// by [`clamp_unit`](crate::fixed::clamp_unit)), then uniformly in solid angle inside it.
+    ///
+    /// ```
+    /// use glam::Vec2;
+    /// use vzorek::distribution::EnvMap;
+    /// // Only the bottom row (θ ∈ [π/2, π]) is lit: every sample points down (u.y = 0 gives
+    /// // the equator, up to the rounding of cos(π/2) = 6·10⁻¹⁷ in f64).
+    /// let env = EnvMap::from_luminance(2, 2, &[0.0, 0.0, 1.0, 1.0]).unwrap();
+    /// for u in [Vec2::ZERO, Vec2::splat(0.5), Vec2::ONE] {
+    ///     let s = env.sample(u);
+    ///     assert!(s.direction.z < 1e-16 && s.pixel.y == 1);
+    ///     assert_eq!(env.pixel(s.direction), Some(s.pixel));
+    ///     assert!((s.pdf - 0.5 / core::f32::consts::PI).abs() < 1e-6); // 1 / (2π sr)
+    /// }
+    /// ```
     #[inline]
     pub fn sample(&self, u: Vec2) -> EnvMapSample {
         self.sample_bits(UVec2::new(from_f32(u.x), from_f32(u.y)))
@@ -222,17 +247,37 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         let phi = 2.0 * PI * (column as f64 + reused.x as f64 * INV_2_POW_32) / width as f64;
         let (z_top, z_bottom) = (boundary_cos(row, height), boundary_cos(row + 1, height));
         let z = z_top + reused.y as f64 * INV_2_POW_32 * (z_bottom - z_top);
-        let sin_theta = libm::sqrt(((1.0 - z) * (1.0 + z)).max(0.0));
-        let (sin_phi, cos_phi) = libm::sincos(phi);
         EnvMapSample {
-            direction: Vec3::new(
-                (sin_theta * cos_phi) as f32,
-                (sin_theta * sin_phi) as f32,
-                z as f32,
-            ),
+            direction: self.direction_in_pixel(phi, z, pixel),
             pdf: self.pixel_pdf(column, row),
             pixel,
         }
+    }
+
+    /// The `f32` direction of `(φ, z)` in `pixel`. On the pixel's edge (a reused fraction of
+    /// 0) or at the pole, rounding to `f32` can put the direction in a neighbour (or on the
+    /// axis, which looks up column 0); then `(φ, z)` is moved towards the pixel's centre by
+    /// growing fractions `2⁻²⁰, 2⁻¹⁶, …, ½` of the way until [`pixel`](Self::pixel) agrees,
+    /// so [`pdf`](Self::pdf) of a returned direction is the `pdf` it was returned with.
+    /// Directions whose lookup already agrees (all others) are unchanged.
+    fn direction_in_pixel(&self, phi: f64, z: f64, pixel: UVec2) -> Vec3 {
+        let direction = spherical_to_direction(phi, z);
+        if self.pixel(direction) == Some(pixel) {
+            return direction;
+        }
+        let (width, height) = (self.width() as f64, self.height());
+        let (column, row) = (pixel.x as f64, pixel.y as usize);
+        let phi_centre = 2.0 * PI * (column + 0.5) / width;
+        let z_centre = 0.5 * (boundary_cos(row, height) + boundary_cos(row + 1, height));
+        for step in [20, 16, 12, 8, 4, 1] {
+            let t = libm::ldexp(1.0, -step);
+            let moved =
+                spherical_to_direction(phi + t * (phi_centre - phi), z + t * (z_centre - z));
+            if self.pixel(moved) == Some(pixel) {
+                return moved;
+            }
+        }
+        direction
     }
 
     /// Density per steradian over pixel `(column, row)`: `pmf / Ω_row`.

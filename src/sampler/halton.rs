@@ -76,6 +76,12 @@ impl Halton {
     ///
     /// # Errors
     /// [`Error::Invalid`] if `samples_per_pixel` is 0.
+    ///
+    /// ```
+    /// use vzorek::sampler::Halton;
+    /// assert!(Halton::new(0, 1).is_err());
+    /// assert_eq!(Halton::new(16, 1).unwrap().tile(), glam::UVec2::new(128, 243));
+    /// ```
     pub fn new(samples_per_pixel: u32, seed: u64) -> Result<Halton, Error> {
         Halton::with_resolution(samples_per_pixel, seed, UVec2::splat(MAX_TILE_RESOLUTION))
     }
@@ -86,6 +92,15 @@ impl Halton {
     /// # Errors
     /// [`Error::Invalid`] if `samples_per_pixel` is 0; [`Error::Empty`] if the resolution is 0
     /// in an axis.
+    ///
+    /// ```
+    /// use glam::UVec2;
+    /// use vzorek::sampler::Halton;
+    /// // 100 × 30 pixels: 2⁷ = 128 ≥ 100 and 3⁴ = 81 ≥ 30.
+    /// let h = Halton::with_resolution(16, 1, UVec2::new(100, 30)).unwrap();
+    /// assert_eq!(h.tile(), UVec2::new(128, 81));
+    /// assert!(Halton::with_resolution(16, 1, UVec2::new(0, 30)).is_err());
+    /// ```
     pub fn with_resolution(
         samples_per_pixel: u32,
         seed: u64,
