@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# Cross-target check: the golden vectors (tests/golden/vectors.txt) must come out bit for bit
+# the same on x86_64 (host test), wasm32 (Node) and Cortex-M4F / Cortex-M0 (QEMU). Installs
+# what it needs as on a fresh machine (rust targets, QEMU without touching installed
+# packages), builds everything, fails on the first mismatch, and prints the sizes.
+#
+#   bash .ci/targets.sh          # the check (about a minute on a warm cache)
+#   bash .ci/targets.sh --long   # plus the same vectors under other code generation:
+#                                # host with +fma / target-cpu=native, wasm with simd128,
+#                                # Cortex-M with the unoptimised dev profile
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+export CARGO_TERM_COLOR=never
+long=false
+case "${1:-}" in
+  --long) long=true ;;
+  "") ;;
+  *) echo "usage: $0 [--long]" >&2; exit 2 ;;
+esac
+
+step() { printf '\n==> %s\n' "$*"; }
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+
+step "rust targets"
+rustup target add thumbv7em-none-eabihf thumbv6m-none-eabi wasm32-unknown-unknown
+
+step "QEMU (qemu-system-arm with mps2-an386 and microbit)"
+# Debian's qemu-system-arm package conflicts with an installed qemu-utils, so rather than
+# installing it (and removing anything), unpack it into target/ and run it from there.
+qemu_has_boards() {
+  "$1" -machine help 2>/dev/null | grep -q '^mps2-an386' &&
+    "$1" -machine help 2>/dev/null | grep -q '^microbit'
+}
+qemu=""
+if command -v qemu-system-arm >/dev/null && qemu_has_boards qemu-system-arm; then
+  qemu=$(command -v qemu-system-arm)
+elif qemu_has_boards "$root/target/qemu/usr/bin/qemu-system-arm"; then
+  qemu=$root/target/qemu/usr/bin/qemu-system-arm
+else
+  as_root apt-get update -qq
+  as_root apt-get install -y --no-install-recommends \
+    libfdt1 libcapstone4 libpmem1 librdmacm1 libibverbs1 libslirp0 libvdeplug2
+  mkdir -p "$root/target/qemu-deb"
+  (cd "$root/target/qemu-deb" && rm -f qemu-system-arm_*.deb && apt-get download qemu-system-arm)
+  dpkg -x "$root"/target/qemu-deb/qemu-system-arm_*.deb "$root/target/qemu"
+  qemu=$root/target/qemu/usr/bin/qemu-system-arm
+  qemu_has_boards "$qemu" || { echo "unpacked QEMU lacks mps2-an386/microbit" >&2; exit 1; }
+fi
+"$qemu" --version | head -1
+export PATH="$(dirname "$qemu"):$PATH"
+
+step "tools: node, llvm-size, llvm-objdump"
+node --version
+node -e 'process.exit(Number(process.versions.node.split(".")[0]) >= 18 ? 0 : 1)' ||
+  { echo "Node >= 18 is needed" >&2; exit 1; }
+llvm_tool() { # <name>: from PATH, else from rustup's llvm-tools component
+  if command -v "$1" >/dev/null; then
+    command -v "$1"
+  else
+    rustup component add llvm-tools >&2
+    echo "$(rustc --print sysroot)/lib/rustlib/$(rustc -vV | sed -n 's/^host: //p')/bin/$1"
+  fi
+}
+size_tool=$(llvm_tool llvm-size)
+objdump_tool=$(llvm_tool llvm-objdump)
+# Fails if the binary contains a fused multiply-add (one rounding instead of two, so
+# different bits from a target without it). <binary> <regex of fused mnemonics>
+no_fused_multiply_add() {
+  local count
+  count=$("$objdump_tool" -d --no-show-raw-insn "$1" | grep -cE "$2" || true)
+  echo "$(basename "$1"): $count fused multiply-add instructions"
+  [ "$count" = 0 ]
+}
+
+step "x86_64 (host): golden vectors"
+cargo test --release -p vzorek-golden
+if $long; then
+  for flags in "-C target-feature=+fma" "-C target-cpu=native"; do
+    step "host with RUSTFLAGS='$flags'"
+    RUSTFLAGS="$flags" CARGO_TARGET_DIR="$root/target/golden-flags" \
+      cargo test --release -p vzorek-golden --test golden
+    for test_binary in "$root"/target/golden-flags/release/deps/golden-*; do
+      [[ $test_binary == *.d ]] || no_fused_multiply_add "$test_binary" '\svfn?m(add|sub)'
+    done
+  done
+fi
+
+wasm_dir=$root/examples/wasm
+wasm_out=$wasm_dir/target/wasm32-unknown-unknown/release/vzorek_wasm.wasm
+mkdir -p "$root/target/targets"
+build_wasm() { # <output name> <cargo args...>
+  local name=$1; shift
+  (cd "$wasm_dir" && cargo build --release --target wasm32-unknown-unknown "$@")
+  cp "$wasm_out" "$root/target/targets/$name"
+}
+
+step "wasm32 (Node): golden vectors"
+build_wasm vzorek_golden.wasm --features golden
+node "$wasm_dir/check-golden.mjs" "$root/target/targets/vzorek_golden.wasm"
+if $long; then
+  step "wasm32 with simd128"
+  RUSTFLAGS="-C target-feature=+simd128" \
+    build_wasm vzorek_golden_simd128.wasm --features golden --target-dir "$wasm_dir/target/simd128"
+  node "$wasm_dir/check-golden.mjs" "$root/target/targets/vzorek_golden_simd128.wasm"
+fi
+
+step "Cortex-M4F (QEMU mps2-an386) and Cortex-M0 (QEMU microbit): golden vectors"
+profiles=(release)
+$long && profiles+=(dev)
+for profile in "${profiles[@]}"; do
+  for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
+    # The runner in examples/cortex-m/.cargo/config.toml starts QEMU; its exit status is
+    # the check's. The timeout turns a hang (e.g. a HardFault loop) into a failure.
+    (cd "$root/examples/cortex-m" &&
+      timeout 600 cargo run --profile "$profile" --target "$target")
+  done
+done
+
+step "Cortex-M4F image: hardware single-precision FPU used, but no fused multiply-add"
+m4_elf=$root/examples/cortex-m/target/thumbv7em-none-eabihf/release/vzorek-cortex-m
+fpu_ops=$("$objdump_tool" -d --no-show-raw-insn "$m4_elf" | grep -cE '\sv(mul|add|sub|div|sqrt)\.f32' || true)
+echo "single-precision FPU instructions: $fpu_ops"
+[ "$fpu_ops" -gt 0 ]
+no_fused_multiply_add "$m4_elf" '\svfn?m[as]'
+
+step "sizes"
+printf '%-44s %8s\n' "wasm32 module (feature golden)" "$(wc -c <"$root/target/targets/vzorek_golden.wasm") B"
+for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
+  elf=$root/examples/cortex-m/target/$target/release/vzorek-cortex-m
+  text=$("$size_tool" -A "$elf" | awk '$1 == ".text" { print $2 }')
+  rodata=$("$size_tool" -A "$elf" | awk '$1 == ".rodata" { print $2 }')
+  printf '%-44s %8s B (.rodata %s B, holds the stored vectors)\n' "$target .text" "$text" "$rodata"
+done
+
+step "all targets agree bit for bit"

@@ -1,0 +1,90 @@
+//! # vzorek-golden: the golden vectors
+//!
+//! One fixed list of inputs, run through every sampling routine of `vzorek`, producing a
+//! stream of `(name, bits)` pairs: `f32` results as their IEEE bits, `f64` results as two
+//! words (high then low), integers as themselves. The stream is the same code on every
+//! target, so comparing it with the stored copy in `tests/golden/vectors.txt` proves the
+//! crate bit-identical on that target:
+//!
+//! * x86_64: `cargo test -p vzorek-golden` (the host test in `tests/golden.rs`);
+//! * wasm32: `examples/wasm` exports [`for_each_value`] to Node, which compares bits;
+//! * Cortex-M4 / Cortex-M0: `examples/cortex-m` runs [`check`] under QEMU semihosting.
+//!
+//! Regenerate the stored copy (only when an output is *meant* to change) with
+//! `cargo run -p vzorek-golden --example write`.
+//!
+//! The crate is `no_std`, allocation-free, and keeps its stack use small (the Cortex-M0
+//! harness runs in 16 KiB of RAM).
+#![no_std]
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+mod check;
+mod foundation;
+mod inputs;
+
+pub use check::{CheckError, check};
+pub use inputs::{UNIT_BITS, UNIT_F32, unit_pairs};
+
+/// Runs every golden computation and hands each output to `sink` as `(name, bits)`, in a
+/// fixed order. Names repeat (one name per routine and input family); the order is the
+/// identity of a value.
+///
+/// ```
+/// let mut count = 0;
+/// vzorek_golden::for_each_value(|_name, _bits| count += 1);
+/// assert!(count > 100);
+/// ```
+pub fn for_each_value(mut sink: impl FnMut(&'static str, u32)) {
+    let mut out = Out { sink: &mut sink };
+    foundation::emit(&mut out);
+}
+
+/// The number of values [`for_each_value`] produces.
+pub fn value_count() -> usize {
+    let mut count = 0;
+    for_each_value(|_, _| count += 1);
+    count
+}
+
+/// Turns typed results into `(name, bits)` words for the sink.
+///
+/// A `dyn` sink keeps one copy of every emitter in the binary, which matters for the wasm
+/// and Cortex-M0 sizes.
+pub(crate) struct Out<'a> {
+    sink: &'a mut dyn FnMut(&'static str, u32),
+}
+
+impl Out<'_> {
+    pub(crate) fn u32(&mut self, name: &'static str, value: u32) {
+        (self.sink)(name, value);
+    }
+
+    pub(crate) fn u64(&mut self, name: &'static str, value: u64) {
+        self.u32(name, (value >> 32) as u32);
+        self.u32(name, value as u32);
+    }
+
+    pub(crate) fn f32(&mut self, name: &'static str, value: f32) {
+        // NaN payloads and signs differ between x86, wasm and Arm, so a NaN here would make
+        // the list non-portable (and the library promises none from its sampling calls).
+        debug_assert!(!value.is_nan(), "golden value {name} is NaN");
+        self.u32(name, value.to_bits());
+    }
+
+    pub(crate) fn f64(&mut self, name: &'static str, value: f64) {
+        debug_assert!(!value.is_nan(), "golden value {name} is NaN");
+        self.u64(name, value.to_bits());
+    }
+
+    pub(crate) fn vec2(&mut self, name: &'static str, value: glam::Vec2) {
+        self.f32(name, value.x);
+        self.f32(name, value.y);
+    }
+
+    pub(crate) fn vec3(&mut self, name: &'static str, value: glam::Vec3) {
+        self.f32(name, value.x);
+        self.f32(name, value.y);
+        self.f32(name, value.z);
+    }
+}
