@@ -116,7 +116,28 @@ fn parse_line(line: usize, text: &str) -> Result<(usize, &str, u32), CheckError<
 /// assert!(vzorek_golden::check("").is_err());
 /// ```
 pub fn check(expected: &str) -> Result<usize, CheckError<'_>> {
-    let mut stored = stored_values(expected);
+    compare(stored_values(expected))
+}
+
+/// [`check`] for stored values already parsed (e.g. compiled into a table, as the Cortex-M
+/// harness does to fit the Cortex-M0's flash): `(1-based line, name, bits)` in order.
+///
+/// ```
+/// let mut values = Vec::new();
+/// vzorek_golden::for_each_value(|name, bits| values.push((values.len() + 1, name, bits)));
+/// assert_eq!(vzorek_golden::check_values(values.iter().copied()), Ok(values.len()));
+/// values[3].2 ^= 1;
+/// assert!(vzorek_golden::check_values(values.iter().copied()).is_err());
+/// ```
+pub fn check_values<'a>(
+    stored: impl IntoIterator<Item = (usize, &'a str, u32)>,
+) -> Result<usize, CheckError<'a>> {
+    compare(stored.into_iter().map(Ok))
+}
+
+fn compare<'a>(
+    mut stored: impl Iterator<Item = Result<(usize, &'a str, u32), CheckError<'a>>>,
+) -> Result<usize, CheckError<'a>> {
     let mut first_error = None;
     let mut index = 0;
     crate::for_each_value(|name, actual| {

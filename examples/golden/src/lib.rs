@@ -20,10 +20,13 @@
 #![warn(missing_docs)]
 
 mod check;
+mod distribution;
 mod foundation;
 mod inputs;
+mod qmc;
+mod warp;
 
-pub use check::{CheckError, check};
+pub use check::{CheckError, check, check_values};
 pub use inputs::{UNIT_BITS, UNIT_F32, unit_pairs};
 
 /// Runs every golden computation and hands each output to `sink` as `(name, bits)`, in a
@@ -38,6 +41,9 @@ pub use inputs::{UNIT_BITS, UNIT_F32, unit_pairs};
 pub fn for_each_value(mut sink: impl FnMut(&'static str, u32)) {
     let mut out = Out { sink: &mut sink };
     foundation::emit(&mut out);
+    qmc::emit(&mut out);
+    warp::emit(&mut out);
+    distribution::emit(&mut out);
 }
 
 /// The number of values [`for_each_value`] produces.
@@ -63,6 +69,11 @@ impl Out<'_> {
     pub(crate) fn u64(&mut self, name: &'static str, value: u64) {
         self.u32(name, (value >> 32) as u32);
         self.u32(name, value as u32);
+    }
+
+    pub(crate) fn usize(&mut self, name: &'static str, value: usize) {
+        // Indices in the golden list are small; a wider one would be a bug worth seeing.
+        self.u32(name, u32::try_from(value).unwrap_or(u32::MAX));
     }
 
     pub(crate) fn f32(&mut self, name: &'static str, value: f32) {
