@@ -95,9 +95,24 @@ build_wasm() { # <output name> <cargo args...>
   cp "$wasm_out" "$root/target/targets/$name"
 }
 
-step "wasm32 (Node): golden vectors"
+step "wasm32 (Node): golden vectors, and the C-ABI exports replayed from JS"
 build_wasm vzorek_golden.wasm --features golden
 node "$wasm_dir/check-golden.mjs" "$root/target/targets/vzorek_golden.wasm"
+
+step "wasm32: the small module (Halton, Discrete1D, cosine hemisphere) within 10 KB"
+build_wasm vzorek.wasm
+wasm_size=$(wc -c <"$root/target/targets/vzorek.wasm")
+echo "vzorek.wasm: $wasm_size bytes"
+[ "$wasm_size" -le 10240 ] || { echo "vzorek.wasm exceeds its 10 KB budget" >&2; exit 1; }
+node -e '
+  const m = new WebAssembly.Module(require("fs").readFileSync(process.argv[1]));
+  const imports = WebAssembly.Module.imports(m);
+  if (imports.length) { console.error("unexpected imports", imports); process.exit(1); }
+' "$root/target/targets/vzorek.wasm"
+
+step "wasm32: the JS env-map example"
+build_wasm vzorek_envmap.wasm --features envmap
+node "$wasm_dir/envmap-example.mjs" "$root/target/targets/vzorek_envmap.wasm"
 if $long; then
   step "wasm32 with simd128"
   RUSTFLAGS="-C target-feature=+simd128" \
@@ -125,7 +140,9 @@ echo "single-precision FPU instructions: $fpu_ops"
 no_fused_multiply_add "$m4_elf" '\svfn?m[as]'
 
 step "sizes"
-printf '%-44s %8s\n' "wasm32 module (feature golden)" "$(wc -c <"$root/target/targets/vzorek_golden.wasm") B"
+for module in vzorek vzorek_envmap vzorek_golden; do
+  printf '%-44s %8s B\n' "wasm32 $module.wasm" "$(wc -c <"$root/target/targets/$module.wasm")"
+done
 for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
   elf=$root/examples/cortex-m/target/$target/release/vzorek-cortex-m
   text=$("$size_tool" -A "$elf" | awk '$1 == ".text" { print $2 }')

@@ -31,6 +31,9 @@ pub(crate) fn emit(out: &mut Out<'_>) {
 }
 
 fn emit_discrete_1d(out: &mut Out<'_>) {
+    for w in WEIGHTS_1D {
+        out.f32("inputs.weights_1d", w);
+    }
     // Capacity from the public formula; a failed build would be a golden change, so it is
     // recorded (as index u32::MAX) rather than hidden.
     let Ok(d) = Discrete1DOwned::<{ storage_words(9) }>::new_owned(&WEIGHTS_1D) else {

@@ -8,10 +8,31 @@ use vzorek::fixed;
 use vzorek::rng::{Pcg32, RandomBits};
 
 pub(crate) fn emit(out: &mut Out<'_>) {
+    emit_inputs(out);
     emit_fixed(out);
     emit_pcg32(out);
     emit_chi2(out);
     emit_libm(out);
+}
+
+/// The inputs themselves, so the stored file documents them and the wasm32 check can replay
+/// the module's C-ABI exports over them (`examples/wasm/check-golden.mjs`).
+fn emit_inputs(out: &mut Out<'_>) {
+    for &u in &UNIT_F32 {
+        // NaN is stored canonicalised: its payload is not what is being pinned.
+        out.u32(
+            "inputs.unit_f32",
+            if u.is_nan() { 0x7fc0_0000 } else { u.to_bits() },
+        );
+    }
+    for u in unit_pairs() {
+        for c in [u.x, u.y] {
+            out.u32(
+                "inputs.unit_pair",
+                if c.is_nan() { 0x7fc0_0000 } else { c.to_bits() },
+            );
+        }
+    }
 }
 
 fn emit_fixed(out: &mut Out<'_>) {

@@ -55,7 +55,21 @@ pub(crate) fn emit(out: &mut Out<'_>) {
         qmc::radical_inverse_base::<3>(12_345),
     );
     emit_scrambles(out);
+    emit_halton(out);
     emit_scrambled_halton(out);
+}
+
+/// Halton points: dimensions 0..8 (bases 2..19), indices 0..16, dimension-major. The wasm32
+/// check replays `vzorek_halton(dimension, index)` over the same grid.
+fn emit_halton(out: &mut Out<'_>) {
+    for dimension in 0..8 {
+        for index in 0..16 {
+            out.f32(
+                "halton.f32",
+                qmc::radical_inverse_f32(qmc::PRIMES[dimension], index),
+            );
+        }
+    }
 }
 
 fn emit_scrambles(out: &mut Out<'_>) {

@@ -61,3 +61,21 @@ fn check_reports_a_single_flipped_bit_with_its_line() {
         Err(vzorek_golden::CheckError::Malformed { line: 1, .. })
     ));
 }
+
+/// `examples/wasm` computes Halton coordinates as `to_f32(radical_inverse_u64(b, i) >> 32)`
+/// (smaller code than `radical_inverse`'s constant-base dispatch); both are exact floors of
+/// `Φ_b(i)`, so the bits must agree.
+#[test]
+fn high_word_of_radical_inverse_u64_is_radical_inverse_for_the_wasm_halton_bases() {
+    let mut rng = vzorek::rng::Pcg32::new(9, 9);
+    for &base in &vzorek::qmc::PRIMES[..64] {
+        for index in (0..2000u64).chain((0..2000).map(|_| u64::from(rng.next_u32()))) {
+            let high = (vzorek::qmc::radical_inverse_u64(base, index) >> 32) as u32;
+            assert_eq!(
+                high,
+                vzorek::qmc::radical_inverse(base, index),
+                "base {base}, index {index}"
+            );
+        }
+    }
+}
