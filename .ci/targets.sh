@@ -128,8 +128,13 @@ for profile in "${profiles[@]}"; do
     # The runner in examples/cortex-m/.cargo/config.toml starts QEMU; its exit status is
     # the check's. The timeout turns a hang (e.g. a HardFault loop) into a failure.
     (cd "$root/examples/cortex-m" &&
-      timeout 600 cargo run --profile "$profile" --target "$target")
+      timeout 600 cargo run --profile "$profile" --target "$target" --bin vzorek-cortex-m)
   done
+done
+
+step "Cortex-M: the minimal firmware (static Discrete1D + Halton + cosine hemisphere)"
+for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
+  (cd "$root/examples/cortex-m" && timeout 600 cargo run --release --target "$target" --bin minimal)
 done
 
 step "Cortex-M4F image: hardware single-precision FPU used, but no fused multiply-add"
@@ -143,11 +148,13 @@ step "sizes"
 for module in vzorek vzorek_envmap vzorek_golden; do
   printf '%-44s %8s B\n' "wasm32 $module.wasm" "$(wc -c <"$root/target/targets/$module.wasm")"
 done
+section_size() { "$size_tool" -A "$1" | awk -v s="$2" '$1 == s { print $2 }'; }
 for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
-  elf=$root/examples/cortex-m/target/$target/release/vzorek-cortex-m
-  text=$("$size_tool" -A "$elf" | awk '$1 == ".text" { print $2 }')
-  rodata=$("$size_tool" -A "$elf" | awk '$1 == ".rodata" { print $2 }')
-  printf '%-44s %8s B (.rodata %s B, holds the stored vectors)\n' "$target .text" "$text" "$rodata"
+  for bin in vzorek-cortex-m minimal; do
+    elf=$root/examples/cortex-m/target/$target/release/$bin
+    printf '%-44s %8s B (.rodata %s B)\n' "$target $bin .text" \
+      "$(section_size "$elf" .text)" "$(section_size "$elf" .rodata)"
+  done
 done
 
 step "all targets agree bit for bit"
