@@ -19,11 +19,13 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod brdf;
 mod check;
 mod distribution;
 mod foundation;
 mod inputs;
 mod qmc;
+mod sampler;
 mod warp;
 
 pub use check::{CheckError, check, check_values};
@@ -44,6 +46,8 @@ pub fn for_each_value(mut sink: impl FnMut(&'static str, u32)) {
     qmc::emit(&mut out);
     warp::emit(&mut out);
     distribution::emit(&mut out);
+    sampler::emit(&mut out);
+    brdf::emit(&mut out);
 }
 
 /// The number of values [`for_each_value`] produces.
@@ -79,12 +83,12 @@ impl Out<'_> {
     pub(crate) fn f32(&mut self, name: &'static str, value: f32) {
         // NaN payloads and signs differ between x86, wasm and Arm, so a NaN here would make
         // the list non-portable (and the library promises none from its sampling calls).
-        debug_assert!(!value.is_nan(), "golden value {name} is NaN");
+        assert!(!value.is_nan(), "golden value {name} is NaN");
         self.u32(name, value.to_bits());
     }
 
     pub(crate) fn f64(&mut self, name: &'static str, value: f64) {
-        debug_assert!(!value.is_nan(), "golden value {name} is NaN");
+        assert!(!value.is_nan(), "golden value {name} is NaN");
         self.u64(name, value.to_bits());
     }
 

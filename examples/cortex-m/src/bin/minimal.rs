@@ -16,7 +16,7 @@ use cortex_m_semihosting::{debug, hprintln};
 use glam::Vec2;
 use panic_semihosting as _;
 use vzorek::distribution::{Discrete1DOwned, storage_words};
-use vzorek::qmc::{PRIMES, radical_inverse_f32};
+use vzorek::qmc::halton_f32;
 use vzorek::warp::{pdf_cosine_hemisphere, sample_cosine_hemisphere};
 
 /// Bins the static distribution has room for.
@@ -38,14 +38,14 @@ fn main() -> ! {
     interrupt::free(|cs| LIGHTS.borrow(cs).replace(Some(lights)));
     let mut chosen = [0u32; LIGHT_POWER.len()];
     for index in 0..64u64 {
-        let u = radical_inverse_f32(PRIMES[0], index);
+        let u = halton_f32(0, index);
         let Some(light) =
             interrupt::free(|cs| LIGHTS.borrow(cs).borrow().as_ref().map(|d| d.sample(u)))
         else {
             continue;
         };
         chosen[light.index] += 1;
-        let u2 = Vec2::new(radical_inverse_f32(PRIMES[1], index), light.reused);
+        let u2 = Vec2::new(halton_f32(1, index), light.reused);
         let w = sample_cosine_hemisphere(u2);
         if index < 4 {
             // Thousandths as integers: `{}` on an f32 would link core's float formatting,
