@@ -22,6 +22,7 @@
 mod brdf;
 mod check;
 mod distribution;
+mod estimation;
 mod foundation;
 mod inputs;
 mod qmc;
@@ -48,6 +49,7 @@ pub fn for_each_value(mut sink: impl FnMut(&'static str, u32)) {
     distribution::emit(&mut out);
     sampler::emit(&mut out);
     brdf::emit(&mut out);
+    estimation::emit(&mut out);
 }
 
 /// The number of values [`for_each_value`] produces.
