@@ -6,8 +6,9 @@
 #
 #   bash .ci/targets.sh          # the check (about a minute on a warm cache)
 #   bash .ci/targets.sh --long   # plus the same vectors under other code generation:
-#                                # host with +fma / target-cpu=native, wasm with simd128,
-#                                # Cortex-M with the unoptimised dev profile
+#                                # host with +fma / target-cpu=native (and a negative control
+#                                # that forces FMA contraction and must fail), wasm with
+#                                # simd128, Cortex-M at opt-level s and in the dev profile
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -76,31 +77,44 @@ no_fused_multiply_add() {
 step "x86_64 (host): golden vectors"
 cargo test --release -p vzorek-golden
 if $long; then
-  for flags in "-C target-feature=+fma" "-C target-cpu=native"; do
-    step "host with RUSTFLAGS='$flags'"
-    RUSTFLAGS="$flags" CARGO_TARGET_DIR="$root/target/golden-flags" \
+  for flags in "fma:-C target-feature=+fma" "native:-C target-cpu=native"; do
+    step "host with RUSTFLAGS='${flags#*:}'"
+    dir=$root/target/golden-${flags%%:*}
+    RUSTFLAGS="${flags#*:}" CARGO_TARGET_DIR="$dir" \
       cargo test --release -p vzorek-golden --test golden
-    for test_binary in "$root"/target/golden-flags/release/deps/golden-*; do
-      [[ $test_binary == *.d ]] || no_fused_multiply_add "$test_binary" '\svfn?m(add|sub)'
-    done
+    # The test binary just run (the newest golden-<hash> executable).
+    test_binary=$(ls -t "$dir"/release/deps/golden-* | grep -v '\.d$' | head -1)
+    no_fused_multiply_add "$test_binary" '\svfn?m(add|sub)'
   done
+  step "negative control: with FMA contraction forced on, the host check must FAIL"
+  # LLVM fuses a*b+c only when told to; Rust never does by default. Forcing it shows the
+  # golden vectors would catch an FMA anywhere (the first difference is in chi2).
+  if RUSTFLAGS="-C target-feature=+fma -C llvm-args=--fp-contract=fast" \
+    CARGO_TARGET_DIR="$root/target/golden-contract" \
+    cargo test --release -p vzorek-golden --test golden -- --exact \
+    every_golden_value_matches_the_stored_bits >"$root/target/golden-contract.log" 2>&1; then
+    echo "forced FMA contraction went unnoticed: the golden vectors lack teeth" >&2
+    exit 1
+  fi
+  grep -m1 -o 'value #[0-9]* ([^)]*) is 0x[0-9a-f]*, but line [0-9]* stores [^ ]* 0x[0-9a-f]*' \
+    "$root/target/golden-contract.log" || { echo "it failed for another reason" >&2; exit 1; }
 fi
 
 wasm_dir=$root/examples/wasm
-wasm_out=$wasm_dir/target/wasm32-unknown-unknown/release/vzorek_wasm.wasm
 mkdir -p "$root/target/targets"
-build_wasm() { # <output name> <cargo args...>
-  local name=$1; shift
-  (cd "$wasm_dir" && cargo build --release --target wasm32-unknown-unknown "$@")
-  cp "$wasm_out" "$root/target/targets/$name"
+build_wasm() { # <output name> <cargo target dir> <cargo args...>
+  local name=$1 target_dir=$2
+  shift 2
+  (cd "$wasm_dir" && cargo build --release --target wasm32-unknown-unknown --target-dir "$target_dir" "$@")
+  cp "$target_dir/wasm32-unknown-unknown/release/vzorek_wasm.wasm" "$root/target/targets/$name"
 }
 
 step "wasm32 (Node): golden vectors, and the C-ABI exports replayed from JS"
-build_wasm vzorek_golden.wasm --features golden
+build_wasm vzorek_golden.wasm "$wasm_dir/target" --features golden
 node "$wasm_dir/check-golden.mjs" "$root/target/targets/vzorek_golden.wasm"
 
 step "wasm32: the small module (Halton, Discrete1D, cosine hemisphere) within 10 KB"
-build_wasm vzorek.wasm
+build_wasm vzorek.wasm "$wasm_dir/target"
 wasm_size=$(wc -c <"$root/target/targets/vzorek.wasm")
 echo "vzorek.wasm: $wasm_size bytes"
 [ "$wasm_size" -le 10240 ] || { echo "vzorek.wasm exceeds its 10 KB budget" >&2; exit 1; }
@@ -111,26 +125,32 @@ node -e '
 ' "$root/target/targets/vzorek.wasm"
 
 step "wasm32: the JS env-map example"
-build_wasm vzorek_envmap.wasm --features envmap
+build_wasm vzorek_envmap.wasm "$wasm_dir/target" --features envmap
 node "$wasm_dir/envmap-example.mjs" "$root/target/targets/vzorek_envmap.wasm"
 if $long; then
   step "wasm32 with simd128"
   RUSTFLAGS="-C target-feature=+simd128" \
-    build_wasm vzorek_golden_simd128.wasm --features golden --target-dir "$wasm_dir/target/simd128"
+    build_wasm vzorek_golden_simd128.wasm "$wasm_dir/target/simd128" --features golden
   node "$wasm_dir/check-golden.mjs" "$root/target/targets/vzorek_golden_simd128.wasm"
 fi
 
 step "Cortex-M4F (QEMU mps2-an386) and Cortex-M0 (QEMU microbit): golden vectors"
-profiles=(release)
-$long && profiles+=(dev)
-for profile in "${profiles[@]}"; do
-  for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
-    # The runner in examples/cortex-m/.cargo/config.toml starts QEMU; its exit status is
-    # the check's. The timeout turns a hang (e.g. a HardFault loop) into a failure.
-    (cd "$root/examples/cortex-m" &&
-      timeout 600 cargo run --profile "$profile" --target "$target" --bin vzorek-cortex-m)
-  done
+for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
+  # The runner in examples/cortex-m/.cargo/config.toml starts QEMU; its exit status is the
+  # check's. The timeout turns a hang (e.g. a HardFault loop) into a failure.
+  (cd "$root/examples/cortex-m" &&
+    timeout 600 cargo run --release --target "$target" --bin vzorek-cortex-m)
 done
+if $long; then
+  step "Cortex-M with other code generation: opt-level s (both), dev profile (M4F only)"
+  for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
+    (cd "$root/examples/cortex-m" && CARGO_PROFILE_RELEASE_OPT_LEVEL=s timeout 600 \
+      cargo run --release --target "$target" --bin vzorek-cortex-m --target-dir target/opt-s)
+  done
+  # Without LTO and with debug assertions the image outgrows the micro:bit's 256 KiB.
+  (cd "$root/examples/cortex-m" &&
+    timeout 600 cargo run --target thumbv7em-none-eabihf --bin vzorek-cortex-m)
+fi
 
 step "Cortex-M: the minimal firmware (static Discrete1D + Halton + cosine hemisphere)"
 for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
