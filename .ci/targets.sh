@@ -74,6 +74,14 @@ no_fused_multiply_add() {
   [ "$count" = 0 ]
 }
 
+step "formatting and lints of the crates outside the root workspace"
+(cd examples/wasm && cargo fmt --check &&
+  cargo clippy --release --target wasm32-unknown-unknown --all-features -- -D warnings)
+(cd examples/cortex-m && cargo fmt --check &&
+  for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
+    cargo clippy --release --target "$target" --bins -- -D warnings
+  done)
+
 step "x86_64 (host): golden vectors"
 cargo test --release -p vzorek-golden
 if $long; then
