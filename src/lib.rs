@@ -15,9 +15,48 @@
 //!
 //! ## Where each topic of the lecture lives
 //!
-//! | lecture topic | item |
-//! |---|---|
-//! | random numbers | [`rng::Pcg32`], [`fixed`] |
+//! The crate implements the techniques of a lecture on variance reduction in Monte Carlo
+//! image synthesis. Each topic, in the lecture's order, and the item that implements it:
+//!
+//! | § | lecture topic | item |
+//! |---|---|---|
+//! | 1 | importance sampling: divide by the density that was really sampled | [`estimate::importance_weight`], every `pdf_*` in [`warp`] |
+//! | 1 | control variates, `∫f = ∫(f − g) + ∫g` | [`estimate::ControlVariate`] |
+//! | 1 | plain Monte Carlo estimate, variance, standard error | [`estimate::monte_carlo`], [`estimate::RunningStats`] |
+//! | 2 | stratified sampling (jittered strata, 1D and 2D) | [`stratify::jittered`], [`stratify::stratified_1d`], [`stratify::stratified_2d`], [`sampler::Stratified`], [`estimate::stratified`] |
+//! | 2 | N-rooks / Latin hypercube | [`stratify::latin_hypercube`], [`sampler::LatinHypercube`] |
+//! | 3 | star discrepancy `D*` (and L2-star, Warnock) | [`discrepancy::star_discrepancy_1d`], [`discrepancy::star_discrepancy_2d`], [`discrepancy::l2_star_discrepancy`] |
+//! | 3 | radical inverse / van der Corput, exact in integers | [`qmc::radical_inverse`], [`qmc::radical_inverse_f32`], [`qmc::van_der_corput`], [`qmc::inverse_radical_inverse`] |
+//! | 3 | Halton sequence | [`qmc::halton_f32`], [`qmc::halton`], [`sampler::Halton`] (pixel-indexed, scrambled) |
+//! | 3 | Hammersley point set, padded Hammersley | [`qmc::hammersley_2d`], [`qmc::hammersley`], [`sampler::Hammersley`], [`stratify::shuffle`] |
+//! | 3 | randomised QMC (scrambling) | [`qmc::radical_inverse_permuted`], [`qmc::radical_inverse_owen`], [`qmc::owen_scramble_base2`], [`qmc::cranley_patterson`], [`sampler::Sobol`] |
+//! | 3 | one interface for all sample streams | [`sampler::Sampler`], [`sampler::SamplePattern`] |
+//! | 4 | 1D discrete distribution, CDF + binary search | [`distribution::Discrete1D`] |
+//! | 4 | 2D discrete: marginal row, conditional column | [`distribution::Discrete2D`] |
+//! | 4 | environment map (sin θ weighting, pdf per steradian) | [`distribution::EnvMap`] |
+//! | 4 | 1D / 2D continuous by inversion | [`continuous::CdfInversion`], [`distribution::PiecewiseConstant1D`], [`distribution::PiecewiseConstant2D`] |
+//! | 4 | rejection sampling and its efficiency | [`continuous::RejectionSampler`], [`continuous::RejectionTally`] |
+//! | 4 | disk: WRONG `r = u`, RIGHT `r = √u`, concentric | [`warp::sample_uniform_disk_polar`], [`warp::sample_uniform_disk_concentric`] |
+//! | 4 | more warps (Dutré's compendium): hemisphere, sphere, cone, triangle | [`warp::sample_uniform_hemisphere`], [`warp::sample_uniform_sphere`], [`warp::sample_uniform_cone`], [`warp::sample_uniform_triangle`] |
+//! | 5 | diffuse: cosine-weighted hemisphere, pdf `cos θ / π` | [`warp::sample_cosine_hemisphere`], [`warp::sample_cosine_hemisphere_polar`] (the lecture's formula) |
+//! | 5 | glossy: Phong lobe, pdf `(n+1)/(2π) cosⁿα` | [`warp::sample_phong_lobe`], [`warp::pdf_phong_lobe`] |
+//! | 5 | frame with the normal (or ω_r) as z | [`frame::Frame`] |
+//! | 5 | physically plausible Phong BRDF, `ρ_d + ρ_s ≤ 1` | [`brdf::Phong`], [`brdf::glossy_albedo`] |
+//! | 5 | component selection by reflectance; the slide's `pdf × pd` read as Russian roulette | [`brdf::Selection::Reflectance`], [`brdf::Selection::ReflectanceWithAbsorption`] |
+//! | 5 | component selection by value (as in Embree), a one-sample MIS estimate | [`brdf::Selection::Value`] |
+//! | — | combining strategies: MIS balance and power heuristics | [`estimate::balance_heuristic`], [`estimate::power_heuristic`] |
+//! | — | proving a sampler matches its pdf (χ² goodness of fit) | [`chi2::pearson_test`], `chi2::Chi2Test` (feature `alloc`) |
+//! | — | random bits | [`rng::Pcg32`], [`rng::RandomBits`], [`fixed`] |
+//!
+//! ## Where a new piece goes
+//!
+//! * a warp: its own file in `src/warp/`, as a `sample_`/`pdf_`/`invert_` trio, plus a χ²
+//!   test in `tests/chi2_warps.rs`;
+//! * a distribution: `src/distribution/`, on top of the fixed-point CDF table in `table.rs`;
+//! * a sampler: `src/sampler/`, as a pure [`sampler::SamplePattern`] keyed by
+//!   (pixel, index, dimension), with the stateful [`sampler::Sampler`] layer on top;
+//! * a BRDF: `src/brdf/`, with `eval`, `sample`, `pdf` and an unbiasedness test against a
+//!   quadrature of its albedo.
 //!
 //! ## Features
 //!
