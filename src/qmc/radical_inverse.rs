@@ -52,60 +52,124 @@ fn fraction_floor_u64(r: u64, d: u64, inv_d: f64) -> u32 {
     quotient as u32
 }
 
-/// The reversed digits `R`, the power `bⁿ` and `≈ 1/bⁿ` of a 32-bit index in base `base ≥ 3`.
+/// The reversed digits `R`, the power `P` and `≈ 1/P` of a 32-bit index, taking the digits
+/// `chunk`-ary: `chunk = b^k` and `reverse_chunk` reverses the `k` base-`b` digits of a
+/// chunk (`k = 1`: `chunk = b` and the identity).
 ///
-/// `bⁿ ≤ base · index < 2⁶⁴`, so nothing overflows.
+/// A last chunk with fewer than `k` digits is padded with zeros, which only appends zero
+/// digits to `Φ = R/P`. `P ≤ chunk · index < 2⁶⁴` for `chunk ≤ 2³²`, so nothing overflows.
 #[inline(always)]
-fn reversed_digits_u32(base: u32, mut index: u32) -> (u64, u64, f64) {
-    let b = base as u64;
-    let inv_base = 1.0 / base as f64;
+fn reversed_digits_u32(
+    chunk: u32,
+    mut index: u32,
+    reverse_chunk: impl Fn(u32) -> u32,
+) -> (u64, u64, f64) {
+    let inv_chunk = 1.0 / chunk as f64;
     let (mut reversed, mut power, mut inv_power) = (0u64, 1u64, 1.0f64);
     while index != 0 {
-        let next = index / base;
-        let digit = index - next * base;
-        reversed = reversed * b + digit as u64;
-        power *= b;
-        inv_power *= inv_base;
+        let next = index / chunk;
+        let digits = index - next * chunk;
+        reversed = reversed * chunk as u64 + reverse_chunk(digits) as u64;
+        power *= chunk as u64;
+        inv_power *= inv_chunk;
         index = next;
     }
     (reversed, power, inv_power)
 }
 
-/// [`reversed_digits_u32`] for any `u64` index: `bⁿ ≤ base · index < 2⁹⁶`.
+/// [`reversed_digits_u32`] for any `u64` index: `P ≤ chunk · index < 2⁹⁶`.
 #[inline(always)]
-fn reversed_digits_u64(base: u32, mut index: u64) -> (u128, u128, f64) {
-    let b = base as u64;
-    let inv_base = 1.0 / base as f64;
+fn reversed_digits_u64(
+    chunk: u32,
+    mut index: u64,
+    reverse_chunk: impl Fn(u32) -> u32,
+) -> (u128, u128, f64) {
+    let c = chunk as u64;
+    let inv_chunk = 1.0 / chunk as f64;
     let (mut reversed, mut power, mut inv_power) = (0u128, 1u128, 1.0f64);
     while index != 0 {
-        let next = index / b;
-        let digit = index - next * b;
-        reversed = reversed * b as u128 + digit as u128;
-        power *= b as u128;
-        inv_power *= inv_base;
+        let next = index / c;
+        let digits = (index - next * c) as u32;
+        reversed = reversed * c as u128 + reverse_chunk(digits) as u128;
+        power *= c as u128;
+        inv_power *= inv_chunk;
         index = next;
     }
     (reversed, power, inv_power)
 }
 
-/// The exact radical inverse for a base `≥ 3`; inlined into every caller so a constant
-/// base turns each division into a multiplication.
+/// The exact radical inverse for a base `≥ 3`, from `chunk = b^k` and a reversal of `k`
+/// digits; inlined into every caller so a constant chunk turns each division into a
+/// multiplication.
 #[inline(always)]
-fn radical_inverse_general(base: u32, index: u64) -> u32 {
+fn radical_inverse_chunked(chunk: u32, index: u64, reverse_chunk: impl Fn(u32) -> u32) -> u32 {
     if index <= u32::MAX as u64 {
-        let (reversed, power, inv_power) = reversed_digits_u32(base, index as u32);
+        let (reversed, power, inv_power) = reversed_digits_u32(chunk, index as u32, reverse_chunk);
         fraction_floor_u64(reversed, power, inv_power)
     } else {
-        let (reversed, power, inv_power) = reversed_digits_u64(base, index);
+        let (reversed, power, inv_power) = reversed_digits_u64(chunk, index, reverse_chunk);
         fraction_floor(reversed, power, inv_power).0
     }
 }
 
+/// The exact radical inverse for a base `≥ 3`, one digit at a time.
+#[inline(always)]
+fn radical_inverse_general(base: u32, index: u64) -> u32 {
+    radical_inverse_chunked(base, index, |digit| digit)
+}
+
+/// The largest `k ≥ 1` with `base^k ≤ 256`: digits per table lookup for a constant base.
+const fn digits_per_chunk(base: u32) -> u32 {
+    if base < 2 {
+        return 1;
+    }
+    let mut digits = 1;
+    let mut power = base as u64 * base as u64;
+    while power <= 256 {
+        power *= base as u64;
+        digits += 1;
+    }
+    digits
+}
+
+/// Reversals of every `k`-digit chunk in a constant base, built at compile time.
+struct ChunkReversal<const BASE: u32>;
+
+impl<const BASE: u32> ChunkReversal<BASE> {
+    const DIGITS: u32 = digits_per_chunk(BASE);
+    /// `BASE^DIGITS`, at most 256 when `DIGITS > 1`.
+    const CHUNK: u32 = BASE.pow(Self::DIGITS);
+    /// `TABLE[c]` = the `DIGITS` base-`BASE` digits of `c` in reverse order.
+    const TABLE: [u8; 256] = reversal_table(BASE, Self::DIGITS);
+}
+
+/// See [`ChunkReversal::TABLE`]; all zeros when `digits = 1` (the table is not used then).
+const fn reversal_table(base: u32, digits: u32) -> [u8; 256] {
+    let mut table = [0u8; 256];
+    if digits < 2 {
+        return table;
+    }
+    let chunk = base.pow(digits);
+    let mut c = 0;
+    while c < chunk {
+        let (mut value, mut reversed, mut k) = (c, 0, 0);
+        while k < digits {
+            reversed = reversed * base + value % base;
+            value /= base;
+            k += 1;
+        }
+        table[c as usize] = reversed as u8;
+        c += 1;
+    }
+    table
+}
+
 /// The radical inverse in a base known at compile time: `⌊Φ_BASE(index) · 2³²⌋`.
 ///
-/// The same exact result as [`radical_inverse`], with the base a constant so the compiler
-/// replaces every division by a multiplication. `BASE = 2` is a bit reversal; `BASE < 2`
-/// returns 0.
+/// The same exact result as [`radical_inverse`], with the base a constant: every division
+/// by it is a multiplication, and for bases up to 13 the digits are taken `k` at a time
+/// (`BASE^k ≤ 256`: 5 digits in base 3, 3 in base 5, 2 in bases 7–13) and reversed by a
+/// 256-byte table built at compile time. `BASE = 2` is a bit reversal; `BASE < 2` returns 0.
 ///
 /// ```
 /// use vzorek::qmc::{radical_inverse, radical_inverse_base};
@@ -117,7 +181,10 @@ pub fn radical_inverse_base<const BASE: u32>(index: u64) -> u32 {
     match BASE {
         0 | 1 => 0,
         2 => (index as u32).reverse_bits(),
-        _ => radical_inverse_general(BASE, index),
+        _ if ChunkReversal::<BASE>::DIGITS == 1 => radical_inverse_general(BASE, index),
+        _ => radical_inverse_chunked(ChunkReversal::<BASE>::CHUNK, index, |chunk| {
+            ChunkReversal::<BASE>::TABLE[chunk as usize] as u32
+        }),
     }
 }
 
@@ -183,7 +250,7 @@ pub fn radical_inverse_u64(base: u32, index: u64) -> u64 {
         0 | 1 => 0,
         2 => index.reverse_bits(),
         _ => {
-            let (reversed, power, inv_power) = reversed_digits_u64(base, index);
+            let (reversed, power, inv_power) = reversed_digits_u64(base, index, |digit| digit);
             let (high, remainder) = fraction_floor(reversed, power, inv_power);
             let (low, _) = fraction_floor(remainder, power, inv_power);
             ((high as u64) << 32) | low as u64
