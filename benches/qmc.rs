@@ -2,17 +2,23 @@
 //! against the lecture's floating-point loop, a bare bit reversal, the `halton` crate and
 //! `sobol_burley`, all in the same criterion groups.
 //!
-//! `cargo bench --bench qmc -- --warm-up-time 1 --measurement-time 2`
+//! Time: `taskset -c 1 cargo bench --bench qmc -- --warm-up-time 1 --measurement-time 2`.
+//! Instructions (repeatable on a loaded machine): build with `cargo bench --bench qmc
+//! --no-run`, then run the binary under `valgrind --tool=callgrind` with
+//! `VZOREK_QMC_INSTRUCTIONS=1`, which calls every variant once instead of running criterion;
+//! `callgrind_annotate --inclusive=yes` then gives each `qmc::variant_*` function's count
+//! for one batch.
 //!
-//! Every measurement evaluates `BATCH` consecutive indices from `FIRST_INDEX` (about 10⁶, a
-//! renderer's sample index: 21 bits, 13 base-3 digits); criterion reports time per index.
+//! Every variant evaluates `BATCH` consecutive indices from `FIRST_INDEX` (2²⁰, about a
+//! renderer's sample index: 13 base-3 digits); criterion reports time per batch.
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput};
 use std::hint::black_box;
 use vzorek::qmc;
 
 const FIRST_INDEX: u64 = 1 << 20;
 const BATCH: u64 = 1024;
+const BASES_8D: [i32; 8] = [2, 3, 5, 7, 11, 13, 17, 19];
 
 /// The lecture's `RadicalInverse`, transcribed: accumulates digits in `f64`.
 #[inline(always)]
@@ -30,162 +36,146 @@ fn slide_radical_inverse(base: i32, mut i: i32) -> f64 {
 
 /// Runs `f` over the batch and folds the outputs' bits so nothing is optimized away.
 #[inline(always)]
-fn over_batch(mut f: impl FnMut(u64) -> u32) -> u32 {
+fn over_batch(first: u64, mut f: impl FnMut(u64) -> u32) -> u32 {
     let mut acc = 0u32;
-    for i in FIRST_INDEX..FIRST_INDEX + BATCH {
+    for i in first..first + BATCH {
         acc = acc.rotate_left(1) ^ f(black_box(i));
     }
     acc
 }
 
-fn one_base(c: &mut Criterion, base: u32, group_name: &str) {
-    let mut group = c.benchmark_group(group_name);
-    group.throughput(Throughput::Elements(BATCH));
-    group.bench_function("vzorek radical_inverse_f32 (runtime base)", |b| {
-        b.iter(|| over_batch(|i| qmc::radical_inverse_f32(black_box(base), i).to_bits()))
-    });
-    group.bench_function("vzorek radical_inverse (runtime base, u32)", |b| {
-        b.iter(|| over_batch(|i| qmc::radical_inverse(black_box(base), i)))
-    });
-    group.bench_function("vzorek radical_inverse_base (constant base, u32)", |b| {
-        b.iter(|| {
-            over_batch(|i| match base {
-                2 => qmc::radical_inverse_base::<2>(i),
-                _ => qmc::radical_inverse_base::<3>(i),
-            })
-        })
-    });
-    group.bench_function("slide f64 loop (runtime base)", |b| {
-        b.iter(|| {
-            over_batch(|i| {
-                (slide_radical_inverse(black_box(base as i32), i as i32) as f32).to_bits()
-            })
-        })
-    });
-    group.bench_function("slide f64 loop (constant base)", |b| {
-        b.iter(|| {
-            over_batch(|i| {
-                let x = match base {
-                    2 => slide_radical_inverse(2, i as i32),
-                    _ => slide_radical_inverse(3, i as i32),
-                };
-                (x as f32).to_bits()
-            })
-        })
-    });
-    if base == 2 {
-        group.bench_function("bare reverse_bits -> f32", |b| {
-            b.iter(|| over_batch(|i| vzorek::fixed::to_f32((i as u32).reverse_bits()).to_bits()))
-        });
-    }
-    group.bench_function("halton::number", |b| {
-        b.iter(|| {
-            over_batch(|i| (halton::number(black_box(base as u8), i as usize) as f32).to_bits())
-        })
-    });
-    group.bench_function("halton::Sequence (iterator)", |b| {
-        b.iter(|| {
-            let mut sequence = halton::Sequence::new(black_box(base as u8));
-            sequence.nth(FIRST_INDEX as usize - 1);
-            let mut acc = 0u32;
-            for x in sequence.take(BATCH as usize) {
-                acc = acc.rotate_left(1) ^ (x as f32).to_bits();
+#[inline(always)]
+fn fold8(p: [f32; 8]) -> u32 {
+    p.iter().fold(0u32, |a, x| a.rotate_left(3) ^ x.to_bits())
+}
+
+/// `(group, name, function over one batch)`.
+type Variant = (&'static str, &'static str, fn(u64) -> u32);
+
+/// Defines one `#[inline(never)]` function per variant (so callgrind can count it) and the
+/// table of `(group, name, function)`.
+macro_rules! variants {
+    ($($fn_name:ident, $group:literal, $name:literal, |$i:ident| $body:expr;)*) => {
+        $(
+            #[inline(never)]
+            fn $fn_name(first: u64) -> u32 {
+                over_batch(first, |$i| $body)
             }
-            acc
-        })
-    });
-    group.bench_function("sobol_burley::sample (1 dimension)", |b| {
-        b.iter(|| over_batch(|i| sobol_burley::sample(i as u32, black_box(0), 7).to_bits()))
-    });
-    group.finish();
+        )*
+        const VARIANTS: &[Variant] = &[$(($group, $name, $fn_name)),*];
+    };
 }
 
-fn radical_inverse_base2(c: &mut Criterion) {
-    one_base(c, 2, "radical_inverse_base2");
+#[inline(never)]
+fn variant_halton_sequence(first: u64, base: u8) -> u32 {
+    let mut sequence = halton::Sequence::new(black_box(base));
+    sequence.nth(first as usize - 1);
+    let mut acc = 0u32;
+    for x in sequence.take(BATCH as usize) {
+        acc = acc.rotate_left(1) ^ (x as f32).to_bits();
+    }
+    acc
 }
 
-fn radical_inverse_base3(c: &mut Criterion) {
-    one_base(c, 3, "radical_inverse_base3");
+fn variant_halton_sequence_base2(first: u64) -> u32 {
+    variant_halton_sequence(first, 2)
 }
 
-const BASES_8D: [i32; 8] = [2, 3, 5, 7, 11, 13, 17, 19];
-
-fn halton_8d(c: &mut Criterion) {
-    let mut group = c.benchmark_group("halton_8d");
-    group.throughput(Throughput::Elements(BATCH));
-    let fold = |p: [f32; 8]| p.iter().fold(0u32, |a, x| a.rotate_left(3) ^ x.to_bits());
-    group.bench_function("vzorek halton::<8> (constant bases)", |b| {
-        b.iter(|| over_batch(|i| fold(qmc::halton::<8>(i))))
-    });
-    group.bench_function("vzorek halton_f32 (runtime dimension)", |b| {
-        b.iter(|| over_batch(|i| fold(core::array::from_fn(|d| qmc::halton_f32(black_box(d), i)))))
-    });
-    group.bench_function("slide f64 loop (runtime bases)", |b| {
-        b.iter(|| {
-            over_batch(|i| {
-                fold(core::array::from_fn(|d| {
-                    slide_radical_inverse(black_box(BASES_8D[d]), i as i32) as f32
-                }))
-            })
-        })
-    });
-    group.bench_function("slide f64 loop (constant bases)", |b| {
-        b.iter(|| {
-            over_batch(|i| {
-                fold(core::array::from_fn(|d| {
-                    slide_radical_inverse(BASES_8D[d], i as i32) as f32
-                }))
-            })
-        })
-    });
-    group.bench_function("halton::number", |b| {
-        b.iter(|| {
-            over_batch(|i| {
-                fold(core::array::from_fn(|d| {
-                    halton::number(black_box(BASES_8D[d] as u8), i as usize) as f32
-                }))
-            })
-        })
-    });
-    group.bench_function("sobol_burley::sample_4d x2", |b| {
-        b.iter(|| {
-            over_batch(|i| {
-                let a = sobol_burley::sample_4d(i as u32, black_box(0), 7);
-                let b = sobol_burley::sample_4d(i as u32, black_box(1), 7);
-                fold([a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]])
-            })
-        })
-    });
-    group.finish();
+fn variant_halton_sequence_base3(first: u64) -> u32 {
+    variant_halton_sequence(first, 3)
 }
 
-fn scrambled(c: &mut Criterion) {
-    let mut group = c.benchmark_group("scrambled");
-    group.throughput(Throughput::Elements(BATCH));
-    group.bench_function("vzorek radical_inverse_owen base 2", |b| {
-        b.iter(|| over_batch(|i| qmc::radical_inverse_owen(black_box(2), i, 7)))
-    });
-    group.bench_function("vzorek radical_inverse_owen base 3", |b| {
-        b.iter(|| over_batch(|i| qmc::radical_inverse_owen(black_box(3), i, 7)))
-    });
-    group.bench_function("vzorek radical_inverse_permuted base 3", |b| {
-        b.iter(|| over_batch(|i| qmc::radical_inverse_permuted(black_box(3), i, 7)))
-    });
-    group.bench_function("vzorek radical_inverse_permuted base 19", |b| {
-        b.iter(|| over_batch(|i| qmc::radical_inverse_permuted(black_box(19), i, 7)))
-    });
-    group.bench_function(
-        "sobol_burley::sample (Owen-scrambled Sobol, 1 dimension)",
-        |b| b.iter(|| over_batch(|i| sobol_burley::sample(i as u32, black_box(0), 7).to_bits())),
-    );
-    group.finish();
+variants! {
+    variant_b2_vzorek_f32, "radical_inverse_base2", "vzorek radical_inverse_f32 (runtime base)",
+        |i| qmc::radical_inverse_f32(black_box(2), i).to_bits();
+    variant_b2_vzorek_const, "radical_inverse_base2", "vzorek radical_inverse_base::<2> (u32)",
+        |i| qmc::radical_inverse_base::<2>(i);
+    variant_b2_slide_runtime, "radical_inverse_base2", "slide f64 loop (runtime base)",
+        |i| (slide_radical_inverse(black_box(2), i as i32) as f32).to_bits();
+    variant_b2_slide_const, "radical_inverse_base2", "slide f64 loop (constant base)",
+        |i| (slide_radical_inverse(2, i as i32) as f32).to_bits();
+    variant_b2_bare_reverse_bits, "radical_inverse_base2", "bare reverse_bits -> f32",
+        |i| vzorek::fixed::to_f32((i as u32).reverse_bits()).to_bits();
+    variant_b2_halton_number, "radical_inverse_base2", "halton::number",
+        |i| (halton::number(black_box(2), i as usize) as f32).to_bits();
+    variant_b2_sobol, "radical_inverse_base2", "sobol_burley::sample (1 dimension)",
+        |i| sobol_burley::sample(i as u32, black_box(0), 7).to_bits();
+    variant_b3_vzorek_f32, "radical_inverse_base3", "vzorek radical_inverse_f32 (runtime base)",
+        |i| qmc::radical_inverse_f32(black_box(3), i).to_bits();
+    variant_b3_vzorek_const, "radical_inverse_base3", "vzorek radical_inverse_base::<3> (u32)",
+        |i| qmc::radical_inverse_base::<3>(i);
+    variant_b3_vzorek_large_base, "radical_inverse_base3", "vzorek radical_inverse base 8161 (no table)",
+        |i| qmc::radical_inverse(black_box(8161), i);
+    variant_b3_slide_runtime, "radical_inverse_base3", "slide f64 loop (runtime base)",
+        |i| (slide_radical_inverse(black_box(3), i as i32) as f32).to_bits();
+    variant_b3_slide_const, "radical_inverse_base3", "slide f64 loop (constant base)",
+        |i| (slide_radical_inverse(3, i as i32) as f32).to_bits();
+    variant_b3_halton_number, "radical_inverse_base3", "halton::number",
+        |i| (halton::number(black_box(3), i as usize) as f32).to_bits();
+    variant_b3_sobol, "radical_inverse_base3", "sobol_burley::sample (1 dimension)",
+        |i| sobol_burley::sample(i as u32, black_box(1), 7).to_bits();
+    variant_h8_vzorek_const, "halton_8d", "vzorek halton::<8> (constant bases)",
+        |i| fold8(qmc::halton::<8>(i));
+    variant_h8_vzorek_runtime, "halton_8d", "vzorek halton_f32 (runtime dimension)",
+        |i| fold8(core::array::from_fn(|d| qmc::halton_f32(black_box(d), i)));
+    variant_h8_slide_runtime, "halton_8d", "slide f64 loop (runtime bases)",
+        |i| fold8(core::array::from_fn(|d| slide_radical_inverse(black_box(BASES_8D[d]), i as i32) as f32));
+    variant_h8_slide_const, "halton_8d", "slide f64 loop (constant bases)",
+        |i| fold8(core::array::from_fn(|d| slide_radical_inverse(BASES_8D[d], i as i32) as f32));
+    variant_h8_halton_number, "halton_8d", "halton::number",
+        |i| fold8(core::array::from_fn(|d| halton::number(black_box(BASES_8D[d] as u8), i as usize) as f32));
+    variant_h8_sobol, "halton_8d", "sobol_burley::sample_4d x2",
+        |i| {
+            let a = sobol_burley::sample_4d(i as u32, black_box(0), 7);
+            let b = sobol_burley::sample_4d(i as u32, black_box(1), 7);
+            fold8([a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]])
+        };
+    variant_s_owen2, "scrambled", "vzorek radical_inverse_owen base 2",
+        |i| qmc::radical_inverse_owen(black_box(2), i, 7);
+    variant_s_owen3, "scrambled", "vzorek radical_inverse_owen base 3",
+        |i| qmc::radical_inverse_owen(black_box(3), i, 7);
+    variant_s_permuted3, "scrambled", "vzorek radical_inverse_permuted base 3",
+        |i| qmc::radical_inverse_permuted(black_box(3), i, 7);
+    variant_s_permuted19, "scrambled", "vzorek radical_inverse_permuted base 19",
+        |i| qmc::radical_inverse_permuted(black_box(19), i, 7);
+    variant_s_sobol, "scrambled", "sobol_burley::sample (Owen-scrambled Sobol, 1 dimension)",
+        |i| sobol_burley::sample(i as u32, black_box(0), 7).to_bits();
 }
 
-criterion_group!(
-    benches,
-    radical_inverse_base2,
-    radical_inverse_base3,
-    halton_8d,
-    scrambled
-);
-criterion_main!(benches);
+const SEQUENCES: &[Variant] = &[
+    (
+        "radical_inverse_base2",
+        "halton::Sequence (iterator)",
+        variant_halton_sequence_base2,
+    ),
+    (
+        "radical_inverse_base3",
+        "halton::Sequence (iterator)",
+        variant_halton_sequence_base3,
+    ),
+];
+
+fn main() {
+    let all = || VARIANTS.iter().chain(SEQUENCES);
+    if std::env::var_os("VZOREK_QMC_INSTRUCTIONS").is_some() {
+        for (_, _, run) in all() {
+            black_box(run(black_box(FIRST_INDEX)));
+        }
+        return;
+    }
+    let mut criterion = Criterion::default().configure_from_args();
+    for group_name in [
+        "radical_inverse_base2",
+        "radical_inverse_base3",
+        "halton_8d",
+        "scrambled",
+    ] {
+        let mut group = criterion.benchmark_group(group_name);
+        group.throughput(Throughput::Elements(BATCH));
+        for (_, name, run) in all().filter(|(g, _, _)| *g == group_name) {
+            group.bench_function(*name, |b| b.iter(|| run(black_box(FIRST_INDEX))));
+        }
+        group.finish();
+    }
+    criterion.final_summary();
+}

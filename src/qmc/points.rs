@@ -9,7 +9,7 @@
 //! `i/N` is `⌊i·2³²/N⌋` in integers, where `i as f32 / N as f32` rounds to 1.0 for large `N`.
 
 use super::primes::{PRIME_COUNT, PRIMES};
-use super::radical_inverse::radical_inverse;
+use super::radical_inverse::{radical_inverse, radical_inverse_dispatch};
 use crate::fixed::to_f32;
 
 /// The van der Corput sequence, `⌊Φ₂(index)·2³²⌋`: the bits of `index` mirrored around the
@@ -86,7 +86,7 @@ pub fn halton_f32(dimension: usize, index: u64) -> f32 {
 /// ```
 #[inline]
 pub fn halton_point_fixed<const D: usize>(index: u64) -> [u32; D] {
-    core::array::from_fn(|dimension| halton_fixed(dimension, index))
+    core::array::from_fn(|dimension| radical_inverse_dispatch(halton_base(dimension), index))
 }
 
 /// The `D`-dimensional Halton point `index`, `(Φ₂(i), Φ₃(i), Φ₅(i), …)`, every coordinate in
@@ -100,7 +100,7 @@ pub fn halton_point_fixed<const D: usize>(index: u64) -> [u32; D] {
 /// ```
 #[inline]
 pub fn halton<const D: usize>(index: u64) -> [f32; D] {
-    core::array::from_fn(|dimension| halton_f32(dimension, index))
+    halton_point_fixed::<D>(index).map(to_f32)
 }
 
 /// The first Hammersley coordinate `i/N` as a 0.32 fraction, `⌊(i mod N)·2³²/N⌋` (< 2³²);

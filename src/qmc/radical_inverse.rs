@@ -40,15 +40,11 @@ fn fraction_floor(r: u128, d: u128, inv_d: f64) -> (u32, u128) {
 /// correction is a single 64 × 64 → 128-bit product.
 #[inline(always)]
 fn fraction_floor_u64(r: u64, d: u64, inv_d: f64) -> u32 {
-    let numerator = (r as u128) << 32;
     let estimate = r as f64 * inv_d * TWO_POW_32;
-    let mut quotient = estimate as u64;
-    let product = quotient as u128 * d as u128;
-    if product > numerator {
-        quotient -= 1;
-    } else if numerator - product >= d as u128 {
-        quotient += 1;
-    }
+    // In [0, 2³² + 1): the signed conversion is exact and a single instruction on most targets.
+    let quotient = estimate as i64;
+    let remainder = (((r as u128) << 32) as i128) - quotient as i128 * d as i128;
+    let quotient = quotient - (remainder < 0) as i64 + (remainder >= d as i128) as i64;
     quotient as u32
 }
 
@@ -183,7 +179,8 @@ pub fn radical_inverse_base<const BASE: u32>(index: u64) -> u32 {
         2 => (index as u32).reverse_bits(),
         _ if ChunkReversal::<BASE>::DIGITS == 1 => radical_inverse_general(BASE, index),
         _ => radical_inverse_chunked(ChunkReversal::<BASE>::CHUNK, index, |chunk| {
-            ChunkReversal::<BASE>::TABLE[chunk as usize] as u32
+            // `chunk < CHUNK ≤ 256`: the mask only removes the bounds check.
+            ChunkReversal::<BASE>::TABLE[(chunk & 0xff) as usize] as u32
         }),
     }
 }
@@ -220,6 +217,24 @@ macro_rules! dispatch_constant_bases {
 /// ```
 #[inline]
 pub fn radical_inverse(base: u32, index: u64) -> u32 {
+    // Base 2 inline at every call site; the other bases behind one call.
+    if base == 2 {
+        (index as u32).reverse_bits()
+    } else {
+        radical_inverse_not_base2(base, index)
+    }
+}
+
+#[inline(never)]
+fn radical_inverse_not_base2(base: u32, index: u64) -> u32 {
+    radical_inverse_dispatch(base, index)
+}
+
+/// [`radical_inverse`] as one `match` over the first 16 primes, always inlined: where the
+/// base is a compile-time constant (the coordinates of [`crate::qmc::halton`]) the match
+/// folds away and leaves the constant-base code.
+#[inline(always)]
+pub(crate) fn radical_inverse_dispatch(base: u32, index: u64) -> u32 {
     dispatch_constant_bases!(base, index; 2 3 5 7 11 13 17 19 23 29 31 37 41 43 47 53)
 }
 

@@ -59,7 +59,8 @@ fn permutation_round(mut x: u32, mask: u32, bits: u32, key: u32) -> u32 {
     x = x.wrapping_mul((key >> 8) | 1) & mask;
     x ^= x >> bits.div_ceil(2);
     x = x.wrapping_mul(0x2c9277b5) & mask;
-    let r = (key >> 27) % bits;
+    // A rotation in 0..bits by multiply-shift (no division).
+    let r = ((key >> 24) * bits) >> 8;
     if r == 0 {
         x
     } else {
@@ -67,21 +68,44 @@ fn permutation_round(mut x: u32, mask: u32, bits: u32, key: u32) -> u32 {
     }
 }
 
-/// Lengths up to this are permuted by [`rank_of_hash`].
+/// Lengths up to this are permuted by [`small_permutation`] (`16! < 2⁶⁴`).
 const SMALL_PERMUTATION: u32 = 16;
 
-/// The rank of `hash(key, index)` among `hash(key, j)`, `j < len` (ties broken by `j`): a
-/// uniformly random permutation of `0..len` if the hash is, in `O(len)`. Small lengths need
-/// it: a few rounds of cheap bijections of 2–4 bits reach the permutations unevenly.
+/// The 64-bit finalizer of SplitMix64 (G. Steele, D. Lea and C. Flood, *Fast splittable
+/// pseudorandom number generators*, 2014; constants of D. Stafford's "Mix13").
 #[inline]
-fn rank_of_hash(index: u32, len: u32, key: u32) -> u32 {
-    let own = mix32_with(key, index);
-    let mut rank = 0;
-    for j in 0..len {
-        let other = mix32_with(key, j);
-        rank += (other < own || (other == own && j < index)) as u32;
+const fn mix64(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// The value at position `index` of the permutation of `0..len` (`len ≤ 16`) whose Lehmer
+/// code is read from the 64-bit hash of `key`.
+///
+/// The hash is a fraction `u ∈ [0, 1)`; step `k` takes the digit `d = ⌊u·(len − k)⌋`, keeps
+/// `u ← frac(u·(len − k))`, and places the `d`-th smallest value not yet placed. Any `u`
+/// gives a permutation, and a uniform `u` a uniform one up to `len!/2⁶⁴ < 2⁻¹⁹`. Costs
+/// `index + 1` steps, no table.
+#[inline]
+fn small_permutation(index: u32, len: u32, key: u32) -> u32 {
+    let mut code = mix64(key as u64);
+    let mut free = (1u32 << len) - 1;
+    let mut value = 0;
+    for k in 0..=index {
+        let product = code as u128 * (len - k) as u128;
+        let mut digit = (product >> 64) as u32;
+        code = product as u64;
+        let mut remaining = free;
+        while digit > 0 {
+            remaining &= remaining - 1;
+            digit -= 1;
+        }
+        value = remaining.trailing_zeros();
+        free &= !(1 << value);
     }
-    rank
+    value
 }
 
 /// A pseudo-random permutation of `0..len`, chosen by `seed`, evaluated at `index` without
@@ -93,8 +117,8 @@ fn rank_of_hash(index: u32, len: u32, key: u32) -> u32 {
 /// permutation's cycles to `0..len` is again a permutation, and fewer than two rounds are
 /// needed on average. The bijection is four keyed rounds of add, odd multiply, xorshift and
 /// rotation (this crate's own, not Kensler's constants), then a seeded rotation modulo `len`.
-/// Lengths up to 16, which few cheap rounds reach unevenly, take the rank of the index's hash
-/// among the hashes of `0..len` instead. It is a bijection of `0..len` for every `len ≥ 1`;
+/// Lengths up to 16, which few cheap rounds reach unevenly, decode a Lehmer code read from a
+/// 64-bit hash of the seed instead. It is a bijection of `0..len` for every `len ≥ 1`;
 /// `len = 0` returns 0.
 ///
 /// ```
@@ -106,19 +130,19 @@ fn rank_of_hash(index: u32, len: u32, key: u32) -> u32 {
 /// assert!(seen.iter().all(|&s| s));
 /// assert_eq!(permute(5, 0, 7), 0);
 /// ```
-#[inline]
+#[inline(always)]
 pub fn permute(index: u32, len: u32, seed: u32) -> u32 {
     if len <= 1 {
         return 0;
     }
     let mut x = if index < len { index } else { index % len };
     if len <= SMALL_PERMUTATION {
-        return rank_of_hash(x, len, mix32(seed));
+        return small_permutation(x, len, seed);
     }
     let bits = 32 - (len - 1).leading_zeros();
     let mask = u32::MAX >> (32 - bits);
-    let h = mix32(seed);
-    let keys = [h, mix32_with(h, 1), mix32_with(h, 2), mix32_with(h, 3)];
+    let (a, b) = (mix64(seed as u64), mix64(!(seed as u64)));
+    let keys = [a as u32, (a >> 32) as u32, b as u32, (b >> 32) as u32];
     loop {
         for key in keys {
             x = permutation_round(x, mask, bits, key);
@@ -128,7 +152,7 @@ pub fn permute(index: u32, len: u32, seed: u32) -> u32 {
         }
     }
     // Rotate by a seeded offset: (x + r) mod len, without overflow.
-    let r = mix32_with(h, 6) % len;
+    let r = crate::fixed::scale_to_range(mix32(seed ^ 0x6a09_e667), len);
     if x >= len - r { x - (len - r) } else { x + r }
 }
 
@@ -156,12 +180,48 @@ fn scrambled_digits_of(
     let b = base as u64;
     let (mut numerator, mut power) = (0u64, 1u64);
     for position in 0..scrambled_digits(base) {
-        let digit = (index % b) as u32;
-        index /= b;
+        // Past the index's last digit every digit is 0; 32-bit division while it fits.
+        let digit = if index == 0 {
+            0
+        } else if index <= u32::MAX as u64 {
+            let (quotient, digit) = ((index as u32) / base, (index as u32) % base);
+            index = quotient as u64;
+            digit
+        } else {
+            let quotient = index / b;
+            let digit = (index - quotient * b) as u32;
+            index = quotient;
+            digit
+        };
         numerator = numerator * b + next_digit(position, digit) as u64;
         power *= b;
     }
     (numerator, power, index)
+}
+
+/// Calls `$f(base, …)` with `base` a literal for the first 16 primes, so that the inlined
+/// digit loop divides by multiplication, and with the runtime base otherwise.
+macro_rules! with_constant_base {
+    ($f:ident($base:expr, $($arg:expr),*)) => {
+        match $base {
+            3 => $f(3, $($arg),*),
+            5 => $f(5, $($arg),*),
+            7 => $f(7, $($arg),*),
+            11 => $f(11, $($arg),*),
+            13 => $f(13, $($arg),*),
+            17 => $f(17, $($arg),*),
+            19 => $f(19, $($arg),*),
+            23 => $f(23, $($arg),*),
+            29 => $f(29, $($arg),*),
+            31 => $f(31, $($arg),*),
+            37 => $f(37, $($arg),*),
+            41 => $f(41, $($arg),*),
+            43 => $f(43, $($arg),*),
+            47 => $f(47, $($arg),*),
+            53 => $f(53, $($arg),*),
+            other => $f(other, $($arg),*),
+        }
+    };
 }
 
 /// The 0.32 fraction at a hashed position strictly inside the cell `[r/d, (r+1)/d)`.
@@ -201,14 +261,19 @@ pub fn radical_inverse_permuted(base: u32, index: u64, seed: u32) -> u32 {
     match base {
         0 | 1 => 0,
         2 => radical_inverse(2, index) ^ base_seed,
-        _ => {
-            let (numerator, power, rest) = scrambled_digits_of(base, index, |position, digit| {
-                permute(digit, base, mix32_with(base_seed, position))
-            });
-            let tail = mix32_with(mix32_with(base_seed, u32::MAX), fold_u64(rest));
-            place_in_cell(numerator, power, tail)
-        }
+        _ => with_constant_base!(permuted_in_base(base, index, base_seed)),
     }
+}
+
+/// [`radical_inverse_permuted`] for a base `≥ 3`, inlined so a constant base divides by
+/// multiplication.
+#[inline(always)]
+fn permuted_in_base(base: u32, index: u64, base_seed: u32) -> u32 {
+    let (numerator, power, rest) = scrambled_digits_of(base, index, |position, digit| {
+        permute(digit, base, mix32_with(base_seed, position))
+    });
+    let tail = mix32_with(mix32_with(base_seed, u32::MAX), fold_u64(rest));
+    place_in_cell(numerator, power, tail)
 }
 
 /// The radical inverse with Owen's nested uniform scramble: digit `j` is permuted by
@@ -225,19 +290,25 @@ pub fn radical_inverse_permuted(base: u32, index: u64, seed: u32) -> u32 {
 /// assert_eq!(a, radical_inverse_owen(5, 7, 1));
 /// ```
 pub fn radical_inverse_owen(base: u32, index: u64, seed: u32) -> u32 {
-    let mut prefix_hash = mix32_with(seed, base);
+    let base_seed = mix32_with(seed, base);
     match base {
         0 | 1 => 0,
-        2 => owen_scramble_base2(radical_inverse(2, index), prefix_hash),
-        _ => {
-            let (numerator, power, rest) = scrambled_digits_of(base, index, |_, digit| {
-                let permuted = permute(digit, base, prefix_hash);
-                prefix_hash = mix32_with(prefix_hash, digit);
-                permuted
-            });
-            place_in_cell(numerator, power, mix32_with(prefix_hash, fold_u64(rest)))
-        }
+        2 => owen_scramble_base2(radical_inverse(2, index), base_seed),
+        _ => with_constant_base!(owen_in_base(base, index, base_seed)),
     }
+}
+
+/// [`radical_inverse_owen`] for a base `≥ 3`, inlined so a constant base divides by
+/// multiplication.
+#[inline(always)]
+fn owen_in_base(base: u32, index: u64, base_seed: u32) -> u32 {
+    let mut prefix_hash = base_seed;
+    let (numerator, power, rest) = scrambled_digits_of(base, index, |_, digit| {
+        let permuted = permute(digit, base, prefix_hash);
+        prefix_hash = mix32(prefix_hash ^ (digit + 1).wrapping_mul(0x9e37_79b9));
+        permuted
+    });
+    place_in_cell(numerator, power, mix32_with(prefix_hash, fold_u64(rest)))
 }
 
 /// Owen-scrambles a 0.32 fraction in base 2: each bit is flipped by a hash of the seed and
