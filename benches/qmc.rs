@@ -106,6 +106,10 @@ variants! {
         |i| qmc::radical_inverse_base::<3>(i);
     variant_b3_vzorek_large_base, "radical_inverse_base3", "vzorek radical_inverse base 8161 (no table)",
         |i| qmc::radical_inverse(black_box(8161), i);
+    variant_b3_vzorek_runtime59, "radical_inverse_base3", "vzorek radical_inverse(59, i) (runtime divisor)",
+        |i| qmc::radical_inverse(black_box(59), i);
+    variant_b3_vzorek_const59, "radical_inverse_base3", "vzorek radical_inverse_base::<59> (constant divisor)",
+        |i| qmc::radical_inverse_base::<59>(i);
     variant_b3_slide_runtime, "radical_inverse_base3", "slide f64 loop (runtime base)",
         |i| (slide_radical_inverse(black_box(3), i as i32) as f32).to_bits();
     variant_b3_slide_const, "radical_inverse_base3", "slide f64 loop (constant base)",
