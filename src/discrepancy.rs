@@ -111,16 +111,16 @@ pub fn star_discrepancy_1d_with_scratch(points: &[f32], scratch: &mut [f32]) -> 
 }
 
 /// How many y thresholds one sweep in [`star_discrepancy_2d`] handles (stack storage).
-const THRESHOLDS_PER_SWEEP: usize = 128;
+const THRESHOLDS_PER_SWEEP: usize = 256;
 
 /// The exact 2D star discrepancy, over every critical box `[0,X) × [0,Y)` with `X, Y` point
 /// coordinates or 1, counting open and closed boxes.
 ///
-/// Allocation-free: the y thresholds are taken 128 at a time into stack arrays, and for each
-/// batch one sweep visits the distinct x values in increasing order (selecting the next one
-/// by a scan), keeping per threshold the counts of swept points below and at-or-below it.
-/// `O(N³/128 + N²)` time: about 0.1 s for N = 4096 in release builds, fine up to a few
-/// thousand points.
+/// Allocation-free: the y thresholds are taken 256 at a time into stack arrays (4 KiB), and
+/// for each batch one sweep visits the distinct x values in increasing order (selecting the
+/// next one by a scan), keeping per threshold the counts of swept points below and
+/// at-or-below it. `O(N³/256 + N²)` time: 1.6 s for N = 4096 in a release build on the
+/// (loaded) development VM, 64 times less for N = 1024; fine up to a few thousand points.
 ///
 /// ```
 /// use glam::Vec2;

@@ -132,7 +132,7 @@ fn too_small_a_scratch_buffer_is_an_error() {
 #[test]
 fn exact_2d_discrepancy_matches_brute_force_over_critical_boxes() {
     let mut rng = Pcg32::new(3, 3);
-    for n in [1usize, 2, 3, 7, 40, 127, 128, 129, 300] {
+    for n in [1usize, 2, 3, 7, 40, 255, 256, 257, 300] {
         // A coarse grid forces shared x and y coordinates.
         let tied: Vec<Vec2> = (0..n)
             .map(|_| {
