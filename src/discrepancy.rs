@@ -117,10 +117,10 @@ const THRESHOLDS_PER_SWEEP: usize = 256;
 /// coordinates or 1, counting open and closed boxes.
 ///
 /// Allocation-free: the y thresholds are taken 256 at a time into stack arrays (4 KiB), and
-/// for each batch one sweep visits the distinct x values in increasing order (selecting the
-/// next one by a scan), keeping per threshold the counts of swept points below and
-/// at-or-below it. `O(N³/256 + N²)` time: 1.6 s for N = 4096 in a release build on the
-/// (loaded) development VM, 64 times less for N = 1024; fine up to a few thousand points.
+/// for each batch one sweep visits the distinct x values in increasing order (collecting the
+/// next 64 by a scan), keeping per threshold the counts of swept points below and
+/// at-or-below it. `O(N² + N³/16 384)` time: 0.11 s for N = 4096 in a release build on the
+/// development VM.
 ///
 /// ```
 /// use glam::Vec2;
@@ -153,48 +153,125 @@ pub fn star_discrepancy_2d(points: &[glam::Vec2]) -> f64 {
     worst
 }
 
+/// How many of the next smallest x coordinates one scan collects (stack storage).
+const NEXT_XS: usize = 64;
+
+/// Per-threshold counts of swept points, `below[j] = #{py < Y_j}` and
+/// `at_or_below[j] = #{py ≤ Y_j}`, and the largest local discrepancy seen.
+struct Sweep<'a> {
+    ys: &'a [f64],
+    inv_n: f64,
+    below: [u32; THRESHOLDS_PER_SWEEP],
+    at_or_below: [u32; THRESHOLDS_PER_SWEEP],
+    worst: f64,
+}
+
+impl Sweep<'_> {
+    /// Open boxes `[0,x) × [0,Y)`: the swept points are exactly those with `px < x`.
+    fn open_boxes(&mut self, x: f64) {
+        for (&y, &count) in self.ys.iter().zip(&self.below) {
+            self.worst = self.worst.max(x * y - count as f64 * self.inv_n);
+        }
+    }
+
+    /// Closed boxes `[0,x] × [0,Y]`: the swept points are exactly those with `px ≤ x`.
+    fn closed_boxes(&mut self, x: f64) {
+        for (&y, &count) in self.ys.iter().zip(&self.at_or_below) {
+            self.worst = self.worst.max(count as f64 * self.inv_n - x * y);
+        }
+    }
+
+    fn add(&mut self, py: f64) {
+        let counts = self.below.iter_mut().zip(self.at_or_below.iter_mut());
+        for (&y, (b, a)) in self.ys.iter().zip(counts) {
+            *b += (py < y) as u32;
+            *a += (py <= y) as u32;
+        }
+    }
+}
+
+/// Up to [`NEXT_XS`] points with the smallest x coordinates above `after`, sorted by x.
+fn next_smallest_xs(
+    points: &[glam::Vec2],
+    after: f64,
+    xs: &mut [f64; NEXT_XS],
+    ys: &mut [f64; NEXT_XS],
+) -> usize {
+    let mut len = 0;
+    for p in points {
+        let px = coordinate(p.x);
+        if px <= after || (len == NEXT_XS && px >= xs[NEXT_XS - 1]) {
+            continue;
+        }
+        // Insertion into the sorted prefix, dropping the largest when full.
+        let mut k = len.min(NEXT_XS - 1);
+        while k > 0 && xs[k - 1] > px {
+            xs[k] = xs[k - 1];
+            ys[k] = ys[k - 1];
+            k -= 1;
+        }
+        xs[k] = px;
+        ys[k] = coordinate(p.y);
+        len = (len + 1).min(NEXT_XS);
+    }
+    len
+}
+
 /// The largest local discrepancy over boxes `[0,X) × [0,Y)` and `[0,X] × [0,Y]` for every
 /// critical `X` and the given `Y`s.
+///
+/// The distinct x values are visited in increasing order, [`NEXT_XS`] points per scan: a
+/// scan collects the smallest x values above the last one swept, and all but the largest
+/// collected value are complete (points sharing that largest value may have been dropped,
+/// so it waits for the next scan). If every collected point shares one x, that value is
+/// swept by a full scan instead.
 fn sweep_x(points: &[glam::Vec2], ys: &[f64]) -> f64 {
-    let inv_n = 1.0 / points.len() as f64;
-    let mut below = [0u32; THRESHOLDS_PER_SWEEP];
-    let mut at_or_below = [0u32; THRESHOLDS_PER_SWEEP];
-    let (below, at_or_below) = (&mut below[..ys.len()], &mut at_or_below[..ys.len()]);
-    let mut worst = 0.0f64;
-    let mut x = points.iter().map(|p| coordinate(p.x)).fold(1.0, f64::min);
+    let mut sweep = Sweep {
+        ys,
+        inv_n: 1.0 / points.len() as f64,
+        below: [0; THRESHOLDS_PER_SWEEP],
+        at_or_below: [0; THRESHOLDS_PER_SWEEP],
+        worst: 0.0,
+    };
+    let (mut next_x, mut next_y) = ([0.0f64; NEXT_XS], [0.0f64; NEXT_XS]);
+    let mut swept_up_to = -1.0f64;
     loop {
-        // Open boxes: the swept points are exactly those with px < x.
-        for (&y, &count) in ys.iter().zip(below.iter()) {
-            worst = worst.max(x * y - count as f64 * inv_n);
-        }
-        if x >= 1.0 {
+        let len = next_smallest_xs(points, swept_up_to, &mut next_x, &mut next_y);
+        if len == 0 {
             break;
         }
-        // Sweep the points at x, and find the next distinct x (or 1).
-        let mut next = 1.0f64;
-        for p in points {
-            let px = coordinate(p.x);
-            if px == x {
-                let py = coordinate(p.y);
-                for ((&y, b), a) in ys.iter().zip(below.iter_mut()).zip(at_or_below.iter_mut()) {
-                    *b += (py < y) as u32;
-                    *a += (py <= y) as u32;
-                }
-            } else if px > x && px < next {
-                next = px;
+        let incomplete = if len == NEXT_XS {
+            next_x[len - 1]
+        } else {
+            f64::INFINITY
+        };
+        if next_x[0] == incomplete {
+            // One x shared by more than NEXT_XS points: sweep it with a full scan.
+            let x = incomplete;
+            sweep.open_boxes(x);
+            for p in points.iter().filter(|p| coordinate(p.x) == x) {
+                sweep.add(coordinate(p.y));
             }
+            sweep.closed_boxes(x);
+            swept_up_to = x;
+            continue;
         }
-        // Closed boxes: the swept points are exactly those with px ≤ x.
-        for (&y, &count) in ys.iter().zip(at_or_below.iter()) {
-            worst = worst.max(count as f64 * inv_n - x * y);
+        let mut k = 0;
+        while k < len && next_x[k] < incomplete {
+            let x = next_x[k];
+            sweep.open_boxes(x);
+            while k < len && next_x[k] == x {
+                sweep.add(next_y[k]);
+                k += 1;
+            }
+            sweep.closed_boxes(x);
+            swept_up_to = x;
         }
-        x = next;
     }
-    // X = 1 closed: every point, with py ≤ Y.
-    for (&y, &count) in ys.iter().zip(at_or_below.iter()) {
-        worst = worst.max(count as f64 * inv_n - y);
-    }
-    worst
+    // X = 1: every point is swept.
+    sweep.open_boxes(1.0);
+    sweep.closed_boxes(1.0);
+    sweep.worst
 }
 
 /// The L2-star discrepancy `T = (∫_{[0,1]^D} (m([0,t))/N − Π t_k)² dt)^{1/2}` by Warnock's

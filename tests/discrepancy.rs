@@ -153,6 +153,22 @@ fn exact_2d_discrepancy_matches_brute_force_over_critical_boxes() {
 }
 
 #[test]
+fn exact_2d_discrepancy_handles_more_than_64_points_sharing_an_x() {
+    // Three x values shared by ~100 points each: each scan collects one x only.
+    let mut rng = Pcg32::new(8, 8);
+    let points: Vec<Vec2> = (0..300)
+        .map(|_| {
+            Vec2::new(
+                [0.125, 0.5, 0.75][rng.next_below(3) as usize],
+                rng.next_f32(),
+            )
+        })
+        .collect();
+    let (fast, slow) = (star_discrepancy_2d(&points), brute_force_2d(&points));
+    assert!((fast - slow).abs() < 1e-12, "{fast} vs {slow}");
+}
+
+#[test]
 fn points_on_the_bottom_edge_have_discrepancy_one() {
     // The closed box [0, 0.8] × [0, 0] holds every point and has no volume.
     let bottom: Vec<Vec2> = [0.1f32, 0.35, 0.4, 0.8]
