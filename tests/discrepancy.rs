@@ -132,7 +132,7 @@ fn too_small_a_scratch_buffer_is_an_error() {
 #[test]
 fn exact_2d_discrepancy_matches_brute_force_over_critical_boxes() {
     let mut rng = Pcg32::new(3, 3);
-    for n in [1usize, 2, 3, 7, 40, 127, 128, 129, 300] {
+    for n in [1usize, 2, 3, 7, 40, 255, 256, 257, 300] {
         // A coarse grid forces shared x and y coordinates.
         let tied: Vec<Vec2> = (0..n)
             .map(|_| {
@@ -150,6 +150,22 @@ fn exact_2d_discrepancy_matches_brute_force_over_critical_boxes() {
             );
         }
     }
+}
+
+#[test]
+fn exact_2d_discrepancy_handles_more_than_64_points_sharing_an_x() {
+    // Three x values shared by ~100 points each: each scan collects one x only.
+    let mut rng = Pcg32::new(8, 8);
+    let points: Vec<Vec2> = (0..300)
+        .map(|_| {
+            Vec2::new(
+                [0.125, 0.5, 0.75][rng.next_below(3) as usize],
+                rng.next_f32(),
+            )
+        })
+        .collect();
+    let (fast, slow) = (star_discrepancy_2d(&points), brute_force_2d(&points));
+    assert!((fast - slow).abs() < 1e-12, "{fast} vs {slow}");
 }
 
 #[test]
