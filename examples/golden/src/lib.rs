@@ -8,7 +8,18 @@
 //!
 //! * x86_64: `cargo test -p vzorek-golden` (the host test in `tests/golden.rs`);
 //! * wasm32: `examples/wasm` exports [`for_each_value`] to Node, which compares bits;
-//! * Cortex-M4 / Cortex-M0: `examples/cortex-m` runs [`check`] under QEMU semihosting.
+//! * Cortex-M4 / Cortex-M0: `examples/cortex-m` runs [`check_values`] under QEMU
+//!   semihosting, over tables its `build.rs` makes from the stored file.
+//!
+//! What is covered, in stream order: the inputs themselves; fixed point; PCG32; the χ²
+//! special functions; the `libm` functions the library calls and glam's normalisation;
+//! radical inverses in bases 2…8161 (plain, `f32`/`f64`/`u64`, inverse), digit-permuted
+//! and Owen-scrambled radical inverses, Halton points and the scrambles; every warp trio
+//! (`sample_*`, `pdf_*`, `invert_*`) and the shading frame; Discrete1D, Discrete2D, the
+//! piecewise-constant densities and EnvMap (sample, pmf/pdf, invert); Halton, Hammersley
+//! and Sobol points and the stream of every `Sampler`; Phong (sample under each
+//! `Selection`, eval, pdf, albedo); strata, Latin hypercubes, shuffles, star
+//! discrepancies, the estimators, MIS weights, CDF inversion and rejection sampling.
 //!
 //! Regenerate the stored copy (only when an output is *meant* to change) with
 //! `cargo run -p vzorek-golden --example write`.
