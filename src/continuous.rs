@@ -63,7 +63,7 @@ pub struct InversionSample {
 }
 
 impl CdfInversion {
-    /// Inversion on `[a, b]`. Fails if a bound is not finite or `a ≥ b`.
+    /// Inversion on `[a, b]`. Fails if a bound is not finite, `a ≥ b`, or `b − a` overflows.
     pub fn new(a: f64, b: f64) -> Result<CdfInversion, Error> {
         for (index, value) in [a, b].into_iter().enumerate() {
             if !value.is_finite() {
@@ -74,10 +74,11 @@ impl CdfInversion {
                 });
             }
         }
-        if a >= b {
+        // b − a must be finite too: the first guess a + u (b − a) would overflow otherwise.
+        if a >= b || !(b - a).is_finite() {
             return Err(Error::Invalid {
                 what: "inversion interval",
-                reason: "a must be below b",
+                reason: "a must be below b, with b − a finite",
             });
         }
         Ok(CdfInversion {
@@ -152,7 +153,7 @@ impl CdfInversion {
             }
             if bracket_collapsed(lo, hi) {
                 return InversionSample {
-                    x: 0.5 * (lo + hi),
+                    x: f64::midpoint(lo, hi),
                     iterations: iteration,
                     converged: true,
                 };
@@ -161,7 +162,7 @@ impl CdfInversion {
             x = if newton > lo && newton < hi {
                 newton
             } else {
-                0.5 * (lo + hi)
+                f64::midpoint(lo, hi)
             };
         }
         InversionSample {

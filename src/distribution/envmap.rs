@@ -217,22 +217,44 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     /// reused fractions of the column and row choices; `pdf = pmf(c, r) / Ω_r`.
     pub fn sample_bits(&self, u: UVec2) -> EnvMapSample {
         let (pixel, reused) = self.cells.sample_cell_bits(u);
-        let (width, height) = (self.width(), self.height());
         let (column, row) = (pixel.x as usize, pixel.y as usize);
-        let phi = 2.0 * PI * (column as f64 + reused.x as f64 * INV_2_POW_32) / width as f64;
-        let (z_top, z_bottom) = (boundary_cos(row, height), boundary_cos(row + 1, height));
-        let z = z_top + reused.y as f64 * INV_2_POW_32 * (z_bottom - z_top);
-        let sin_theta = libm::sqrt(((1.0 - z) * (1.0 + z)).max(0.0));
-        let (sin_phi, cos_phi) = libm::sincos(phi);
+        let within = (
+            reused.x as f64 * INV_2_POW_32,
+            reused.y as f64 * INV_2_POW_32,
+        );
+        let mut direction = self.direction_in_texel(column, row, within);
+        // Rounding the direction to f32 can carry a point at a texel's edge into the
+        // neighbour, and a point exactly on a pole has no azimuth; then `pdf(direction)`
+        // would read another texel. Pull such points towards the texel centre (the pdf is
+        // constant over the texel, so the returned density stays exact).
+        for shrink in [1.0 / 16.0, 1.0 / 4.0, 0.5] {
+            if self.pixel(direction) == Some(pixel) {
+                break;
+            }
+            let pull = |w: f64| 0.5 + (w - 0.5) * (1.0 - 2.0 * shrink);
+            direction = self.direction_in_texel(column, row, (pull(within.0), pull(within.1)));
+        }
         EnvMapSample {
-            direction: Vec3::new(
-                (sin_theta * cos_phi) as f32,
-                (sin_theta * sin_phi) as f32,
-                z as f32,
-            ),
+            direction,
             pdf: self.pixel_pdf(column, row),
             pixel,
         }
+    }
+
+    /// The direction at fractions `within = (along φ, along cos θ)` of texel `(column, row)`,
+    /// uniform in solid angle over the texel as `within` is uniform over [0, 1)².
+    fn direction_in_texel(&self, column: usize, row: usize, within: (f64, f64)) -> Vec3 {
+        let (width, height) = (self.width(), self.height());
+        let phi = 2.0 * PI * (column as f64 + within.0) / width as f64;
+        let (z_top, z_bottom) = (boundary_cos(row, height), boundary_cos(row + 1, height));
+        let z = z_top + within.1 * (z_bottom - z_top);
+        let sin_theta = libm::sqrt(((1.0 - z) * (1.0 + z)).max(0.0));
+        let (sin_phi, cos_phi) = libm::sincos(phi);
+        Vec3::new(
+            (sin_theta * cos_phi) as f32,
+            (sin_theta * sin_phi) as f32,
+            z as f32,
+        )
     }
 
     /// Density per steradian over pixel `(column, row)`: `pmf / Ω_row`.
