@@ -163,7 +163,7 @@ impl BrdfSample {
     pub fn weight(&self) -> Vec3 {
         // `(value · cos) / pdf`, not `value · (cos / pdf)`: with a tiny reflectance the pdf
         // can be subnormal, `cos / pdf` overflows and a zero channel becomes 0 · ∞ = NaN.
-        if !(self.pdf > 0.0) {
+        if self.pdf.is_nan() || self.pdf <= 0.0 {
             return Vec3::ZERO;
         }
         self.value * self.cos_theta / self.pdf
