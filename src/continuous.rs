@@ -65,13 +65,14 @@ pub struct InversionSample {
 }
 
 impl CdfInversion {
-    /// Inversion on `[a, b]`. Fails if a bound is not finite or `a ≥ b`.
+    /// Inversion on `[a, b]`. Fails if a bound is not finite, `a ≥ b`, or `b − a` overflows.
     ///
     /// ```
     /// use vzorek::{Error, continuous::CdfInversion};
     /// assert!(CdfInversion::new(0.0, 1.0).is_ok());
     /// assert!(matches!(CdfInversion::new(0.0, f64::NAN), Err(Error::NonFinite { index: 1, .. })));
     /// assert!(matches!(CdfInversion::new(1.0, 1.0), Err(Error::Invalid { .. })));
+    /// assert!(matches!(CdfInversion::new(-f64::MAX, f64::MAX), Err(Error::Invalid { .. })));
     /// ```
     pub fn new(a: f64, b: f64) -> Result<CdfInversion, Error> {
         for (index, value) in [a, b].into_iter().enumerate() {
@@ -83,10 +84,11 @@ impl CdfInversion {
                 });
             }
         }
-        if a >= b {
+        // b − a must be finite too: the first guess a + u (b − a) would overflow otherwise.
+        if a >= b || !(b - a).is_finite() {
             return Err(Error::Invalid {
                 what: "inversion interval",
-                reason: "a must be below b",
+                reason: "a must be below b, with b − a finite",
             });
         }
         Ok(CdfInversion {
@@ -144,7 +146,7 @@ impl CdfInversion {
     {
         let u = clamp_unit_f64(u);
         let (fa, fb) = (cdf(self.a), cdf(self.b));
-        let linear_guess = self.interpolate(u);
+        let linear_guess = (self.a + u * (self.b - self.a)).min(self.b);
         if !(fa.is_finite() && fb.is_finite() && fb > fa) {
             return InversionSample {
                 x: linear_guess,
@@ -172,7 +174,7 @@ impl CdfInversion {
             }
             if bracket_collapsed(lo, hi) {
                 return InversionSample {
-                    x: midpoint(lo, hi),
+                    x: f64::midpoint(lo, hi),
                     iterations: iteration,
                     converged: true,
                 };
@@ -181,7 +183,7 @@ impl CdfInversion {
             x = if newton > lo && newton < hi {
                 newton
             } else {
-                midpoint(lo, hi)
+                f64::midpoint(lo, hi)
             };
         }
         InversionSample {
@@ -189,28 +191,6 @@ impl CdfInversion {
             iterations: self.max_iterations,
             converged: false,
         }
-    }
-
-    /// The point at fraction `u ∈ [0, 1)` of `[a, b]`: `a + u (b − a)`, or
-    /// `(1 − u) a + u b` when `b − a` overflows (bounds of opposite signs near `f64::MAX`).
-    fn interpolate(&self, u: f64) -> f64 {
-        let width = self.b - self.a;
-        let x = if width.is_finite() {
-            self.a + u * width
-        } else {
-            (1.0 - u) * self.a + u * self.b
-        };
-        x.min(self.b)
-    }
-}
-
-/// `(lo + hi)/2`, halving each bound first when their sum overflows (both near `f64::MAX`).
-fn midpoint(lo: f64, hi: f64) -> f64 {
-    let mid = 0.5 * (lo + hi);
-    if mid.is_finite() {
-        mid
-    } else {
-        0.5 * lo + 0.5 * hi
     }
 }
 

@@ -1,5 +1,7 @@
 //! Regression tests for the problems found in the review of the finished modules: each test
-//! failed before its fix (see the commit that added it).
+//! failed before its fix. Two of them (the `CdfInversion` midpoint and the `EnvMap` pixel
+//! edges) were found and fixed on `main` in parallel (commit ce40115); the review branch
+//! keeps `main`'s fixes and these tests as a second check on them.
 
 use glam::{Vec2, Vec3};
 use vzorek::brdf::{Phong, Selection};
@@ -26,20 +28,6 @@ fn cdf_inversion_bisection_stays_inside_an_interval_whose_bounds_sum_overflows()
         let s = inversion.sample(u, cdf, |_| f64::NAN);
         assert!(s.x.is_finite() && (a..=b).contains(&s.x), "u = {u}: {s:?}");
     }
-}
-
-/// `b − a` overflows to +∞ on `[−f64::MAX, f64::MAX]`; the documented fallback for a
-/// degenerate CDF, `a + u (b − a)`, must still be the point at fraction `u` of the interval
-/// (it was `b` for every `u`, since `0 · ∞` is NaN and `a + ∞` is ∞).
-#[test]
-fn cdf_inversion_linear_fallback_interpolates_an_interval_wider_than_f64_max() {
-    let inversion = CdfInversion::new(-f64::MAX, f64::MAX).unwrap();
-    let flat = |_: f64| 0.0;
-    assert_eq!(inversion.sample(0.0, flat, flat).x, -f64::MAX);
-    assert_eq!(inversion.sample(0.5, flat, flat).x, 0.0);
-    let three_quarters = inversion.sample(0.75, flat, flat).x;
-    assert!((three_quarters - 0.5 * f64::MAX).abs() <= 1e-15 * f64::MAX);
-    assert_eq!(inversion.sample(f64::NAN, flat, flat).x, -f64::MAX);
 }
 
 /// A proposal box whose area underflows to 0 in `f32` made `expected_efficiency(0)` NaN
