@@ -138,6 +138,14 @@ variants! {
         |i| qmc::radical_inverse_owen(black_box(2), i, 7);
     variant_s_owen3, "scrambled", "vzorek radical_inverse_owen base 3",
         |i| qmc::radical_inverse_owen(black_box(3), i, 7);
+    variant_s_owen5, "scrambled", "vzorek radical_inverse_owen base 5",
+        |i| qmc::radical_inverse_owen(black_box(5), i, 7);
+    variant_s_owen13, "scrambled", "vzorek radical_inverse_owen base 13",
+        |i| qmc::radical_inverse_owen(black_box(13), i, 7);
+    variant_s_owen19, "scrambled", "vzorek radical_inverse_owen base 19",
+        |i| qmc::radical_inverse_owen(black_box(19), i, 7);
+    variant_s_owen8161, "scrambled", "vzorek radical_inverse_owen base 8161",
+        |i| qmc::radical_inverse_owen(black_box(8161), i, 7);
     variant_s_permuted3, "scrambled", "vzorek radical_inverse_permuted base 3",
         |i| qmc::radical_inverse_permuted(black_box(3), i, 7);
     variant_s_permuted19, "scrambled", "vzorek radical_inverse_permuted base 19",

@@ -160,12 +160,60 @@ const fn reversal_table(base: u32, digits: u32) -> [u8; 256] {
     table
 }
 
+/// Base-3 digits per lookup of [`BASE3_REVERSAL`] for 32-bit indices.
+const BASE3_CHUNK_DIGITS: u32 = 7;
+/// `3⁷ = 2187`, the entries of [`BASE3_REVERSAL`] (4.4 KB of `u16`).
+const BASE3_CHUNK: u32 = 3u32.pow(BASE3_CHUNK_DIGITS);
+/// `3²¹ > 2³²`: every 32-bit index has at most 21 base-3 digits, exactly three chunks.
+const BASE3_POWER: u64 = 3u64.pow(3 * BASE3_CHUNK_DIGITS);
+/// `⌊2⁹⁶ / 3²¹⌋ < 2⁶⁴`, the reciprocal that turns the final division into a product.
+const BASE3_RECIPROCAL: u64 = ((1u128 << 96) / BASE3_POWER as u128) as u64;
+
+/// `BASE3_REVERSAL[c]` = the 7 base-3 digits of `c < 3⁷` in reverse order.
+static BASE3_REVERSAL: [u16; BASE3_CHUNK as usize] = {
+    let mut table = [0u16; BASE3_CHUNK as usize];
+    let mut c = 0;
+    while c < BASE3_CHUNK {
+        let (mut value, mut reversed, mut k) = (c, 0, 0);
+        while k < BASE3_CHUNK_DIGITS {
+            reversed = reversed * 3 + value % 3;
+            value /= 3;
+            k += 1;
+        }
+        table[c as usize] = reversed as u16;
+        c += 1;
+    }
+    table
+};
+
+/// `⌊Φ₃(index) · 2³²⌋` for a 32-bit index, without a loop or a floating-point step.
+///
+/// Padding the index to 21 digits (three chunks of 7) only appends zero digits, so
+/// `Φ₃ = R / 3²¹` with `R = rev(c₀)·3¹⁴ + rev(c₁)·3⁷ + rev(c₂) < 3²¹ < 2³⁴` for the chunks
+/// `c_k` of the index. `q̃ = ⌊R·M / 2⁶⁴⌋` with `M = ⌊2⁹⁶/3²¹⌋` underestimates `⌊R·2³²/3²¹⌋`
+/// by less than `R / 2⁶⁴ < 2⁻³⁰`, so by at most one, which the remainder
+/// `R·2³² − q̃·3²¹ ∈ [0, 2·3²¹)` detects; it is computed modulo 2⁶⁴, exact since it is small.
+#[inline(always)]
+fn radical_inverse_base3_u32(index: u32) -> u32 {
+    let (high, c0) = (index / BASE3_CHUNK, index % BASE3_CHUNK);
+    let (c2, c1) = (high / BASE3_CHUNK, high % BASE3_CHUNK);
+    // c2 ≤ (2³² − 1) / 3¹⁴ = 898: every lookup is in bounds.
+    let reversal = |c: u32| BASE3_REVERSAL[c as usize % BASE3_CHUNK as usize] as u64;
+    let chunk = BASE3_CHUNK as u64;
+    let reversed = (reversal(c0) * chunk + reversal(c1)) * chunk + reversal(c2);
+    let estimate = ((reversed as u128 * BASE3_RECIPROCAL as u128) >> 64) as u64;
+    let remainder = (reversed << 32).wrapping_sub(estimate.wrapping_mul(BASE3_POWER));
+    (estimate + (remainder >= BASE3_POWER) as u64) as u32
+}
+
 /// The radical inverse in a base known at compile time: `⌊Φ_BASE(index) · 2³²⌋`.
 ///
 /// The same exact result as [`radical_inverse`], with the base a constant: every division
 /// by it is a multiplication, and for bases up to 13 the digits are taken `k` at a time
 /// (`BASE^k ≤ 256`: 5 digits in base 3, 3 in base 5, 2 in bases 7–13) and reversed by a
-/// 256-byte table built at compile time. `BASE = 2` is a bit reversal; `BASE < 2` returns 0.
+/// 256-byte table built at compile time. Base 3 with a 32-bit index takes three chunks of 7
+/// digits through a 4.4 KB table and a constant reciprocal, with no loop and no
+/// floating point. `BASE = 2` is a bit reversal; `BASE < 2` returns 0.
 ///
 /// ```
 /// use vzorek::qmc::{radical_inverse, radical_inverse_base};
@@ -177,6 +225,7 @@ pub fn radical_inverse_base<const BASE: u32>(index: u64) -> u32 {
     match BASE {
         0 | 1 => 0,
         2 => (index as u32).reverse_bits(),
+        3 if index <= u32::MAX as u64 => radical_inverse_base3_u32(index as u32),
         _ if ChunkReversal::<BASE>::DIGITS == 1 => radical_inverse_general(BASE, index),
         _ => radical_inverse_chunked(ChunkReversal::<BASE>::CHUNK, index, |chunk| {
             // `chunk < CHUNK ≤ 256`: the mask only removes the bounds check.

@@ -47,25 +47,34 @@ pub(crate) const fn mix32_with(hash: u32, value: u32) -> u32 {
     mix32(hash ^ mix32(value.wrapping_add(0x9e37_79b9)))
 }
 
+/// The keys of one round of the table-free permutation of `bits`-bit values: the added
+/// constant, the odd multiplier, and the rotation amount in `0..bits` (by multiply-shift).
+#[inline(always)]
+const fn round_key(key: u32, bits: u32) -> (u32, u32, u32) {
+    (key, (key >> 8) | 1, ((key >> 24) * bits) >> 8)
+}
+
 /// One round of the table-free permutation: a keyed bijection of the `bits` low bits selected
-/// by `mask` (`bits ≥ 1`; the result is masked).
+/// by `mask` (`bits ≥ 1`; the result is masked), with `(add, multiply, rotate)` from
+/// [`round_key`].
 ///
 /// Each step is invertible on the low bits: adding a constant and multiplying by an odd
-/// number (the low bits of a sum or product depend only on the low bits of the operands),
-/// `x ^= x >> s` (feeds high bits into low ones), and a keyed rotation within `bits`.
+/// number (the low bits of a sum or product depend only on the low bits of the operands, so
+/// one mask serves both), `x ^= x >> s` (feeds high bits into low ones), and a rotation by
+/// `r ∈ 0..bits` within `bits`, `x << r | x >> (bits − r)`, taken from `x` written twice
+/// side by side in a `u64` (so `r = 0` needs no branch).
 #[inline(always)]
-fn permutation_round(mut x: u32, mask: u32, bits: u32, key: u32) -> u32 {
-    x = x.wrapping_add(key) & mask;
-    x = x.wrapping_mul((key >> 8) | 1) & mask;
+fn permutation_round(
+    x: u32,
+    mask: u32,
+    bits: u32,
+    (add, multiply, rotate): (u32, u32, u32),
+) -> u32 {
+    let mut x = x.wrapping_add(add).wrapping_mul(multiply) & mask;
     x ^= x >> bits.div_ceil(2);
     x = x.wrapping_mul(0x2c9277b5) & mask;
-    // A rotation in 0..bits by multiply-shift (no division).
-    let r = ((key >> 24) * bits) >> 8;
-    if r == 0 {
-        x
-    } else {
-        (x << r | x >> (bits - r)) & mask
-    }
+    let twice = (x as u64) << bits | x as u64;
+    (twice >> (bits - rotate)) as u32 & mask
 }
 
 /// Lengths up to this are permuted by [`small_permutation`] (`16! < 2⁶⁴`).
@@ -81,31 +90,65 @@ const fn mix64(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// The value at position `index` of the permutation of `0..len` (`len ≤ 16`) whose Lehmer
-/// code is read from the 64-bit hash of `key`.
+/// The value at position `index` of the permutation of `0..len` (`len ≤ 16`, `index < len`)
+/// whose Lehmer code is read from the 64-bit hash of `key`.
 ///
 /// The hash is a fraction `u ∈ [0, 1)`; step `k` takes the digit `d = ⌊u·(len − k)⌋`, keeps
 /// `u ← frac(u·(len − k))`, and places the `d`-th smallest value not yet placed. Any `u`
-/// gives a permutation, and a uniform `u` a uniform one up to `len!/2⁶⁴ < 2⁻¹⁹`. Costs
-/// `index + 1` steps, no table.
-#[inline]
+/// gives a permutation, and a uniform `u` a uniform one up to `len!/2⁶⁴ < 2⁻¹⁹`. The values
+/// not yet placed are kept in ascending order as the nibbles of a `u64`, so placing one is a
+/// shift and a mask: `index + 1` steps of constant cost, no table.
+#[inline(always)]
 fn small_permutation(index: u32, len: u32, key: u32) -> u32 {
     let mut code = mix64(key as u64);
-    let mut free = (1u32 << len) - 1;
-    let mut value = 0;
-    for k in 0..=index {
-        let product = code as u128 * (len - k) as u128;
-        let mut digit = (product >> 64) as u32;
-        code = product as u64;
-        let mut remaining = free;
-        while digit > 0 {
-            remaining &= remaining - 1;
-            digit -= 1;
-        }
-        value = remaining.trailing_zeros();
-        free &= !(1 << value);
+    if index == 0 {
+        // The first digit is the first value (nothing is placed yet).
+        return ((code as u128 * len as u128) >> 64) as u32;
     }
-    value
+    let mut unplaced = 0xfedc_ba98_7654_3210u64;
+    let mut left = len;
+    for _ in 0..index {
+        let product = code as u128 * left as u128;
+        code = product as u64;
+        // Remove nibble d (d < left ≤ 16, so the shift is at most 60).
+        let shift = 4 * (product >> 64) as u32;
+        let below = unplaced & ((1u64 << shift) - 1);
+        unplaced = below | (unplaced >> shift >> 4) << shift;
+        left -= 1;
+    }
+    let digit = ((code as u128 * left as u128) >> 64) as u32;
+    ((unplaced >> (4 * digit)) & 0xf) as u32
+}
+
+/// The permutation of [`permute`] for `len > 16` at `x < len`: cycle walking over four
+/// keyed rounds on the smallest power of two `≥ len`, then a seeded rotation modulo `len`.
+#[inline(always)]
+fn large_permutation(mut x: u32, len: u32, seed: u32) -> u32 {
+    let bits = 32 - (len - 1).leading_zeros();
+    let mask = u32::MAX >> (32 - bits);
+    let (a, b) = (mix64(seed as u64), mix64(!(seed as u64)));
+    let keys = [a as u32, (a >> 32) as u32, b as u32, (b >> 32) as u32].map(|k| round_key(k, bits));
+    loop {
+        for key in keys {
+            x = permutation_round(x, mask, bits, key);
+        }
+        if x < len {
+            break;
+        }
+    }
+    // Rotate by a seeded offset: (x + r) mod len, without overflow.
+    let r = crate::fixed::scale_to_range(mix32(seed ^ 0x6a09_e667), len);
+    if x >= len - r { x - (len - r) } else { x + r }
+}
+
+/// [`permute`] for `digit < base`: the permutation of one scrambled digit.
+#[inline(always)]
+fn permute_digit(digit: u32, base: u32, key: u32) -> u32 {
+    if base <= SMALL_PERMUTATION {
+        small_permutation(digit, base, key)
+    } else {
+        large_permutation(digit, base, key)
+    }
 }
 
 /// A pseudo-random permutation of `0..len`, chosen by `seed`, evaluated at `index` without
@@ -135,25 +178,12 @@ pub fn permute(index: u32, len: u32, seed: u32) -> u32 {
     if len <= 1 {
         return 0;
     }
-    let mut x = if index < len { index } else { index % len };
+    let x = if index < len { index } else { index % len };
     if len <= SMALL_PERMUTATION {
-        return small_permutation(x, len, seed);
+        small_permutation(x, len, seed)
+    } else {
+        large_permutation(x, len, seed)
     }
-    let bits = 32 - (len - 1).leading_zeros();
-    let mask = u32::MAX >> (32 - bits);
-    let (a, b) = (mix64(seed as u64), mix64(!(seed as u64)));
-    let keys = [a as u32, (a >> 32) as u32, b as u32, (b >> 32) as u32];
-    loop {
-        for key in keys {
-            x = permutation_round(x, mask, bits, key);
-        }
-        if x < len {
-            break;
-        }
-    }
-    // Rotate by a seeded offset: (x + r) mod len, without overflow.
-    let r = crate::fixed::scale_to_range(mix32(seed ^ 0x6a09_e667), len);
-    if x >= len - r { x - (len - r) } else { x + r }
 }
 
 /// The number of base-`base` digits the scrambles compute: the largest `K ≥ 1` with
@@ -169,57 +199,64 @@ pub(crate) const fn scrambled_digits(base: u32) -> u32 {
     digits
 }
 
-/// The `K` scrambled leading digits `d_j = next_digit(j, a_j)` of `Φ_b(index)` as the
-/// integer `Σ d_j b^(K-1-j)`, with `b^K` and the index digits left over (`index / b^K`).
-#[inline(always)]
-fn scrambled_digits_of(
-    base: u32,
-    mut index: u64,
-    mut next_digit: impl FnMut(u32, u32) -> u32,
-) -> (u64, u64, u64) {
-    let b = base as u64;
-    let (mut numerator, mut power) = (0u64, 1u64);
-    for position in 0..scrambled_digits(base) {
-        // Past the index's last digit every digit is 0; 32-bit division while it fits.
-        let digit = if index == 0 {
-            0
-        } else if index <= u32::MAX as u64 {
-            let (quotient, digit) = ((index as u32) / base, (index as u32) % base);
-            index = quotient as u64;
-            digit
-        } else {
-            let quotient = index / b;
-            let digit = (index - quotient * b) as u32;
-            index = quotient;
-            digit
-        };
-        numerator = numerator * b + next_digit(position, digit) as u64;
-        power *= b;
-    }
-    (numerator, power, index)
+/// `base^digits` (for `digits = scrambled_digits(base)`, at most 2³¹).
+const fn power_of(base: u32, digits: u32) -> u64 {
+    (base as u64).pow(digits)
 }
 
-/// Calls `$f(base, …)` with `base` a literal for the first 16 primes, so that the inlined
-/// digit loop divides by multiplication, and with the runtime base otherwise.
+/// Runs `$step(position, digit)` for the `$digits` lowest base-`$base` digits of `$index`
+/// (a `u64` variable, left holding the digits past them), in three loops so that each has a
+/// simple body: 64-bit division while the index needs it, 32-bit division while digits are
+/// left, and the constant digit 0 once the index is exhausted (every digit past the index's
+/// own is 0). A macro rather than a function taking a closure, so the step is always inlined.
+macro_rules! for_each_digit {
+    ($base:expr, $digits:expr, $index:ident, |$position:ident, $digit:ident| $step:expr) => {{
+        let (base, digits) = ($base, $digits);
+        let mut $position = 0u32;
+        while $position < digits && $index > u32::MAX as u64 {
+            let $digit = ($index % base as u64) as u32;
+            $index /= base as u64;
+            $step;
+            $position += 1;
+        }
+        if $position < digits {
+            let mut small = $index as u32;
+            while $position < digits && small != 0 {
+                let $digit = small % base;
+                small /= base;
+                $step;
+                $position += 1;
+            }
+            $index = small as u64;
+            while $position < digits {
+                let $digit = 0u32;
+                $step;
+                $position += 1;
+            }
+        }
+    }};
+}
+
+/// Calls `$f(base, K, b^K, …)` with `base` a literal for the first 16 primes, and `K`
+/// ([`scrambled_digits`]) and `b^K` constants, so that the inlined digit loop and the final
+/// placement divide by multiplication; with the runtime values otherwise.
 macro_rules! with_constant_base {
-    ($f:ident($base:expr, $($arg:expr),*)) => {
+    ($f:ident($base:expr, $index:expr, $seed:expr)) => {
+        with_constant_base!(@arms $f($base, $index, $seed); 3 5 7 11 13 17 19 23 29 31 37 41 43 47 53)
+    };
+    (@arms $f:ident($base:expr, $index:expr, $seed:expr); $($b:literal)*) => {
         match $base {
-            3 => $f(3, $($arg),*),
-            5 => $f(5, $($arg),*),
-            7 => $f(7, $($arg),*),
-            11 => $f(11, $($arg),*),
-            13 => $f(13, $($arg),*),
-            17 => $f(17, $($arg),*),
-            19 => $f(19, $($arg),*),
-            23 => $f(23, $($arg),*),
-            29 => $f(29, $($arg),*),
-            31 => $f(31, $($arg),*),
-            37 => $f(37, $($arg),*),
-            41 => $f(41, $($arg),*),
-            43 => $f(43, $($arg),*),
-            47 => $f(47, $($arg),*),
-            53 => $f(53, $($arg),*),
-            other => $f(other, $($arg),*),
+            $($b => $f(
+                $b,
+                const { scrambled_digits($b) },
+                const { power_of($b, scrambled_digits($b)) },
+                $index,
+                $seed,
+            ),)*
+            other => {
+                let digits = scrambled_digits(other);
+                $f(other, digits, power_of(other, digits), $index, $seed)
+            }
         }
     };
 }
@@ -265,14 +302,31 @@ pub fn radical_inverse_permuted(base: u32, index: u64, seed: u32) -> u32 {
     }
 }
 
-/// [`radical_inverse_permuted`] for a base `≥ 3`, inlined so a constant base divides by
-/// multiplication.
+/// `mix32(value + 0x9e37_79b9)` for `value < 32`: the per-position half of
+/// [`mix32_with`]`(seed, position)`, computed at compile time.
+const POSITION_HASHES: [u32; 32] = {
+    let mut table = [0; 32];
+    let mut position = 0;
+    while position < 32 {
+        table[position] = mix32((position as u32).wrapping_add(0x9e37_79b9));
+        position += 1;
+    }
+    table
+};
+
+/// [`radical_inverse_permuted`] for a base `≥ 3` with `digits = K` and `power = b^K`,
+/// inlined so a constant base divides by multiplication.
 #[inline(always)]
-fn permuted_in_base(base: u32, index: u64, base_seed: u32) -> u32 {
-    let (numerator, power, rest) = scrambled_digits_of(base, index, |position, digit| {
-        permute(digit, base, mix32_with(base_seed, position))
+fn permuted_in_base(base: u32, digits: u32, power: u64, mut index: u64, base_seed: u32) -> u32 {
+    // The K scrambled leading digits as the integer Σ π_j(a_j) b^(K-1-j).
+    let mut numerator = 0u64;
+    for_each_digit!(base, digits, index, |position, digit| {
+        // mix32_with(base_seed, position), the position's half from the table (K ≤ 19).
+        let key = mix32(base_seed ^ POSITION_HASHES[(position & 31) as usize]);
+        numerator = numerator * base as u64 + permute_digit(digit, base, key) as u64
     });
-    let tail = mix32_with(mix32_with(base_seed, u32::MAX), fold_u64(rest));
+    // `index` now holds the digits past the first K.
+    let tail = mix32_with(mix32_with(base_seed, u32::MAX), fold_u64(index));
     place_in_cell(numerator, power, tail)
 }
 
@@ -298,17 +352,16 @@ pub fn radical_inverse_owen(base: u32, index: u64, seed: u32) -> u32 {
     }
 }
 
-/// [`radical_inverse_owen`] for a base `≥ 3`, inlined so a constant base divides by
-/// multiplication.
+/// [`radical_inverse_owen`] for a base `≥ 3` with `digits = K` and `power = b^K`, inlined
+/// so a constant base divides by multiplication.
 #[inline(always)]
-fn owen_in_base(base: u32, index: u64, base_seed: u32) -> u32 {
-    let mut prefix_hash = base_seed;
-    let (numerator, power, rest) = scrambled_digits_of(base, index, |_, digit| {
-        let permuted = permute(digit, base, prefix_hash);
-        prefix_hash = mix32(prefix_hash ^ (digit + 1).wrapping_mul(0x9e37_79b9));
-        permuted
+fn owen_in_base(base: u32, digits: u32, power: u64, mut index: u64, base_seed: u32) -> u32 {
+    let (mut numerator, mut prefix_hash) = (0u64, base_seed);
+    for_each_digit!(base, digits, index, |_position, digit| {
+        numerator = numerator * base as u64 + permute_digit(digit, base, prefix_hash) as u64;
+        prefix_hash = mix32(prefix_hash ^ (digit + 1).wrapping_mul(0x9e37_79b9))
     });
-    place_in_cell(numerator, power, mix32_with(prefix_hash, fold_u64(rest)))
+    place_in_cell(numerator, power, mix32_with(prefix_hash, fold_u64(index)))
 }
 
 /// Owen-scrambles a 0.32 fraction in base 2: each bit is flipped by a hash of the seed and

@@ -1,6 +1,6 @@
 //! The pixel-indexed, scrambled global Halton sampler.
 
-use super::{SampleKey, SamplePattern, Sampler, check_samples_per_pixel, hash_key, salt};
+use super::{SampleKey, SamplePattern, Sampler, check_samples_per_pixel, mix64, salt};
 use crate::Error;
 use crate::qmc::{
     PRIMES, inverse_radical_inverse, radical_inverse, radical_inverse_owen,
@@ -59,16 +59,19 @@ const MAX_TILE_RESOLUTION: u32 = 128;
 #[derive(Debug, Clone)]
 pub struct Halton {
     samples_per_pixel: u32,
-    seed: u64,
     scramble: HaltonScramble,
     /// `j`, `k`: the tile is `2^j × 3^k`.
     exponents: UVec2,
     tile: UVec2,
     /// `(3^k)⁻¹ mod 2^j` and `(2^j)⁻¹ mod 3^k`.
     inverses: UVec2,
+    /// `hash_key(seed, SCRAMBLE, ·, ·, ·)`'s first two rounds, which only depend on the seed.
+    seed_hash: u64,
     key: SampleKey,
     /// The global index of `key`'s pixel sample (set by `start_pixel_sample`).
     global: u64,
+    /// [`Halton::tile_hash`] of `key`'s pixel (set by `start_pixel_sample`).
+    tile_hash: u64,
 }
 
 impl Halton {
@@ -109,15 +112,17 @@ impl Halton {
         );
         let mut halton = Halton {
             samples_per_pixel,
-            seed,
             scramble: HaltonScramble::Owen,
             exponents,
             tile,
             inverses,
+            seed_hash: mix64(mix64(seed) ^ salt::SCRAMBLE),
             key: SampleKey::default(),
             global: 0,
+            tile_hash: 0,
         };
         halton.global = halton.global_index(UVec2::ZERO, 0);
+        halton.tile_hash = halton.tile_hash(UVec2::ZERO);
         Ok(halton)
     }
 
@@ -150,9 +155,17 @@ impl Halton {
         offset + index as u64 * stride
     }
 
-    fn scramble_seed(&self, pixel: UVec2, dimension: u32) -> u32 {
-        let tile_of_pixel = pixel / self.tile;
-        (hash_key(self.seed, salt::SCRAMBLE, tile_of_pixel, dimension, 0) >> 32) as u32
+    /// The per-pixel part of the scramble seeds: `hash_key(seed, SCRAMBLE, tile, ·, ·)` up to
+    /// its last round, for the tile that holds `pixel`.
+    fn tile_hash(&self, pixel: UVec2) -> u64 {
+        let tile = pixel / self.tile;
+        mix64(self.seed_hash ^ (tile.x as u64 | (tile.y as u64) << 32))
+    }
+
+    /// The scramble seed of `dimension` from [`Halton::tile_hash`]: the high half of
+    /// `hash_key(seed, SCRAMBLE, tile, dimension, 0)`.
+    fn scramble_seed(tile_hash: u64, dimension: u32) -> u32 {
+        (mix64(tile_hash ^ dimension as u64) >> 32) as u32
     }
 
     fn scrambled(&self, base: u32, index: u64, seed: u32) -> u32 {
@@ -163,9 +176,11 @@ impl Halton {
         }
     }
 
-    fn dimension_bits(&self, h: u64, key: SampleKey) -> u32 {
-        let seed = self.scramble_seed(key.pixel, key.dimension);
-        match key.dimension {
+    /// Dimension `dimension` of global index `h`, scrambled with the seed drawn from
+    /// `tile_hash`.
+    fn dimension_bits(&self, h: u64, tile_hash: u64, dimension: u32) -> u32 {
+        let seed = Halton::scramble_seed(tile_hash, dimension);
+        match dimension {
             0 => self.scrambled(2, h >> self.exponents.x, seed),
             1 => self.scrambled(3, h / self.tile.y as u64, seed),
             d => self.scrambled(PRIMES[wrapped_prime_index(d)], h, seed),
@@ -215,13 +230,19 @@ impl SamplePattern for Halton {
     }
 
     fn sample_1d_bits(&self, key: SampleKey) -> u32 {
-        self.dimension_bits(self.global_index(key.pixel, key.index), key)
+        let h = self.global_index(key.pixel, key.index);
+        self.dimension_bits(h, self.tile_hash(key.pixel), key.dimension)
     }
 
     fn sample_2d_bits(&self, key: SampleKey) -> UVec2 {
-        let h = self.global_index(key.pixel, key.index);
-        let next = key.with_dimension(key.dimension.wrapping_add(1));
-        UVec2::new(self.dimension_bits(h, key), self.dimension_bits(h, next))
+        let (h, tile_hash) = (
+            self.global_index(key.pixel, key.index),
+            self.tile_hash(key.pixel),
+        );
+        UVec2::new(
+            self.dimension_bits(h, tile_hash, key.dimension),
+            self.dimension_bits(h, tile_hash, key.dimension.wrapping_add(1)),
+        )
     }
 }
 
@@ -230,26 +251,27 @@ impl Sampler for Halton {
         self.samples_per_pixel
     }
 
-    /// Also finds the global index once, so each further value costs only its radical
-    /// inverse.
+    /// Also finds the global index and the pixel's part of the scramble seeds once, so each
+    /// further value costs one hash and its radical inverse.
     fn start_pixel_sample(&mut self, pixel: UVec2, index: u32) {
         self.key = SampleKey::new(pixel, index, 0);
         self.global = self.global_index(pixel, index);
+        self.tile_hash = self.tile_hash(pixel);
     }
 
     fn next_bits(&mut self) -> u32 {
-        let bits = self.dimension_bits(self.global, self.key);
+        let bits = self.dimension_bits(self.global, self.tile_hash, self.key.dimension);
         self.key.dimension = self.key.dimension.wrapping_add(1);
         bits
     }
 
     fn next_2d_bits(&mut self) -> UVec2 {
-        let next = self.key.with_dimension(self.key.dimension.wrapping_add(1));
+        let dimension = self.key.dimension;
         let bits = UVec2::new(
-            self.dimension_bits(self.global, self.key),
-            self.dimension_bits(self.global, next),
+            self.dimension_bits(self.global, self.tile_hash, dimension),
+            self.dimension_bits(self.global, self.tile_hash, dimension.wrapping_add(1)),
         );
-        self.key.dimension = self.key.dimension.wrapping_add(2);
+        self.key.dimension = dimension.wrapping_add(2);
         bits
     }
 }
@@ -257,6 +279,32 @@ impl Sampler for Halton {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn scramble_seeds_equal_the_hash_of_seed_tile_and_dimension() {
+        let halton = Halton::with_resolution(4, 0xfeed_beef, UVec2::new(16, 9)).unwrap();
+        for pixel in [
+            UVec2::ZERO,
+            UVec2::new(15, 8),
+            UVec2::new(16, 9),
+            UVec2::MAX,
+        ] {
+            for dimension in [0, 1, 2, 1023, u32::MAX] {
+                let expected = super::super::hash_key(
+                    0xfeed_beef,
+                    salt::SCRAMBLE,
+                    pixel / halton.tile,
+                    dimension,
+                    0,
+                ) >> 32;
+                let seed = Halton::scramble_seed(halton.tile_hash(pixel), dimension);
+                assert_eq!(
+                    seed as u64, expected,
+                    "pixel {pixel}, dimension {dimension}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn modular_inverses_multiply_to_one() {
