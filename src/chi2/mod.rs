@@ -5,9 +5,9 @@
 //! * [`Domain`] and its implementations ([`Interval`], [`UnitSquare`], [`Disk`],
 //!   [`SphericalZone`], [`Triangle`]) say how to histogram a sampler's output (no allocation,
 //!   always available).
-//! * With feature `alloc`, [`Chi2Test`] is the harness: it draws samples, histograms them,
+//! * With feature `alloc`, `Chi2Test` is the harness: it draws samples, histograms them,
 //!   integrates the pdf per cell and decides, so users can test their own warps the way the
-//!   crate tests its own (see [`Chi2Test::run`] for an example).
+//!   crate tests its own (see `Chi2Test::run` for an example).
 //!
 //! A new domain (a region to histogram over) goes in `domain.rs` as an implementation of
 //! [`Domain`]; its parameterization gets a test in `tests/chi2_domains.rs`.
