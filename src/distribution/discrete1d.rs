@@ -4,7 +4,7 @@ use super::storage::CdfStorage;
 use super::table::{self, ONE_FIXED};
 use crate::Error;
 use crate::error::check_weight;
-use crate::fixed::{from_f32, to_f32};
+use crate::fixed::from_f32;
 
 /// 2⁻³² as `f32` (exact).
 const INV_2_POW_32_F32: f32 = 1.0 / 4_294_967_296.0;
@@ -55,6 +55,8 @@ pub struct DiscreteSample {
 pub struct Discrete1DInner<S: ?Sized> {
     len: usize,
     weight_sum: f64,
+    /// A copy of the table's header words, so sampling does not read them.
+    header: table::Header,
     storage: S,
 }
 
@@ -89,7 +91,11 @@ pub(crate) fn validate_weights(what: &'static str, weights: &[f32]) -> Result<(f
     check_bins(what, weights.len())?;
     let (mut total, mut positives) = (0.0f64, 0u64);
     for (index, &value) in weights.iter().enumerate() {
-        check_weight(what, index, value)?;
+        // Non-negative finite f32s are exactly the bit patterns below +inf's; the rest
+        // (negatives, -0.0 included, and non-finite values) take the full check.
+        if value.to_bits() >= f32::INFINITY.to_bits() {
+            check_weight(what, index, value)?;
+        }
         total += value as f64;
         positives += (value > 0.0) as u64;
     }
@@ -137,10 +143,11 @@ impl<S: CdfStorage> Discrete1DInner<S> {
     /// zero; [`Error::CapacityExceeded`] (needed and available words) when `storage` is too
     /// small for [`storage_words`]`(weights.len())`.
     pub fn new_in(weights: &[f32], mut storage: S) -> Result<Self, Error> {
-        let weight_sum = build_into(&mut storage, weights)?;
+        let (weight_sum, header) = build_into(&mut storage, weights)?;
         Ok(Self {
             len: weights.len(),
             weight_sum,
+            header,
             storage,
         })
     }
@@ -166,7 +173,7 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
     /// assert_eq!(d.len(), 3);
     /// ```
     pub fn rebuild(&mut self, weights: &[f32]) -> Result<(), Error> {
-        self.weight_sum = build_into(&mut self.storage, weights)?;
+        (self.weight_sum, self.header) = build_into(&mut self.storage, weights)?;
         self.len = weights.len();
         Ok(())
     }
@@ -202,11 +209,11 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
     /// `cdf(i − 1) ≤ u`, among bins with positive weight.
     #[inline]
     pub fn sample_bits(&self, u: u32) -> DiscreteSample {
-        let found = table::find(self.storage.words(), self.len, u);
+        let found = table::find_with(self.storage.words(), self.len, self.header, u);
         DiscreteSample {
             index: found.index,
             pmf: found.width() as i64 as f32 * INV_2_POW_32_F32,
-            reused: to_f32(found.reused_bits(u)),
+            reused: found.reused_f32(u),
         }
     }
 
@@ -214,13 +221,13 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
     /// reused fraction).
     #[inline]
     pub fn sample_index_bits(&self, u: u32) -> usize {
-        table::find_index(self.storage.words(), self.len, u)
+        table::find_index_with(self.storage.words(), self.len, self.header, u)
     }
 
     /// The bin owning `u` and the reused fraction as 0.32 fixed point (full precision).
     #[inline]
     pub fn sample_index_and_reused_bits(&self, u: u32) -> (usize, u32) {
-        let found = table::find(self.storage.words(), self.len, u);
+        let found = table::find_with(self.storage.words(), self.len, self.header, u);
         (found.index, found.reused_bits(u))
     }
 
@@ -326,11 +333,16 @@ impl Discrete1DInner<alloc::vec::Vec<u32>> {
     }
 }
 
-/// Validates, then builds `weights` into `storage`; nothing is written on error.
-fn build_into<S: CdfStorage + ?Sized>(storage: &mut S, weights: &[f32]) -> Result<f64, Error> {
+/// Validates, then builds `weights` into `storage`; nothing is written on error. Returns
+/// the weights' sum and the table's header.
+fn build_into<S: CdfStorage + ?Sized>(
+    storage: &mut S,
+    weights: &[f32],
+) -> Result<(f64, table::Header), Error> {
     let (total, positives) = validate_weights("weights", weights)?;
     let n = weights.len();
     let words = words_for(storage, storage_words(n))?;
-    table::build_with_total(words, n, total, positives, |i| weights[i] as f64)
-        .ok_or(Error::ZeroTotal { what: "weights" })
+    let total = table::build_with_total(words, n, total, positives, |i| weights[i] as f64)
+        .ok_or(Error::ZeroTotal { what: "weights" })?;
+    Ok((total, table::Header::read(words, n)))
 }

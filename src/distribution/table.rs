@@ -8,7 +8,7 @@
 //! | `0 .. n` | `start[i]`: first code point of bin `i` (0.32 fixed point); bins past the last positive one are not stored (they start at 2³²) |
 //! | `n .. 2n` | `guide[j]`: the bin holding code point `⌈j · 2³² / n⌉` (Chen & Asau's guide table) |
 //! | `2n` | `last`: the index of the last bin with a positive weight |
-//! | `2n + 1` | `steps`: `⌈log₂⌉` of the most bins any guide cell spans |
+//! | `2n + 1` | `half`: the first step of the search, `2^(steps − 1)` (0 for no step), where `steps` is `⌈log₂⌉` of the most bins any guide cell spans |
 //!
 //! Bin `i` owns the code points `[start[i], end[i])` with `end[i] = start[i+1]` (or 2³² for the
 //! last positive bin), so the widths sum to exactly 2³². A sample `u` belongs to the *largest*
@@ -45,25 +45,37 @@ pub(crate) struct Found {
 
 impl Found {
     /// `⌊(u − start) · 2³² / (end − start)⌋`, the 0.32 fraction of `u` inside the bin;
-    /// `< 2³²` because `u < end`. Exact: an `f64` quotient (off by at most one, since its
-    /// relative error is ~2⁻⁵³ and the result is below 2³²) corrected with integer products,
-    /// which is several times faster than a 64-bit integer division.
+    /// `< 2³²` because `u < end`. Exact, see [`floor_ratio`].
     #[inline]
     pub fn reused_bits(&self, u: u32) -> u32 {
-        let width = (self.end - self.start).max(1);
-        let offset = (u as u64).saturating_sub(self.start).min(width - 1);
-        let numerator = offset << 32;
-        // Through i64: both fit, and signed conversions are single instructions on x86-64.
-        let estimate =
-            (offset as i64 as f64 / width as i64 as f64 * ONE_FIXED as f64) as i64 as u64;
-        let mut quotient = estimate.min(u32::MAX as u64);
-        let product = quotient * width;
-        if product > numerator {
-            quotient -= 1;
-        } else if numerator - product >= width {
-            quotient += 1;
-        }
-        quotient.min(u32::MAX as u64) as u32
+        let (offset, width) = self.offset_and_width(u);
+        // offset · 2³² may exceed i64, so it is scaled in f64 (exactly, by a power of two).
+        let scaled = offset as i64 as f64 * ONE_FIXED as f64;
+        floor_ratio(scaled, offset << 32, width).min(u32::MAX as u64) as u32
+    }
+
+    /// The reused fraction as the `f32` [`crate::fixed::to_f32`]`(reused_bits(u))`, i.e.
+    /// `⌊(u − start) · 2²⁴ / width⌋ · 2⁻²⁴`, computed directly at 24 bits (the same value:
+    /// `⌊⌊x⌋ / 2⁸⌋ = ⌊x / 2⁸⌋`).
+    #[inline]
+    pub fn reused_f32(&self, u: u32) -> f32 {
+        let (offset, width) = self.offset_and_width(u);
+        let numerator = offset.wrapping_shl(24);
+        // Exact: `offset < 2³²`, so `numerator < 2⁵⁶` has at most 32 significant bits.
+        let scaled = numerator as i64 as f64;
+        // The mask is a no-op (the fraction is below 2²⁴) that keeps the result in [0, 1)
+        // by construction.
+        let fraction = floor_ratio(scaled, numerator, width) & ((1 << 24) - 1);
+        fraction as i64 as f32 * (1.0 / (1u32 << 24) as f32)
+    }
+
+    /// `(u − start, width)`. [`find`] guarantees `start ≤ u < end`; the operations wrap, so
+    /// even a `Found` breaking that could not panic (and the results are clamped).
+    #[inline]
+    fn offset_and_width(&self, u: u32) -> (u64, u64) {
+        let width = self.end.wrapping_sub(self.start);
+        let offset = (u as u64).wrapping_sub(self.start);
+        (offset, width)
     }
 
     /// Code points owned by the bin.
@@ -72,6 +84,27 @@ impl Found {
         self.end - self.start
     }
 }
+
+/// `⌊numerator / width⌋` for `numerator = offset · 2^bits` with `offset < width ≤ 2³²` and
+/// `bits ≤ 32`, given `scaled` = `numerator` as an (exact) `f64`, without an integer
+/// division. With `x = numerator / width < 2³²`: rounding is monotone and `⌊x⌋` is
+/// representable, so `⌊x⌋ ≤ fl(x) ≤ x · (1 + 2⁻⁵³) < ⌊x⌋ + 1 + 2⁻²¹`. Rounding `fl(x)` to an
+/// integer by adding 2⁵² (round-to-nearest-even, the same on every IEEE 754 target, and no
+/// saturating float-to-int conversion) gives `q ∈ {⌊x⌋, ⌊x⌋ + 1}`, one too large exactly
+/// when `q · width > numerator`. No overflow: `q · width ≤ numerator + width < 2⁶⁴` for
+/// `width < 2³²`, and for `width = 2³²` the quotient is exact.
+#[inline]
+fn floor_ratio(scaled: f64, numerator: u64, width: u64) -> u64 {
+    // Through i64: it fits, and signed conversions are single instructions on x86-64.
+    let ratio = scaled / width as i64 as f64;
+    let estimate = (ratio + ROUND_MAGIC)
+        .to_bits()
+        .wrapping_sub(ROUND_MAGIC.to_bits());
+    estimate.wrapping_sub((estimate.wrapping_mul(width) > numerator) as u64)
+}
+
+/// 2⁵²: `(y + 2⁵²).to_bits() − (2⁵²).to_bits()` is `y` rounded to an integer for `0 ≤ y < 2⁵²`.
+const ROUND_MAGIC: f64 = (1u64 << 52) as f64;
 
 /// Index of the last positive bin of a table of `n` bins.
 #[inline]
@@ -93,37 +126,71 @@ pub(crate) fn bin_range(words: &[u32], n: usize, index: usize) -> (u64, u64) {
     }
 }
 
+/// A table's two header words, `last` (clamped to `n − 1`) and the search's first step
+/// `half`: what every lookup reads first, so a distribution can keep a copy next to the
+/// words and skip reading (and bounds-checking) them per sample.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Header {
+    pub last: usize,
+    pub half: u64,
+}
+
+impl Header {
+    /// The header of the table of `n ≥ 1` bins in `words`.
+    #[inline]
+    pub fn read(words: &[u32], n: usize) -> Self {
+        Header {
+            last: last_positive(words, n),
+            half: words[2 * n + 1] as u64,
+        }
+    }
+}
+
 /// The bin owning code point `u`, with its code points.
 #[inline(always)]
 pub(crate) fn find(words: &[u32], n: usize, u: u32) -> Found {
-    let index = find_index(words, n, u);
-    let (starts, rest) = words.split_at(n);
+    find_with(words, n, Header::read(words, n), u)
+}
+
+/// [`find`] with the table's header already at hand.
+#[inline(always)]
+pub(crate) fn find_with(words: &[u32], n: usize, header: Header, u: u32) -> Found {
+    let index = find_index_with(words, n, header, u);
+    let starts = &words[..n];
+    // `index ≤ last < n`; for the last positive bin the successor is not a bin (read from
+    // `last` itself and discarded).
     let start = starts[index] as u64;
-    let end = if index < rest[n] as usize {
-        starts[index + 1] as u64
-    } else {
-        ONE_FIXED
-    };
+    let next = starts[(index + 1).min(header.last)] as u64;
+    let end = select_unpredictable(index < header.last, next, ONE_FIXED);
     Found { index, start, end }
 }
 
-/// The index of the bin owning code point `u`.
+/// The index of the bin owning code point `u`, with the table's header already at hand.
+///
+/// Binary lifting from `base = guide[⌊u · n / 2³²⌋]` (a bin with `starts[base] ≤ u`) in the
+/// table's fixed number of steps, so the loop branch is always predicted;
+/// `select_unpredictable` keeps each step a conditional move (a branch would be mispredicted
+/// half the time). Probes are clamped to `last`, where the bins stop; a probe past the
+/// cell's last bin `guide[cell + 1]` fails by itself (that bin's successor starts after
+/// `u`).
 #[inline(always)]
-pub(crate) fn find_index(words: &[u32], n: usize, u: u32) -> usize {
-    let (starts, rest) = words.split_at(n);
+pub(crate) fn find_index_with(words: &[u32], n: usize, header: Header, u: u32) -> usize {
+    let (starts, guide) = words.split_at(n);
+    let last = header.last;
+    // Never fails (`last < n`); it tells the compiler so, which removes bounds checks.
+    assert!(last < starts.len());
     let cell = ((u as u64 * n as u64) >> 32) as usize;
-    let last = rest[n] as usize;
-    let mut base = rest[cell] as usize;
-    // Invariant: starts[base] <= u, and the answer lies in base .. base + 2^step. A probe past
-    // the cell's last bin `guide[cell + 1]` fails by itself (that bin's successor starts
-    // after u), so only `last` needs clamping. `select_unpredictable` keeps the steps as
-    // conditional moves: a branch here would be mispredicted half the time.
-    for step in (0..rest[n + 1]).rev() {
-        let probe = base + (1 << step);
-        let probe = select_unpredictable(probe < last, probe, last);
+    let mut base = (guide[cell] as usize).min(last);
+    // `half ≥ 1` (see `first_step`), so the loop runs at least once and needs no entry test.
+    let mut half = header.half;
+    loop {
+        let probe = (base + half as usize).min(last);
         base = select_unpredictable(starts[probe] <= u, probe, base);
+        half >>= 1;
+        if half == 0 {
+            return base;
+        }
     }
-    base
 }
 
 /// Builds a table of `n ≥ 1` bins into `words[..table_len(n)]` from non-negative finite
@@ -155,52 +222,70 @@ pub(crate) fn build_with_total(
     if positives == 0 || total <= 0.0 || !total.is_finite() {
         return None;
     }
-    let last = write_starts(&mut words[..n], total, positives, &weight);
-    write_guide(words, n, last);
+    let (starts, guide) = words[..2 * n + 2].split_at_mut(n);
+    guide[..=n].fill(0);
+    let n64 = n as u64;
+    let last = write_starts(starts, total, positives, &weight, |i, start| {
+        // Scatter for the guide, see `finish_guide`. start · n + 2³² − n < 2⁶⁴, and the cell
+        // is at most n (start < 2³²).
+        let first_cell = ((start * n64 + (ONE_FIXED - n64)) >> 32) as usize;
+        guide[first_cell] = i as u32;
+    });
+    finish_guide(guide, n, last);
+    guide[n] = last as u32;
     Some(total)
 }
 
-/// The start pass of [`build`]; returns the index of the last positive bin.
+/// The start pass of [`build`]: writes `starts` and calls `scatter(i, start_i)` for every
+/// bin; returns the index of the last positive bin.
+///
+/// The clamps of the start of the bin after the `j`-th positive one,
+/// `e_j = min(max(ideal_j, e_{j−1} + 1), 2³² − (P − j))` with `e_0 = 0` and `P` positive
+/// bins, become one running maximum in `t_j = e_j − j`: `t_j = min(max(0, max_{k ≤ j}
+/// (ideal_k − k)), 2³² − P)`, because `min(max(a, min(b, c)), c) = min(max(a, b), c)`. So
+/// the loop carries no data-dependent branch: a zero weight leaves the sum, the count and
+/// hence `ideal − j` unchanged, and the maximum with them.
 fn write_starts(
     starts: &mut [u32],
     total: f64,
     positives: u64,
     weight: &impl Fn(usize) -> f64,
+    mut scatter: impl FnMut(usize, u64),
 ) -> usize {
     let scale = ONE_FIXED as f64 / total;
-    let (mut cumulative, mut start, mut remaining) = (0.0f64, 0u64, positives);
+    let ceiling = (ONE_FIXED - positives) as i64;
+    let (mut cumulative, mut seen, mut running, mut start) = (0.0f64, 0i64, 0i64, 0u64);
     let mut last = 0;
     for (i, slot) in starts.iter_mut().enumerate() {
-        // The bins from here on still need `remaining` code points, so start <= 2^32 - remaining.
-        *slot = start.min(u32::MAX as u64) as u32;
+        // The bins from here on still need their code points, so start ≤ 2³² − remaining;
+        // only past the last positive bin can it be 2³², stored as 2³² − 1 (`start − ⌊start /
+        // 2³²⌋`, a branch-free `min`).
+        let clamped = start - (start >> 32);
+        *slot = clamped as u32;
+        scatter(i, clamped);
         let w = weight(i);
-        if w > 0.0 {
-            last = i;
-            remaining -= 1;
-            cumulative += w;
-            let ideal = (cumulative * scale) as i64 as u64;
-            start = ideal.max(start + 1).min(ONE_FIXED - remaining);
-        }
+        let positive = w > 0.0;
+        last = select_unpredictable(positive, i, last);
+        seen += positive as i64;
+        cumulative += w;
+        let ideal = (cumulative * scale) as i64;
+        running = running.max(ideal - seen);
+        start = (running.min(ceiling) + seen) as u64;
     }
     last
 }
 
-/// The guide pass of [`build`]: `guide[j]` = the bin of `c_j = ⌈j · 2³² / n⌉`, `guide[n] =
-/// last`, `guide[n + 1]` = the search steps the widest cell needs.
+/// The guide pass of [`build`], after the start pass scattered bin `i` to `guide[a_i]`:
+/// `guide[j]` = the bin of `c_j = ⌈j · 2³² / n⌉`, `guide[n + 1]` = the search steps the
+/// widest cell needs.
 ///
 /// Bin `i` starts at or before `c_j` exactly when `j ≥ a_i = ⌊(start_i · n + 2³² − n) / 2³²⌋`
 /// (the first cell whose first code point it owns or precedes), so `guide[j] = max{i : a_i ≤
-/// j}`: scatter `i` to `guide[a_i]`, then take running maxima. Both passes are free of
-/// data-dependent branches and of loop-carried memory dependencies.
-fn write_guide(words: &mut [u32], n: usize, last: usize) {
-    let (starts, guide) = words.split_at_mut(n);
-    let n64 = n as u64;
-    guide[..=n].fill(0);
-    for (i, &start) in starts.iter().enumerate().take(last + 1).skip(1) {
-        // start · n + 2³² − n < 2⁶⁴ because start, n < 2³².
-        let first_cell = ((start as u64 * n64 + (ONE_FIXED - n64)) >> 32) as usize;
-        guide[first_cell.min(n)] = i as u32;
-    }
+/// j}`: the scatter (later bins overwrite earlier ones, starts are non-decreasing), then
+/// running maxima. Bins past `last` start at 2³² − 1 and scatter to `guide[n]`, which is
+/// overwritten with `last`. Free of data-dependent branches.
+fn finish_guide(guide: &mut [u32], n: usize, last: usize) {
+    // Bin 0 scattered 0 to guide[0], which it owns anyway.
     let (mut running, mut previous, mut widest) = (0u32, 0u32, 0u32);
     for slot in guide[..n].iter_mut() {
         running = running.max(*slot);
@@ -208,10 +293,16 @@ fn write_guide(words: &mut [u32], n: usize, last: usize) {
         widest = widest.max(running - previous);
         previous = running;
     }
-    widest = widest.max(last as u32 - previous);
-    guide[n] = last as u32;
+    widest = widest.max((last as u32).saturating_sub(previous));
     // Cell j searches guide[j] ..= guide[j + 1]: `widest + 1` bins, ⌈log₂(widest + 1)⌉ steps.
-    guide[n + 1] = u32::BITS - widest.leading_zeros();
+    guide[n + 1] = first_step(u32::BITS - widest.leading_zeros());
+}
+
+/// The first step `2^(steps − 1)` of a search of `steps ≤ 32` steps, and 1 for none: one
+/// probe too many (it fails, as the cell's bin is the answer) spares every search the test
+/// for an empty loop.
+fn first_step(steps: u32) -> u32 {
+    ((1u64 << steps.min(32) >> 1) as u32).max(1)
 }
 
 /// A fixed-point `u` (as `u64` in `[lo, hi)`) converted to the `f32` nearest it that
@@ -293,6 +384,31 @@ mod tests {
             };
             let exact = (((width - 1) as u128) << 32) / width as u128;
             assert_eq!(found.reused_bits((width - 1) as u32) as u128, exact);
+        }
+    }
+
+    #[test]
+    fn reused_f32_is_to_f32_of_the_exact_reused_bits() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        for round in 0..200_000u64 {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            // Half the widths small, half spread over the whole range up to 2³².
+            let width = match round % 2 {
+                0 => (state >> 40) % 4096 + 1,
+                _ => (state >> 31) % ONE_FIXED + 1,
+            };
+            let start = (state >> 7) % (ONE_FIXED - width + 1);
+            let u = start + (state.rotate_left(17) % width);
+            let found = Found {
+                index: 0,
+                start,
+                end: start + width,
+            };
+            let expected = crate::fixed::to_f32(found.reused_bits(u as u32));
+            assert_eq!(found.reused_f32(u as u32), expected, "{start} {width} {u}");
+            assert!(expected < 1.0);
         }
     }
 
