@@ -8,7 +8,7 @@
 //! | `0 .. n` | `start[i]`: first code point of bin `i` (0.32 fixed point); bins past the last positive one are not stored (they start at 2³²) |
 //! | `n .. 2n` | `guide[j]`: the bin holding code point `⌈j · 2³² / n⌉` (Chen & Asau's guide table) |
 //! | `2n` | `last`: the index of the last bin with a positive weight |
-//! | `2n + 1` | `half`: the first step of the search, `2^(steps − 1)` (0 for no step), where `steps` is `⌈log₂⌉` of the most bins any guide cell spans |
+//! | `2n + 1` | `half`: the first step of the search, `2^(steps − 1)` (1 for no step: one extra probe, which fails), where `steps` is `⌈log₂⌉` of the most bins any guide cell spans |
 //!
 //! Bin `i` owns the code points `[start[i], end[i])` with `end[i] = start[i+1]` (or 2³² for the
 //! last positive bin), so the widths sum to exactly 2³². A sample `u` belongs to the *largest*
