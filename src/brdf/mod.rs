@@ -60,10 +60,12 @@ use glam::Vec3;
 ///   `E[value · cos / pdf] = ∫ f cos dω` wherever `p > 0`, and `p > 0` wherever `f > 0`.
 /// * [`Value`](Selection::Value) resamples: see its own documentation.
 ///
-/// A glossy direction under the tangent plane has BRDF value 0; the sample is dropped
-/// (`None`, i.e. absorbed). Since `p` counts only directions that are returned, the
-/// estimator stays unbiased: the lost lobe mass contributes 0, and it would have
-/// contributed `f = 0` anyway.
+/// A glossy direction under the tangent plane has BRDF value 0 and is counted as absorbed:
+/// the reflectance strategies return `None`, and `Value` gives that candidate weight 0 (so
+/// it is never chosen, and `None` only if the other candidate has weight 0 too). Since `p`
+/// counts only directions that are returned, the estimators stay unbiased: the lost lobe
+/// mass contributes 0, and it would have contributed `f cos = 0` anyway. How much of the
+/// lobe is lost is [`glossy_fraction_below_horizon`]; the tests measure it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Selection {
     /// `c_d = m_d / (m_d + m_s)`, `c_s = 1 − c_d`: `u_select < c_d` picks diffuse. Never
@@ -101,8 +103,10 @@ pub enum Selection {
     ///
     /// using only the marginals of `X_d`, `X_s` (so reusing one `u` for both is fine). With
     /// `h = f cos` per channel, `value · cos / pdf = f(Y) cos θ_Y · W` is unbiased when
-    /// `pdf = 1 / W = L(f(Y)) cos θ_Y / (w_d + w_s)`. For a grey material the estimate is
-    /// `w_d + w_s` whichever candidate is chosen: the sum of both one-component estimates.
+    /// `pdf = 1 / W = L(f(Y)) cos θ_Y / (w_d + w_s)`. For a grey material every channel of
+    /// the estimate is `(w_d + w_s)/3 = ρ_d + ρ_s (n+2)/(n+1) cos θ(X_s)` (the cosine taken as 0
+    /// under the horizon) whichever candidate
+    /// is chosen: the sum of both one-component estimates, which is why its variance is low.
     ///
     /// **What `pdf` means here.** [`BrdfSample::pdf`] is `1 / W`: a per-sample quantity that
     /// depends on the discarded candidate, so it is *not* the density of `wi` (that marginal
