@@ -1,0 +1,196 @@
+//! Unidirectional path tracing with next-event estimation on the area lights (uniform area
+//! sampling of a light chosen ∝ power) and on the environment (vzorek's `EnvMap`), combined
+//! with BRDF sampling by multiple importance sampling with the power heuristic (Veach 1997,
+//! ch. 9), Russian roulette from `rr_depth` on, and Mitsuba's `max_depth` semantics: a path has
+//! at most `max_depth` vertices after the camera, so 1 renders only emitters seen directly and
+//! 2 adds direct illumination.
+//!
+//! Every camera sample draws the same dimensions in the same order, so the QMC samplers' d-th
+//! dimension always means the same thing: 2 for the film position, then per vertex 1 (light
+//! choice), 2 (point on the light / env direction), 1 (BRDF component), 2 (BRDF direction) and
+//! 1 (Russian roulette).
+
+use crate::geometry::Ray;
+use crate::world::World;
+use glam::{Vec2, Vec3};
+use vzorek::brdf::Selection;
+use vzorek::estimate::power_heuristic;
+use vzorek::sampler::Sampler;
+use vzorek::warp::{sample_uniform_sphere, sample_uniform_triangle};
+
+/// Path-length and material settings.
+#[derive(Debug, Clone, Copy)]
+pub struct PathSettings {
+    /// Longest path in vertices after the camera (≥ 1).
+    pub max_depth: u32,
+    /// First vertex at which Russian roulette may end a path.
+    pub rr_depth: u32,
+    /// Phong component selection.
+    pub selection: Selection,
+}
+
+/// A point sampled on an emitter, seen from a shading point.
+struct LightSample {
+    /// Unit direction from the shading point toward the light.
+    wi: Vec3,
+    /// Distance to the light (infinity for the environment).
+    distance: f32,
+    /// Radiance arriving along −wi.
+    radiance: Vec3,
+    /// Density of the whole light-sampling strategy, per steradian at the shading point.
+    pdf: f32,
+}
+
+/// The radiance arriving along `ray` (a camera ray), estimated with one path.
+pub fn trace_path<S: Sampler>(
+    world: &World,
+    mut ray: Ray,
+    sampler: &mut S,
+    settings: &PathSettings,
+) -> Vec3 {
+    let mut radiance = Vec3::ZERO;
+    let mut throughput = Vec3::ONE;
+    // The BRDF density of the direction that produced `ray`; 0 for the camera ray (no MIS).
+    let mut brdf_pdf = 0.0f32;
+    let epsilon = 1e-5 * world.scale;
+    for depth in 1..=settings.max_depth {
+        let Some(hit) = world.bvh.intersect(&ray, 0.0, f32::INFINITY) else {
+            if let Some(env) = &world.environment {
+                let le = env.radiance(ray.direction);
+                let weight = if brdf_pdf > 0.0 {
+                    power_heuristic(
+                        brdf_pdf,
+                        world.environment_probability * env.pdf(ray.direction),
+                    )
+                } else {
+                    1.0
+                };
+                radiance += throughput * le * weight;
+            }
+            break;
+        };
+        let prim = &world.bvh.primitives()[hit.primitive as usize];
+        let point = ray.at(hit.t);
+        let geometric = prim.normal_at(point);
+        let cos_out = -geometric.dot(ray.direction);
+        if prim.light != u32::MAX && cos_out > 0.0 {
+            let light = &world.lights[prim.light as usize];
+            let weight = if brdf_pdf > 0.0 {
+                let light_pdf = area_light_pdf(world, prim.light, hit.t, cos_out);
+                power_heuristic(brdf_pdf, light_pdf)
+            } else {
+                1.0
+            };
+            radiance += throughput * light.emission * weight;
+        }
+        if depth >= settings.max_depth {
+            break;
+        }
+        let n = if cos_out > 0.0 { geometric } else { -geometric };
+        let wo = -ray.direction;
+        let origin = point + n * epsilon * (1.0 + point.abs().max_element());
+        let material = &world.materials[prim.material as usize];
+
+        let u_light = sampler.next_1d();
+        let u_point = sampler.next_2d();
+        if let Some(ls) = sample_light(world, origin, u_light, u_point) {
+            let cos_in = ls.wi.dot(n);
+            if cos_in > 0.0
+                && !world
+                    .bvh
+                    .occluded(&Ray::new(origin, ls.wi), 0.0, ls.distance * (1.0 - 1e-4))
+            {
+                let f = material.eval(wo, ls.wi, n);
+                let weight =
+                    power_heuristic(ls.pdf, material.pdf(wo, ls.wi, n, settings.selection));
+                radiance += throughput * f * ls.radiance * (cos_in * weight / ls.pdf);
+            }
+        }
+
+        let u_select = sampler.next_1d();
+        let u_direction = sampler.next_2d();
+        let u_roulette = sampler.next_1d();
+        let Some(scattered) = material.sample(wo, n, u_select, u_direction, settings.selection)
+        else {
+            break;
+        };
+        let cos_in = scattered.wi.dot(n);
+        if cos_in <= 0.0 {
+            break;
+        }
+        throughput *= scattered.value * (cos_in / scattered.pdf);
+        if depth >= settings.rr_depth {
+            let survival = throughput.max_element().min(0.95);
+            if u_roulette >= survival || survival.is_nan() {
+                break;
+            }
+            throughput /= survival;
+        }
+        if !throughput.is_finite() || throughput.max_element() <= 0.0 {
+            break;
+        }
+        brdf_pdf = scattered.mis_pdf;
+        ray = Ray::new(origin, scattered.wi);
+    }
+    radiance
+}
+
+/// Density per steradian of the light-sampling strategy for a BRDF ray that hit area light
+/// `light` at distance `distance`, arriving with cosine `cos_light` at the light.
+#[inline]
+fn area_light_pdf(world: &World, light: u32, distance: f32, cos_light: f32) -> f32 {
+    let Some(distribution) = &world.light_distribution else {
+        return 0.0;
+    };
+    let area = world.lights[light as usize].area;
+    (1.0 - world.environment_probability) * distribution.pmf(light as usize) / area
+        * distance
+        * distance
+        / cos_light
+}
+
+/// Chooses the environment with its probability, else an area light ∝ power and a uniform
+/// point on it; the density is converted to solid angle at `origin`.
+#[inline]
+fn sample_light(world: &World, origin: Vec3, u_light: f32, u_point: Vec2) -> Option<LightSample> {
+    let p_env = world.environment_probability;
+    if u_light < p_env {
+        let env = world.environment.as_ref()?;
+        let s = env.sample(u_point)?;
+        return Some(LightSample {
+            wi: s.direction,
+            distance: f32::INFINITY,
+            radiance: s.radiance,
+            pdf: p_env * s.pdf,
+        });
+    }
+    let distribution = world.light_distribution.as_ref()?;
+    // Stretch the remaining part of u back to [0, 1) for the discrete choice.
+    let u = ((u_light - p_env) / (1.0 - p_env)).clamp(0.0, vzorek::ONE_MINUS_EPSILON);
+    let chosen = distribution.sample(u);
+    let light = &world.lights[chosen.index];
+    let prim = &world.bvh.primitives()[light.primitive as usize];
+    let point = match &prim.shape {
+        crate::geometry::Shape::Triangle(t) => {
+            let b = sample_uniform_triangle(u_point);
+            t.point(b.y, b.z)
+        }
+        crate::geometry::Shape::Sphere(s) => s.center + sample_uniform_sphere(u_point) * s.radius,
+    };
+    let normal = prim.normal_at(point);
+    let to_light = point - origin;
+    let distance_squared = to_light.length_squared();
+    let distance = distance_squared.sqrt();
+    let wi = to_light / distance;
+    let cos_light = -normal.dot(wi);
+    if cos_light <= 0.0 || distance_squared <= 0.0 {
+        return None;
+    }
+    let pdf = (1.0 - p_env) * chosen.pmf / light.area * distance_squared / cos_light;
+    (pdf.is_finite() && pdf > 0.0).then_some(LightSample {
+        wi,
+        distance,
+        radiance: light.emission,
+        pdf,
+    })
+}

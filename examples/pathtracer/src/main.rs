@@ -1,0 +1,207 @@
+//! `pathtracer`: renders a scene file with vzorek's samplers.
+//!
+//! ```text
+//! cargo run --release -p pathtracer                      # the Cornell box → cornell.png, cornell.exr
+//! cargo run --release -p pathtracer -- --scene scenes/envmap.json --spp 256 --sampler halton --output envmap.png
+//! cargo run --release -p pathtracer -- --report          # docs/cornell.png, docs/envmap.png, docs/pt-convergence.png
+//! cargo run --release -p pathtracer -- --generate-sky sky.exr
+//! ```
+
+use clap::Parser;
+use pathtracer::integrator::PathSettings;
+use pathtracer::{RenderOptions, SamplerKind, load_job, render};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use vzorek::brdf::Selection;
+
+/// Phong component selection, by command-line name.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum SelectionArg {
+    /// Choose diffuse or glossy ∝ max ρd : max ρs.
+    Reflectance,
+    /// Diffuse below max ρd, glossy below max ρd + max ρs, else absorb (Russian roulette).
+    Absorption,
+    /// Sample every component, choose one ∝ its value (as in Embree).
+    Value,
+}
+
+impl From<SelectionArg> for Selection {
+    fn from(s: SelectionArg) -> Selection {
+        match s {
+            SelectionArg::Reflectance => Selection::Reflectance,
+            SelectionArg::Absorption => Selection::ReflectanceWithAbsorption,
+            SelectionArg::Value => Selection::Value,
+        }
+    }
+}
+
+/// Renders a scene with vzorek's samplers: unidirectional path tracing, next-event estimation
+/// on area lights and the environment, MIS with the power heuristic.
+#[derive(Debug, Parser)]
+#[command(version, about)]
+struct Cli {
+    /// The scene file (JSON; see scenes/cornell-box.json).
+    #[arg(long, default_value = "scenes/cornell-box.json")]
+    scene: PathBuf,
+    /// Samples (camera paths) per pixel.
+    #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u32).range(1..))]
+    spp: u32,
+    /// The sampler.
+    #[arg(long, value_enum, default_value_t = SamplerKind::Halton)]
+    sampler: SamplerKind,
+    /// The sampler's seed.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Longest path in vertices after the camera (overrides the scene's; 1 = emitters only).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    max_depth: Option<u32>,
+    /// Image width (overrides the scene's).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..16385))]
+    width: Option<u32>,
+    /// Image height (overrides the scene's).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..16385))]
+    height: Option<u32>,
+    /// Output file(s): .exr (linear float RGB) or .png (sRGB); repeat for both.
+    /// Default: <scene>.png and <scene>.exr (cornell.png and cornell.exr for the Cornell box).
+    #[arg(long, num_args = 1..)]
+    output: Vec<PathBuf>,
+    /// Stop early after about this many seconds; the summary reports the spp taken.
+    #[arg(long, value_name = "SECONDS")]
+    time_budget: Option<f64>,
+    /// Phong component selection strategy.
+    #[arg(long, value_enum, default_value_t = SelectionArg::Reflectance)]
+    selection: SelectionArg,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+    /// Write docs/cornell.png, docs/envmap.png and docs/pt-convergence.png (and print the figures).
+    #[arg(long, conflicts_with_all = ["output", "generate_sky"])]
+    report: bool,
+    /// Write the procedural HDR sky (the envmap scene's) to this .exr file and exit.
+    #[arg(long, value_name = "PATH")]
+    generate_sky: Option<PathBuf>,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    if let Some(path) = &cli.generate_sky {
+        let sky = pathtracer::sky::SkyParams::default().generate();
+        pathtracer::image_io::write_image(path, &sky)?;
+        println!(
+            "wrote {} ({} × {} lat-long, linear RGB)",
+            path.display(),
+            sky.width,
+            sky.height
+        );
+        return Ok(());
+    }
+    if cli.report {
+        return pathtracer::report::write_report(&pathtracer::report::ReportConfig::full());
+    }
+    if let Some(budget) = cli.time_budget
+        && !(budget.is_finite() && budget > 0.0)
+    {
+        return Err(format!(
+            "--time-budget {budget} must be a positive number of seconds"
+        ));
+    }
+    let scene = resolve_scene(&cli.scene);
+    let job = load_job(&scene, cli.width, cli.height).map_err(|e| e.to_string())?;
+    let options = RenderOptions {
+        spp: cli.spp,
+        sampler: cli.sampler,
+        seed: cli.seed,
+        path: PathSettings {
+            max_depth: cli.max_depth.unwrap_or(job.integrator.max_depth),
+            rr_depth: job.integrator.rr_depth,
+            selection: cli.selection.into(),
+        },
+        time_budget: cli.time_budget,
+        progress: !cli.quiet,
+    };
+    let outputs = if cli.output.is_empty() {
+        default_outputs(&scene)
+    } else {
+        cli.output.clone()
+    };
+    for path in &outputs {
+        match path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase)
+            .as_deref()
+        {
+            Some("exr" | "png") => {}
+            _ => {
+                return Err(format!(
+                    "--output {}: the file must end in .exr or .png",
+                    path.display()
+                ));
+            }
+        }
+    }
+    let outcome = render(&job.world, &job.camera, &options)?;
+    for path in &outputs {
+        pathtracer::image_io::write_image(path, &outcome.image)?;
+    }
+    let mean = outcome.image.mean();
+    println!(
+        "{}×{}, {} spp, sampler {}, {:.2} s, {:.2} M paths/s, mean RGB ({:.4}, {:.4}, {:.4}) → {}",
+        outcome.image.width,
+        outcome.image.height,
+        outcome.spp,
+        cli.sampler.name(),
+        outcome.seconds,
+        outcome.paths_per_second() / 1e6,
+        mean.x,
+        mean.y,
+        mean.z,
+        outputs
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    if outcome.dropped > 0 {
+        eprintln!(
+            "warning: {} samples were NaN or infinite and were left out",
+            outcome.dropped
+        );
+    }
+    Ok(())
+}
+
+/// The default scene path works from the repository root; from elsewhere, fall back to the
+/// repository's copy.
+fn resolve_scene(path: &Path) -> PathBuf {
+    if path == Path::new("scenes/cornell-box.json") && !path.exists() {
+        return pathtracer::scenes_dir().join("cornell-box.json");
+    }
+    path.to_owned()
+}
+
+fn default_outputs(scene: &Path) -> Vec<PathBuf> {
+    let stem = scene
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("render");
+    let stem = if stem == "cornell-box" {
+        "cornell"
+    } else {
+        stem
+    };
+    vec![
+        PathBuf::from(format!("{stem}.png")),
+        PathBuf::from(format!("{stem}.exr")),
+    ]
+}

@@ -1,0 +1,125 @@
+//! Materials: Lambertian diffuse (cosine-weighted hemisphere sampling through vzorek's warps and
+//! frames) and the physically plausible Phong BRDF of `vzorek::brdf::Phong`, whose component
+//! selection strategy is chosen on the command line.
+//!
+//! Surfaces reflect on both sides: the shading normal passed in is the geometric normal turned
+//! toward `wo`.
+
+use glam::{Vec2, Vec3};
+use vzorek::brdf::{Phong, Selection};
+use vzorek::frame::Frame;
+use vzorek::warp::{pdf_cosine_hemisphere, sample_cosine_hemisphere};
+
+/// A surface's reflectance model.
+#[derive(Debug, Clone, Copy)]
+pub enum Material {
+    /// f = albedo / π.
+    Diffuse {
+        /// ρ per channel.
+        albedo: Vec3,
+    },
+    /// vzorek's Phong.
+    Phong(Phong),
+}
+
+/// A sampled direction.
+#[derive(Debug, Clone, Copy)]
+pub struct Scattered {
+    /// Unit direction away from the surface.
+    pub wi: Vec3,
+    /// Density of having sampled `wi` (per steradian), as the material's `pdf` returns it.
+    pub pdf: f32,
+    /// The BRDF value f(wo, wi) (not multiplied by the cosine).
+    pub value: Vec3,
+    /// The density to use in MIS weights: [`Material::pdf`] of `wi`. It equals `pdf` except
+    /// under `Selection::Value`, whose per-sample `pdf` is a resampling weight, not a density
+    /// (see `vzorek::brdf::Selection::Value`).
+    pub mis_pdf: f32,
+}
+
+/// Builds the library's Phong from the scene's numbers (it validates them).
+pub fn phong_from_desc(
+    diffuse: [f32; 3],
+    specular: [f32; 3],
+    exponent: f32,
+) -> Result<Phong, vzorek::Error> {
+    Phong::new(
+        Vec3::from_array(diffuse),
+        Vec3::from_array(specular),
+        exponent,
+    )
+}
+
+impl Material {
+    /// Samples `wi` given `wo` and the shading normal `n` (both unit, same side).
+    #[inline]
+    pub fn sample(
+        &self,
+        wo: Vec3,
+        n: Vec3,
+        u_select: f32,
+        u: Vec2,
+        selection: Selection,
+    ) -> Option<Scattered> {
+        match self {
+            Material::Diffuse { albedo } => {
+                let local = sample_cosine_hemisphere(u);
+                let pdf = pdf_cosine_hemisphere(local);
+                if pdf <= 0.0 {
+                    return None;
+                }
+                let wi = Frame::from_normal(n).to_world(local);
+                Some(Scattered {
+                    wi,
+                    pdf,
+                    value: *albedo * std::f32::consts::FRAC_1_PI,
+                    mis_pdf: pdf,
+                })
+            }
+            Material::Phong(phong) => {
+                let s = phong.sample(wo, n, u_select, u, selection)?;
+                let mis_pdf = match selection {
+                    Selection::Value => phong.pdf(wo, s.wi, n, selection),
+                    _ => s.pdf,
+                };
+                Some(Scattered {
+                    wi: s.wi,
+                    pdf: s.pdf,
+                    value: s.value,
+                    mis_pdf,
+                })
+            }
+        }
+    }
+
+    /// f(wo, wi).
+    #[inline]
+    pub fn eval(&self, wo: Vec3, wi: Vec3, n: Vec3) -> Vec3 {
+        match self {
+            Material::Diffuse { albedo } => {
+                if wi.dot(n) > 0.0 {
+                    *albedo * std::f32::consts::FRAC_1_PI
+                } else {
+                    Vec3::ZERO
+                }
+            }
+            Material::Phong(phong) => phong.eval(wo, wi, n),
+        }
+    }
+
+    /// The density with which [`Material::sample`] produces `wi`.
+    #[inline]
+    pub fn pdf(&self, wo: Vec3, wi: Vec3, n: Vec3, selection: Selection) -> f32 {
+        match self {
+            Material::Diffuse { .. } => {
+                let cos = wi.dot(n);
+                if cos > 0.0 {
+                    cos * std::f32::consts::FRAC_1_PI
+                } else {
+                    0.0
+                }
+            }
+            Material::Phong(phong) => phong.pdf(wo, wi, n, selection),
+        }
+    }
+}

@@ -1,0 +1,488 @@
+//! The scene file: JSON in the format of `scenes/cornell-box.json`, parsed with serde and then
+//! validated, so every mistake becomes a [`SceneError`] that says what and where.
+//!
+//! # Format
+//!
+//! The `conventions` block of `scenes/cornell-box.json` is the specification; the fields below
+//! extend it. Unknown fields are rejected (a typo is an error, not a silent default).
+//!
+//! * `camera`: `to_world` (row-major 4×4; points are column vectors), `fov_degrees`,
+//!   `fov_axis` (`"smaller"`, the default, `"x"` or `"y"`), `width`, `height`. A pinhole at
+//!   the local origin looking along local +z, local +y up, local +x toward the image's left.
+//! * `integrator`: `max_depth` (longest path in vertices counted from the camera, as in
+//!   Mitsuba: 1 = emitters seen directly, 2 = plus direct light, …) and optional `rr_depth`
+//!   (the vertex from which Russian roulette may end a path; default 5, as in Mitsuba).
+//! * `materials`: a map from name to
+//!   * `{"type": "diffuse", "reflectance": [r, g, b]}`, or
+//!   * `{"type": "phong", "diffuse": [r, g, b], "specular": [r, g, b], "exponent": n}` — the
+//!     physically plausible Phong BRDF of `vzorek::brdf::Phong` (ρd + ρs ≤ 1 per channel).
+//! * `shapes`: each with `type`, `material` (a name from `materials`), optional `name`,
+//!   optional `emission` (linear RGB radiance leaving the front side) and:
+//!   * `"rectangle"`: the square [-1,1]² in z = 0, normal +z, mapped by `to_world`;
+//!   * `"cube"`: the cube [-1,1]³, outward normals, mapped by `to_world`;
+//!   * `"sphere"`: `center` and `radius` (outward normal);
+//!   * `"obj"`: a triangle mesh from `filename` (relative to the scene file), mapped by
+//!     `to_world`; faces are triangulated and shaded with their geometric normals, whose
+//!     front side follows the counter-clockwise winding.
+//! * `environment` (optional), the radiance arriving from infinitely far away:
+//!   * `{"type": "constant", "radiance": [r, g, b]}`;
+//!   * `{"type": "latlong", "filename": "sky.exr", "scale": 1.0}`: a latitude–longitude
+//!     `.exr` or `.hdr` image in linear RGB (the conventions of `vzorek::distribution::EnvMap`);
+//!   * `{"type": "sky", "width": 512, "height": 256, "sun_direction": [x, y, z],
+//!     "sun_angular_radius_degrees": 1.5, "sun_radiance": [r, g, b], "zenith": [r, g, b],
+//!     "horizon": [r, g, b], "ground": [r, g, b]}`: the procedural HDR sky with a small bright
+//!     sun that the crate generates itself (see `sky.rs`; `--generate-sky` writes it to a file).
+//!
+//! Every number must be finite: JSON has no NaN, but `1e39` overflows an `f32` to infinity and
+//! is reported with its path, e.g. `shapes[2].emission[0] is not finite (inf)`.
+
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// A row-major 4×4 matrix as written in the file.
+pub type Matrix = [[f32; 4]; 4];
+/// An RGB triple as written in the file.
+pub type Rgb = [f32; 3];
+
+/// The whole file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneDesc {
+    /// Free text.
+    #[serde(default)]
+    pub description: Option<String>,
+    /// The format's specification, kept in the file for readers; ignored.
+    #[serde(default)]
+    pub conventions: Option<serde_json::Value>,
+    /// The pinhole camera.
+    pub camera: CameraDesc,
+    /// Path-length settings.
+    #[serde(default)]
+    pub integrator: IntegratorDesc,
+    /// Named materials.
+    pub materials: BTreeMap<String, MaterialDesc>,
+    /// The geometry, in file order.
+    pub shapes: Vec<ShapeDesc>,
+    /// Light from infinitely far away.
+    #[serde(default)]
+    pub environment: Option<EnvironmentDesc>,
+}
+
+/// The camera block.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraDesc {
+    /// Camera to world, row-major.
+    pub to_world: Matrix,
+    /// Full field of view along `fov_axis`, degrees.
+    pub fov_degrees: f32,
+    /// `"smaller"` (default), `"x"` or `"y"`.
+    #[serde(default = "default_fov_axis")]
+    pub fov_axis: FovAxis,
+    /// Image width in pixels.
+    pub width: u32,
+    /// Image height in pixels.
+    pub height: u32,
+}
+
+fn default_fov_axis() -> FovAxis {
+    FovAxis::Smaller
+}
+
+/// Which image axis `fov_degrees` spans.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FovAxis {
+    /// The smaller of width and height.
+    Smaller,
+    /// The horizontal axis.
+    X,
+    /// The vertical axis.
+    Y,
+}
+
+/// The integrator block.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IntegratorDesc {
+    /// Longest path in vertices counted from the camera (Mitsuba's `max_depth`).
+    #[serde(default = "default_max_depth")]
+    pub max_depth: u32,
+    /// First vertex at which Russian roulette may end a path.
+    #[serde(default = "default_rr_depth")]
+    pub rr_depth: u32,
+}
+
+impl Default for IntegratorDesc {
+    fn default() -> Self {
+        IntegratorDesc {
+            max_depth: default_max_depth(),
+            rr_depth: default_rr_depth(),
+        }
+    }
+}
+
+fn default_max_depth() -> u32 {
+    8
+}
+fn default_rr_depth() -> u32 {
+    5
+}
+
+/// A material entry.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+pub enum MaterialDesc {
+    /// Lambertian.
+    Diffuse {
+        /// Albedo per channel, in [0, 1].
+        reflectance: Rgb,
+    },
+    /// Physically plausible Phong.
+    Phong {
+        /// ρd per channel.
+        diffuse: Rgb,
+        /// ρs per channel.
+        specular: Rgb,
+        /// Lobe exponent n ≥ 0.
+        exponent: f32,
+    },
+}
+
+/// A shape entry. (serde cannot combine `deny_unknown_fields` with `flatten`, so a shape's
+/// unknown fields are caught by [`ShapeKind`]'s own check.)
+#[derive(Debug, Clone, Deserialize)]
+pub struct ShapeDesc {
+    /// For messages.
+    #[serde(default)]
+    pub name: Option<String>,
+    /// What the shape is, with its own parameters.
+    #[serde(flatten)]
+    pub kind: ShapeKind,
+    /// A key of `materials`.
+    pub material: String,
+    /// Radiance leaving the front side.
+    #[serde(default)]
+    pub emission: Option<Rgb>,
+}
+
+/// The shape types.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+pub enum ShapeKind {
+    /// [-1,1]² in z = 0 mapped by `to_world`.
+    Rectangle {
+        /// Object to world.
+        to_world: Matrix,
+    },
+    /// [-1,1]³ mapped by `to_world`.
+    Cube {
+        /// Object to world.
+        to_world: Matrix,
+    },
+    /// A sphere.
+    Sphere {
+        /// Centre in world space.
+        center: [f32; 3],
+        /// Radius > 0.
+        radius: f32,
+    },
+    /// A Wavefront OBJ triangle mesh.
+    Obj {
+        /// Path relative to the scene file.
+        filename: String,
+        /// Object to world (identity if absent).
+        #[serde(default)]
+        to_world: Option<Matrix>,
+    },
+}
+
+/// The environment entry.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+pub enum EnvironmentDesc {
+    /// The same radiance from every direction.
+    Constant {
+        /// Linear RGB radiance.
+        radiance: Rgb,
+    },
+    /// A latitude–longitude image file.
+    Latlong {
+        /// `.exr` or `.hdr`, relative to the scene file.
+        filename: String,
+        /// Multiplies every texel.
+        #[serde(default = "one")]
+        scale: f32,
+    },
+    /// The procedural sky of `sky.rs`.
+    Sky(crate::sky::SkyParams),
+}
+
+fn one() -> f32 {
+    1.0
+}
+
+/// What can go wrong while loading a scene.
+#[derive(Debug)]
+pub enum SceneError {
+    /// The file could not be read.
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The JSON is malformed or does not match the format (serde's message names the field).
+    Json {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// serde_json's description.
+        message: String,
+    },
+    /// The JSON is well-formed but a value is not acceptable.
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// Where in the file, e.g. `shapes[3].material`.
+        location: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SceneError::Io { path, source } => {
+                write!(f, "cannot read {}: {source}", path.display())
+            }
+            SceneError::Json {
+                path,
+                line,
+                column,
+                message,
+            } => {
+                write!(f, "{}:{line}:{column}: {message}", path.display())
+            }
+            SceneError::Invalid {
+                path,
+                location,
+                message,
+            } => {
+                write!(f, "{}: {location}: {message}", path.display())
+            }
+        }
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+/// Reads and validates a scene file.
+pub fn load_scene(path: &Path) -> Result<SceneDesc, SceneError> {
+    let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+        path: path.to_owned(),
+        source,
+    })?;
+    parse_scene(&text, path)
+}
+
+/// Parses and validates scene text; `path` is only used in messages.
+pub fn parse_scene(text: &str, path: &Path) -> Result<SceneDesc, SceneError> {
+    let scene: SceneDesc = serde_json::from_str(text).map_err(|e| SceneError::Json {
+        path: path.to_owned(),
+        line: e.line(),
+        column: e.column(),
+        message: strip_position(&e.to_string()),
+    })?;
+    validate(&scene).map_err(|(location, message)| SceneError::Invalid {
+        path: path.to_owned(),
+        location,
+        message,
+    })?;
+    Ok(scene)
+}
+
+/// serde_json appends " at line L column C"; the message carries them separately.
+fn strip_position(message: &str) -> String {
+    match message.rfind(" at line ") {
+        Some(at) => message[..at].to_owned(),
+        None => message.to_owned(),
+    }
+}
+
+type Problem = (String, String);
+
+fn validate(scene: &SceneDesc) -> Result<(), Problem> {
+    validate_camera(&scene.camera)?;
+    if scene.integrator.max_depth == 0 {
+        return Err(("integrator.max_depth".into(), "must be at least 1".into()));
+    }
+    for (name, material) in &scene.materials {
+        validate_material(&format!("materials.{name}"), material)?;
+    }
+    for (i, shape) in scene.shapes.iter().enumerate() {
+        validate_shape(&format!("shapes[{i}]"), shape, &scene.materials)?;
+    }
+    if let Some(env) = &scene.environment {
+        validate_environment(env)?;
+    }
+    if scene.shapes.is_empty() && scene.environment.is_none() {
+        return Err((
+            "shapes".into(),
+            "the scene has neither shapes nor an environment".into(),
+        ));
+    }
+    Ok(())
+}
+
+fn validate_camera(camera: &CameraDesc) -> Result<(), Problem> {
+    finite_matrix("camera.to_world", &camera.to_world)?;
+    finite("camera.fov_degrees", camera.fov_degrees)?;
+    if !(camera.fov_degrees > 0.0 && camera.fov_degrees < 180.0) {
+        return Err((
+            "camera.fov_degrees".into(),
+            format!("{} is not in (0, 180)", camera.fov_degrees),
+        ));
+    }
+    if camera.width == 0 || camera.height == 0 {
+        return Err((
+            "camera".into(),
+            "width and height must be at least 1".into(),
+        ));
+    }
+    Ok(())
+}
+
+fn validate_material(at: &str, material: &MaterialDesc) -> Result<(), Problem> {
+    match material {
+        MaterialDesc::Diffuse { reflectance } => {
+            unit_rgb(&format!("{at}.reflectance"), reflectance)
+        }
+        MaterialDesc::Phong {
+            diffuse,
+            specular,
+            exponent,
+        } => {
+            unit_rgb(&format!("{at}.diffuse"), diffuse)?;
+            unit_rgb(&format!("{at}.specular"), specular)?;
+            finite(&format!("{at}.exponent"), *exponent)?;
+            // The library validates energy conservation and the exponent's range; its error
+            // names the channel and the sum.
+            crate::material::phong_from_desc(*diffuse, *specular, *exponent)
+                .map(|_| ())
+                .map_err(|e| (at.to_owned(), e.to_string()))
+        }
+    }
+}
+
+fn validate_shape(
+    at: &str,
+    shape: &ShapeDesc,
+    materials: &BTreeMap<String, MaterialDesc>,
+) -> Result<(), Problem> {
+    if !materials.contains_key(&shape.material) {
+        let known: Vec<&str> = materials.keys().map(String::as_str).collect();
+        return Err((
+            format!("{at}.material"),
+            format!(
+                "unknown material \"{}\" (defined: {})",
+                shape.material,
+                known.join(", ")
+            ),
+        ));
+    }
+    if let Some(emission) = &shape.emission {
+        non_negative_rgb(&format!("{at}.emission"), emission)?;
+    }
+    match &shape.kind {
+        ShapeKind::Rectangle { to_world } | ShapeKind::Cube { to_world } => {
+            finite_matrix(&format!("{at}.to_world"), to_world)
+        }
+        ShapeKind::Obj { to_world, .. } => match to_world {
+            Some(m) => finite_matrix(&format!("{at}.to_world"), m),
+            None => Ok(()),
+        },
+        ShapeKind::Sphere { center, radius } => {
+            for (k, c) in center.iter().enumerate() {
+                finite(&format!("{at}.center[{k}]"), *c)?;
+            }
+            finite(&format!("{at}.radius"), *radius)?;
+            if *radius > 0.0 {
+                Ok(())
+            } else {
+                Err((format!("{at}.radius"), format!("{radius} is not positive")))
+            }
+        }
+    }
+}
+
+fn validate_environment(env: &EnvironmentDesc) -> Result<(), Problem> {
+    match env {
+        EnvironmentDesc::Constant { radiance } => {
+            non_negative_rgb("environment.radiance", radiance)
+        }
+        EnvironmentDesc::Latlong { scale, .. } => {
+            finite("environment.scale", *scale)?;
+            if *scale >= 0.0 {
+                Ok(())
+            } else {
+                Err(("environment.scale".into(), format!("{scale} is negative")))
+            }
+        }
+        EnvironmentDesc::Sky(params) => params.validate(),
+    }
+}
+
+/// `Err` naming `at` if `value` is NaN or infinite.
+pub fn finite(at: &str, value: f32) -> Result<(), Problem> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err((
+            at.to_owned(),
+            format!(
+                "{value} is not finite (an f32 holds at most {:e})",
+                f32::MAX
+            ),
+        ))
+    }
+}
+
+fn finite_matrix(at: &str, m: &Matrix) -> Result<(), Problem> {
+    for (r, row) in m.iter().enumerate() {
+        for (c, v) in row.iter().enumerate() {
+            finite(&format!("{at}[{r}][{c}]"), *v)?;
+        }
+    }
+    Ok(())
+}
+
+/// Every channel finite and ≥ 0.
+pub fn non_negative_rgb(at: &str, rgb: &Rgb) -> Result<(), Problem> {
+    for (k, v) in rgb.iter().enumerate() {
+        finite(&format!("{at}[{k}]"), *v)?;
+        if *v < 0.0 {
+            return Err((format!("{at}[{k}]"), format!("{v} is negative")));
+        }
+    }
+    Ok(())
+}
+
+fn unit_rgb(at: &str, rgb: &Rgb) -> Result<(), Problem> {
+    non_negative_rgb(at, rgb)?;
+    for (k, v) in rgb.iter().enumerate() {
+        if *v > 1.0 {
+            return Err((
+                format!("{at}[{k}]"),
+                format!("{v} exceeds 1 (a reflectance)"),
+            ));
+        }
+    }
+    Ok(())
+}
