@@ -330,7 +330,12 @@ mod tests {
                 })
             } else {
                 let (a, b) = (v(1.0), v(1.0));
-                match Triangle::new(p0, p0 + a, p0 + b) {
+                let make = if i % 3 == 0 {
+                    Triangle::parallelogram
+                } else {
+                    Triangle::new
+                };
+                match make(p0, p0 + a, p0 + b) {
                     Some(t) => Shape::Triangle(t),
                     None => continue,
                 }

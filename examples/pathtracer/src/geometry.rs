@@ -30,10 +30,13 @@ impl Ray {
     }
 }
 
-/// A triangle stored as a vertex and two edges, with its unit geometric normal
+/// A triangle, or a parallelogram (the scene's rectangles and cube faces, one primitive per
+/// face instead of two), stored as a vertex and two edges, with its unit geometric normal
 /// `normalize(e1 × e2)` (the front side of a counter-clockwise triangle).
 #[derive(Debug, Clone, Copy)]
 pub struct Triangle {
+    /// The parallelogram p0 + s·e1 + t·e2, s, t ∈ [0, 1], rather than the triangle s + t ≤ 1.
+    pub parallelogram: bool,
     /// First vertex.
     pub p0: Vec3,
     /// p1 − p0.
@@ -52,6 +55,7 @@ impl Triangle {
         let cross = e1.cross(e2);
         let length = cross.length();
         (length > 0.0 && length.is_finite()).then(|| Triangle {
+            parallelogram: false,
             p0,
             e1,
             e2,
@@ -59,9 +63,18 @@ impl Triangle {
         })
     }
 
-    /// Its area, |e1 × e2| / 2.
+    /// The parallelogram with corners p0, p1, p1 + p2 − p0, p2; `None` if it has no area.
+    pub fn parallelogram(p0: Vec3, p1: Vec3, p2: Vec3) -> Option<Triangle> {
+        Triangle::new(p0, p1, p2).map(|t| Triangle {
+            parallelogram: true,
+            ..t
+        })
+    }
+
+    /// Its area: |e1 × e2|, halved for a triangle.
     pub fn area(&self) -> f32 {
-        0.5 * self.e1.cross(self.e2).length()
+        let full = self.e1.cross(self.e2).length();
+        if self.parallelogram { full } else { 0.5 * full }
     }
 
     /// Möller–Trumbore (1997): the hit distance in (t_min, t_max), if any.
@@ -80,7 +93,12 @@ impl Triangle {
         }
         let q = s.cross(self.e1);
         let b2 = ray.direction.dot(q) * inv_det;
-        if b2 < 0.0 || b1 + b2 > 1.0 {
+        let outside = if self.parallelogram {
+            b2 > 1.0
+        } else {
+            b1 + b2 > 1.0
+        };
+        if b2 < 0.0 || outside {
             return None;
         }
         let t = self.e2.dot(q) * inv_det;
@@ -181,7 +199,8 @@ impl Primitive {
         match &self.shape {
             Shape::Triangle(t) => {
                 let (p1, p2) = (t.p0 + t.e1, t.p0 + t.e2);
-                (t.p0.min(p1).min(p2), t.p0.max(p1).max(p2))
+                let p3 = if t.parallelogram { p1 + t.e2 } else { p1 };
+                (t.p0.min(p1).min(p2).min(p3), t.p0.max(p1).max(p2).max(p3))
             }
             Shape::Sphere(s) => (
                 s.center - Vec3::splat(s.radius),
@@ -206,8 +225,19 @@ pub fn matrix_from_rows(rows: &[[f32; 4]; 4]) -> Mat4 {
 
 /// Maps object-space points by `m`; keeps the front side of each triangle where it was
 /// (a mirroring transform, det < 0, would flip e1 × e2, so the winding is swapped then).
-pub fn transform_triangles(m: &Mat4, triangles: &[[Vec3; 3]]) -> Vec<Triangle> {
+/// With `parallelograms`, each (p0, p1, p2) is the parallelogram spanned by p1 − p0, p2 − p0
+/// (an affine map keeps it one).
+pub fn transform_triangles(
+    m: &Mat4,
+    triangles: &[[Vec3; 3]],
+    parallelograms: bool,
+) -> Vec<Triangle> {
     let mirrored = m.determinant() < 0.0;
+    let make = if parallelograms {
+        Triangle::parallelogram
+    } else {
+        Triangle::new
+    };
     triangles
         .iter()
         .filter_map(|[a, b, c]| {
@@ -217,25 +247,26 @@ pub fn transform_triangles(m: &Mat4, triangles: &[[Vec3; 3]]) -> Vec<Triangle> {
                 m.transform_point3(*c),
             );
             if mirrored {
-                Triangle::new(a, c, b)
+                make(a, c, b)
             } else {
-                Triangle::new(a, b, c)
+                make(a, b, c)
             }
         })
         .collect()
 }
 
-/// The convention's rectangle: [-1,1]² in z = 0, normal +z (two counter-clockwise triangles).
+/// The convention's rectangle: [-1,1]² in z = 0, normal +z, as one parallelogram
+/// (corner, corner + 2x, corner + 2y).
 pub fn unit_rectangle() -> Vec<[Vec3; 3]> {
-    let corner = |x: f32, y: f32| Vec3::new(x, y, 0.0);
-    vec![
-        [corner(-1.0, -1.0), corner(1.0, -1.0), corner(1.0, 1.0)],
-        [corner(-1.0, -1.0), corner(1.0, 1.0), corner(-1.0, 1.0)],
-    ]
+    vec![[
+        Vec3::new(-1.0, -1.0, 0.0),
+        Vec3::new(1.0, -1.0, 0.0),
+        Vec3::new(-1.0, 1.0, 0.0),
+    ]]
 }
 
 /// The convention's cube [-1,1]³ with outward normals: the unit rectangle rotated onto each
-/// of the six faces.
+/// of the six faces (six parallelograms).
 pub fn unit_cube() -> Vec<[Vec3; 3]> {
     // Each face: a matrix taking the rectangle's (x, y, normal z) to the face's axes.
     let faces = [
@@ -302,20 +333,32 @@ mod tests {
 
     #[test]
     fn unit_cube_normals_point_outward() {
-        let tris = transform_triangles(&Mat4::IDENTITY, &unit_cube());
-        assert_eq!(tris.len(), 12);
-        for t in &tris {
-            let centroid = t.point(1.0 / 3.0, 1.0 / 3.0);
-            assert!(t.normal.dot(centroid) > 0.9, "{t:?}");
-            assert!((t.area() - 2.0).abs() < 1e-6);
+        let faces = transform_triangles(&Mat4::IDENTITY, &unit_cube(), true);
+        assert_eq!(faces.len(), 6);
+        for t in &faces {
+            let centre = t.point(0.5, 0.5);
+            assert!(t.normal.dot(centre) > 0.99, "{t:?}");
+            assert!((t.area() - 4.0).abs() < 1e-6);
         }
     }
 
     #[test]
     fn mirroring_transform_keeps_the_front_side() {
         let m = Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0));
-        let tris = transform_triangles(&m, &unit_rectangle());
+        let tris = transform_triangles(&m, &unit_rectangle(), true);
         assert!(tris.iter().all(|t| t.normal.z > 0.99));
+    }
+
+    #[test]
+    fn parallelogram_is_hit_in_its_fourth_corner_and_triangle_is_not() {
+        let corners = [Vec3::ZERO, Vec3::X, Vec3::Y];
+        let quad = Triangle::parallelogram(corners[0], corners[1], corners[2]).unwrap();
+        let tri = Triangle::new(corners[0], corners[1], corners[2]).unwrap();
+        let ray = Ray::new(Vec3::new(0.9, 0.9, 1.0), Vec3::NEG_Z);
+        assert_eq!(quad.intersect(&ray, 0.0, f32::INFINITY), Some(1.0));
+        assert_eq!(tri.intersect(&ray, 0.0, f32::INFINITY), None);
+        assert_eq!(quad.area(), 1.0);
+        assert_eq!(tri.area(), 0.5);
     }
 
     #[test]

@@ -171,6 +171,8 @@ fn sample_light(world: &World, origin: Vec3, u_light: f32, u_point: Vec2) -> Opt
     let light = &world.lights[chosen.index];
     let prim = &world.bvh.primitives()[light.primitive as usize];
     let point = match &prim.shape {
+        // A parallelogram is the affine image of the unit square: u itself is uniform on it.
+        crate::geometry::Shape::Triangle(t) if t.parallelogram => t.point(u_point.x, u_point.y),
         crate::geometry::Shape::Triangle(t) => {
             let b = sample_uniform_triangle(u_point);
             t.point(b.y, b.z)

@@ -47,7 +47,7 @@ struct Cli {
     #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u32).range(1..))]
     spp: u32,
     /// The sampler.
-    #[arg(long, value_enum, default_value_t = SamplerKind::Halton)]
+    #[arg(long, value_enum, default_value_t = SamplerKind::Sobol)]
     sampler: SamplerKind,
     /// The sampler's seed.
     #[arg(long, default_value_t = 0)]

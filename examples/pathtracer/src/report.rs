@@ -67,12 +67,12 @@ fn picture(
     let outcome = render(
         &job.world,
         &job.camera,
-        &options(&job, spp, SamplerKind::Halton, 0, true),
+        &options(&job, spp, SamplerKind::Sobol, 0, true),
     )?;
     let path = config.out_dir.join(name);
     write_image(&path, &outcome.image)?;
     println!(
-        "{}: {w}×{h}, {spp} spp halton, {:.2} s, {:.2} M paths/s",
+        "{}: {w}×{h}, {spp} spp sobol, {:.2} s, {:.2} M paths/s",
         path.display(),
         outcome.seconds,
         outcome.paths_per_second() / 1e6

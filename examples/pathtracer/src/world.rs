@@ -179,10 +179,10 @@ fn shapes_of(kind: &ShapeKind, base: &Path) -> Result<Vec<Shape>, String> {
             })]);
         }
         ShapeKind::Rectangle { to_world } => {
-            transform_triangles(&matrix_from_rows(to_world), &unit_rectangle())
+            transform_triangles(&matrix_from_rows(to_world), &unit_rectangle(), true)
         }
         ShapeKind::Cube { to_world } => {
-            transform_triangles(&matrix_from_rows(to_world), &unit_cube())
+            transform_triangles(&matrix_from_rows(to_world), &unit_cube(), true)
         }
         ShapeKind::Obj { filename, to_world } => {
             let file = base.join(filename);
@@ -192,7 +192,7 @@ fn shapes_of(kind: &ShapeKind, base: &Path) -> Result<Vec<Shape>, String> {
                 .as_ref()
                 .map(matrix_from_rows)
                 .unwrap_or(Mat4::IDENTITY);
-            transform_triangles(&m, &local)
+            transform_triangles(&m, &local, false)
         }
     };
     if triangles.is_empty() {
