@@ -11,8 +11,11 @@ const BINS: usize = 12;
 const MAX_LEAF: usize = 8;
 /// A box test's cost relative to a primitive test.
 const TRAVERSAL_COST: f32 = 0.5;
-/// Deeper than any tree the build makes: it stops splitting at 56 levels.
-const STACK: usize = 64;
+/// The build stops splitting at this depth (2^32 leaves would be needed to reach it with
+/// ≤ 8 primitives each, so it only bounds degenerate inputs).
+const MAX_LEVEL: u32 = 32;
+/// Traversal pushes at most one node per level, so this stack never overflows.
+const STACK: usize = MAX_LEVEL as usize + 1;
 
 #[derive(Debug, Clone, Copy)]
 struct Node {
@@ -238,7 +241,7 @@ fn build_node(
         offset: start as u32,
         count: (end - start) as u32,
     });
-    if end - start <= 1 || level >= 56 {
+    if end - start <= 1 || level >= MAX_LEVEL {
         return index;
     }
     let Some(mid) = sah_split(&mut items[start..end]) else {
