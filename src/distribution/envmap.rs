@@ -1,25 +1,6 @@
 //! [`EnvMap`]: importance sampling of directions by a latitude–longitude environment map.
 //!
-//! # Conventions
-//!
-//! * **Up is +z.** `θ ∈ [0, π]` is the polar angle from +z, `z = cos θ`.
-//! * **φ** `= atan2(y, x)` wrapped into `[0, 2π)`: φ = 0 on +x, increasing towards +y
-//!   (counter-clockwise seen from above).
-//! * **Pixel `(column, row)`** of a `width × height` map, row-major with row 0 at the top,
-//!   covers `φ ∈ [2π·column/W, 2π·(column+1)/W)` and `θ ∈ [π·row/H, π·(row+1)/H]`. Its centre
-//!   is at `((column + ½)/W, (row + ½)/H)` in `(φ/2π, θ/π)`: texel *centres* sit half a texel
-//!   in from the edges, and a direction is looked up by `⌊φ/2π · W⌋, ⌊θ/π · H⌋` (nearest,
-//!   no filtering), the same cell the sampler drew it from. (pbrt-v3 issues #62 and #63 were
-//!   a half-texel shift between lookup and sampling, and density leaking at the poles.)
-//! * **Solid angle.** Pixel `(c, r)` subtends exactly `Ω_r = (2π/W)(cos θ_r − cos θ_{r+1}) =
-//!   (4π/W) sin(π/2H) · sin θ_centre(r)`, so the weights `L · sin θ_centre(r)` are
-//!   proportional to `L · Ω`: the **rows at the poles** are small, positive-area caps cut
-//!   into wedges, neither dropped nor inflated. A direction exactly on the axis (x = y = 0,
-//!   either sign of zero) looks up column 0.
-//! * **Inside a pixel** the direction is uniform in solid angle (φ linear, `cos θ` linear), so
-//!   the density per steradian is constant over the pixel, `pdf = pmf(c, r) / Ω_r`, finite at
-//!   the poles (no `1/sin θ`), and `L / pdf` is the same for every sample of one map:
-//!   sampling a piecewise-constant map this way integrates it with zero variance.
+//! See [`EnvMapInner`] for the conventions.
 
 use core::f64::consts::PI;
 
@@ -49,8 +30,28 @@ pub struct EnvMapSample {
 }
 
 /// Importance sampling of directions by a `width × height` latitude–longitude map, stored in
-/// `S`; use it as [`EnvMap<S>`]. Conventions (up axis, φ, texels, poles): see the
-/// [module docs](self).
+/// `S`; use it as [`EnvMap<S>`].
+///
+/// # Conventions
+///
+/// * **Up is +z.** `θ ∈ [0, π]` is the polar angle from +z, `z = cos θ`.
+/// * **φ** `= atan2(y, x)` wrapped into `[0, 2π)`: φ = 0 on +x, increasing towards +y
+///   (counter-clockwise seen from above).
+/// * **Pixel `(column, row)`** of a `width × height` map, row-major with row 0 at the top,
+///   covers `φ ∈ [2π·column/W, 2π·(column+1)/W)` and `θ ∈ [π·row/H, π·(row+1)/H]`. Its centre
+///   is at `((column + ½)/W, (row + ½)/H)` in `(φ/2π, θ/π)`: texel *centres* sit half a texel
+///   in from the edges, and a direction is looked up by `⌊φ/2π · W⌋, ⌊θ/π · H⌋` (nearest,
+///   no filtering), the same cell the sampler drew it from. (pbrt-v3 issues #62 and #63 were
+///   a half-texel shift between lookup and sampling, and density leaking at the poles.)
+/// * **Solid angle.** Pixel `(c, r)` subtends exactly `Ω_r = (2π/W)(cos θ_r − cos θ_{r+1}) =
+///   (4π/W) sin(π/2H) · sin θ_centre(r)`, so the weights `L · sin θ_centre(r)` are
+///   proportional to `L · Ω`: the **rows at the poles** are small, positive-area caps cut
+///   into wedges, neither dropped nor inflated. A direction exactly on the axis (x = y = 0,
+///   either sign of zero) looks up column 0.
+/// * **Inside a pixel** the direction is uniform in solid angle (φ linear, `cos θ` linear), so
+///   the density per steradian is constant over the pixel, `pdf = pmf(c, r) / Ω_r`, finite at
+///   the poles (no `1/sin θ`), and `L / pdf` is the same for every sample of one map:
+///   sampling a piecewise-constant map this way integrates it with zero variance.
 ///
 /// The weights are `luminance × sin θ_centre(row)` (∝ the pixel's solid angle), sampled as a
 /// [`Discrete2D`](super::Discrete2D) (row by the marginal, column by the conditional), then
@@ -216,22 +217,44 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     /// reused fractions of the column and row choices; `pdf = pmf(c, r) / Ω_r`.
     pub fn sample_bits(&self, u: UVec2) -> EnvMapSample {
         let (pixel, reused) = self.cells.sample_cell_bits(u);
-        let (width, height) = (self.width(), self.height());
         let (column, row) = (pixel.x as usize, pixel.y as usize);
-        let phi = 2.0 * PI * (column as f64 + reused.x as f64 * INV_2_POW_32) / width as f64;
-        let (z_top, z_bottom) = (boundary_cos(row, height), boundary_cos(row + 1, height));
-        let z = z_top + reused.y as f64 * INV_2_POW_32 * (z_bottom - z_top);
-        let sin_theta = libm::sqrt(((1.0 - z) * (1.0 + z)).max(0.0));
-        let (sin_phi, cos_phi) = libm::sincos(phi);
+        let within = (
+            reused.x as f64 * INV_2_POW_32,
+            reused.y as f64 * INV_2_POW_32,
+        );
+        let mut direction = self.direction_in_texel(column, row, within);
+        // Rounding the direction to f32 can carry a point at a texel's edge into the
+        // neighbour, and a point exactly on a pole has no azimuth; then `pdf(direction)`
+        // would read another texel. Pull such points towards the texel centre (the pdf is
+        // constant over the texel, so the returned density stays exact).
+        for shrink in [1.0 / 16.0, 1.0 / 4.0, 0.5] {
+            if self.pixel(direction) == Some(pixel) {
+                break;
+            }
+            let pull = |w: f64| 0.5 + (w - 0.5) * (1.0 - 2.0 * shrink);
+            direction = self.direction_in_texel(column, row, (pull(within.0), pull(within.1)));
+        }
         EnvMapSample {
-            direction: Vec3::new(
-                (sin_theta * cos_phi) as f32,
-                (sin_theta * sin_phi) as f32,
-                z as f32,
-            ),
+            direction,
             pdf: self.pixel_pdf(column, row),
             pixel,
         }
+    }
+
+    /// The direction at fractions `within = (along φ, along cos θ)` of texel `(column, row)`,
+    /// uniform in solid angle over the texel as `within` is uniform over [0, 1)².
+    fn direction_in_texel(&self, column: usize, row: usize, within: (f64, f64)) -> Vec3 {
+        let (width, height) = (self.width(), self.height());
+        let phi = 2.0 * PI * (column as f64 + within.0) / width as f64;
+        let (z_top, z_bottom) = (boundary_cos(row, height), boundary_cos(row + 1, height));
+        let z = z_top + within.1 * (z_bottom - z_top);
+        let sin_theta = libm::sqrt(((1.0 - z) * (1.0 + z)).max(0.0));
+        let (sin_phi, cos_phi) = libm::sincos(phi);
+        Vec3::new(
+            (sin_theta * cos_phi) as f32,
+            (sin_theta * sin_phi) as f32,
+            z as f32,
+        )
     }
 
     /// Density per steradian over pixel `(column, row)`: `pmf / Ω_row`.
