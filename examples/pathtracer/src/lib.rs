@@ -5,7 +5,7 @@
 //! triangle, sphere), the frames, the discrete light distribution, the environment map's
 //! distribution, the Phong BRDF and the power heuristic. This crate adds the renderer around
 //! them: scene files ([`scene`]), geometry and a BVH ([`geometry`], [`bvh`]), the camera
-//! ([`camera`]), the integrator ([`integrator`]), tiling ([`render`]) and image files
+//! ([`camera`]), the integrator ([`integrator`]), tiling ([`mod@render`]) and image files
 //! ([`image_io`]).
 
 pub mod bvh;
