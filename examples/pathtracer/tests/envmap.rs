@@ -14,14 +14,14 @@ use std::path::Path;
 
 const SCENE: &str = r#"{
   "camera": {
-    "to_world": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -3.5], [0, 0, 0, 1]],
+    "to_world": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -2.7], [0, 0, 0, 1]],
     "fov_degrees": 45, "width": 24, "height": 24
   },
   "integrator": { "max_depth": 8 },
   "materials": { "grey": { "type": "diffuse", "reflectance": [0.8, 0.6, 0.4] } },
   "shapes": [ { "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "grey" } ],
   "environment": { "type": "sky", "width": 64, "height": 32, "sun_direction": [-0.3, 0.8, -0.5],
-                   "sun_angular_radius_degrees": 6, "sun_radiance": [60, 50, 40],
+                   "sun_angular_radius_degrees": 6, "sun_radiance": [150, 130, 110],
                    "zenith": [0.2, 0.3, 0.7], "horizon": [0.8, 0.8, 0.9], "ground": [0.3, 0.25, 0.2] }
 }"#;
 
