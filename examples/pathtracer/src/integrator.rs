@@ -11,6 +11,7 @@
 //! 1 (Russian roulette).
 
 use crate::geometry::Ray;
+use crate::material::Material;
 use crate::world::World;
 use glam::{Vec2, Vec3};
 use vzorek::brdf::Selection;
@@ -55,18 +56,7 @@ pub fn trace_path<S: Sampler>(
     let epsilon = 1e-5 * world.scale;
     for depth in 1..=settings.max_depth {
         let Some(hit) = world.bvh.intersect(&ray, 0.0, f32::INFINITY) else {
-            if let Some(env) = &world.environment {
-                let le = env.radiance(ray.direction);
-                let weight = if brdf_pdf > 0.0 {
-                    power_heuristic(
-                        brdf_pdf,
-                        world.environment_probability * env.pdf(ray.direction),
-                    )
-                } else {
-                    1.0
-                };
-                radiance += throughput * le * weight;
-            }
+            radiance += throughput * escaped_radiance(world, &ray, brdf_pdf);
             break;
         };
         let prim = &world.bvh.primitives()[hit.primitive as usize];
@@ -74,14 +64,7 @@ pub fn trace_path<S: Sampler>(
         let geometric = prim.normal_at(point);
         let cos_out = -geometric.dot(ray.direction);
         if prim.light != u32::MAX && cos_out > 0.0 {
-            let light = &world.lights[prim.light as usize];
-            let weight = if brdf_pdf > 0.0 {
-                let light_pdf = area_light_pdf(world, prim.light, hit.t, cos_out);
-                power_heuristic(brdf_pdf, light_pdf)
-            } else {
-                1.0
-            };
-            radiance += throughput * light.emission * weight;
+            radiance += throughput * emitted_radiance(world, prim.light, hit.t, cos_out, brdf_pdf);
         }
         if depth >= settings.max_depth {
             break;
@@ -90,22 +73,17 @@ pub fn trace_path<S: Sampler>(
         let wo = -ray.direction;
         let origin = point + n * epsilon * (1.0 + point.abs().max_element());
         let material = &world.materials[prim.material as usize];
+        let shading = Shading {
+            material,
+            origin,
+            wo,
+            n,
+            selection: settings.selection,
+        };
 
         let u_light = sampler.next_1d();
         let u_point = sampler.next_2d();
-        if let Some(ls) = sample_light(world, origin, u_light, u_point) {
-            let cos_in = ls.wi.dot(n);
-            if cos_in > 0.0
-                && !world
-                    .bvh
-                    .occluded(&Ray::new(origin, ls.wi), 0.0, ls.distance * (1.0 - 1e-4))
-            {
-                let f = material.eval(wo, ls.wi, n);
-                let weight =
-                    power_heuristic(ls.pdf, material.pdf(wo, ls.wi, n, settings.selection));
-                radiance += throughput * f * ls.radiance * (cos_in * weight / ls.pdf);
-            }
-        }
+        radiance += throughput * direct_light(world, &shading, u_light, u_point);
 
         let u_select = sampler.next_1d();
         let u_direction = sampler.next_2d();
@@ -133,6 +111,66 @@ pub fn trace_path<S: Sampler>(
         ray = Ray::new(origin, scattered.wi);
     }
     radiance
+}
+
+/// What next-event estimation needs to know about the shading point.
+struct Shading<'a> {
+    material: &'a Material,
+    /// The offset point rays leave from.
+    origin: Vec3,
+    wo: Vec3,
+    /// The normal on `wo`'s side.
+    n: Vec3,
+    selection: Selection,
+}
+
+/// The environment's radiance along an escaping ray, MIS-weighted against env sampling when
+/// the ray was BRDF-sampled (`brdf_pdf > 0`).
+#[inline]
+fn escaped_radiance(world: &World, ray: &Ray, brdf_pdf: f32) -> Vec3 {
+    let Some(env) = &world.environment else {
+        return Vec3::ZERO;
+    };
+    let weight = if brdf_pdf > 0.0 {
+        power_heuristic(
+            brdf_pdf,
+            world.environment_probability * env.pdf(ray.direction),
+        )
+    } else {
+        1.0
+    };
+    env.radiance(ray.direction) * weight
+}
+
+/// The emission of area light `light` hit at distance `t` with cosine `cos_out`, weighted
+/// against light sampling when the ray was BRDF-sampled.
+#[inline]
+fn emitted_radiance(world: &World, light: u32, t: f32, cos_out: f32, brdf_pdf: f32) -> Vec3 {
+    let weight = if brdf_pdf > 0.0 {
+        power_heuristic(brdf_pdf, area_light_pdf(world, light, t, cos_out))
+    } else {
+        1.0
+    };
+    world.lights[light as usize].emission * weight
+}
+
+/// Next-event estimation: one light sample, shadow-tested, MIS-weighted against the BRDF.
+#[inline]
+fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec3 {
+    let Some(ls) = sample_light(world, at.origin, u_light, u_point) else {
+        return Vec3::ZERO;
+    };
+    let cos_in = ls.wi.dot(at.n);
+    if cos_in <= 0.0
+        || world
+            .bvh
+            .occluded(&Ray::new(at.origin, ls.wi), 0.0, ls.distance * (1.0 - 1e-4))
+    {
+        return Vec3::ZERO;
+    }
+    let f = at.material.eval(at.wo, ls.wi, at.n);
+    let weight = power_heuristic(ls.pdf, at.material.pdf(at.wo, ls.wi, at.n, at.selection));
+    f * ls.radiance * (cos_in * weight / ls.pdf)
 }
 
 /// Density per steradian of the light-sampling strategy for a BRDF ray that hit area light
