@@ -209,6 +209,7 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     /// by [`clamp_unit`](crate::fixed::clamp_unit)), then uniformly in solid angle inside it.
     ///
     /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
     /// use glam::Vec2;
     /// use vzorek::distribution::EnvMap;
     /// // Only the bottom row (θ ∈ [π/2, π]) is lit: every sample points down (u.y = 0 gives
@@ -220,6 +221,7 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     ///     assert_eq!(env.pixel(s.direction), Some(s.pixel));
     ///     assert!((s.pdf - 0.5 / core::f32::consts::PI).abs() < 1e-6); // 1 / (2π sr)
     /// }
+    /// # }
     /// ```
     #[inline]
     pub fn sample(&self, u: Vec2) -> EnvMapSample {
@@ -314,6 +316,7 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     /// (any length; 0 for zero or non-finite directions).
     ///
     /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
     /// use glam::Vec3;
     /// use vzorek::distribution::EnvMap;
     /// // A uniform map is the uniform sphere, 1/(4π) everywhere.
@@ -322,6 +325,7 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     ///     assert!((env.pdf(w) - 0.25 / core::f32::consts::PI).abs() < 1e-6);
     /// }
     /// assert_eq!(env.pdf(Vec3::ZERO), 0.0);
+    /// # }
     /// ```
     pub fn pdf(&self, direction: Vec3) -> f32 {
         match self.pixel(direction) {
@@ -333,11 +337,13 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     /// The `u` with `sample(u) ≈ direction` (`(0, 0)` for a zero or non-finite direction).
     ///
     /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
     /// use glam::Vec2;
     /// use vzorek::distribution::EnvMap;
     /// let env = EnvMap::from_luminance(4, 2, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]).unwrap();
     /// let u = Vec2::new(0.3, 0.7);
     /// assert!((env.invert(env.sample(u).direction) - u).length() < 1e-5);
+    /// # }
     /// ```
     pub fn invert(&self, direction: Vec3) -> Vec2 {
         let Some((column_f, cos_theta)) = self.spherical(direction) else {

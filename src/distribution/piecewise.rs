@@ -104,12 +104,14 @@ impl<S: CdfStorage + ?Sized> PiecewiseConstant1DInner<S> {
     /// [`sample`](Self::sample) from a 0.32 fraction.
     ///
     /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
     /// use vzorek::distribution::PiecewiseConstant1D;
     /// // f = [0, 1]: all mass on [½, 1), density 2.
     /// let p = PiecewiseConstant1D::from_values(&[0.0, 1.0]).unwrap();
     /// assert_eq!(p.sample_bits(0), (0.5, 2.0));
     /// assert_eq!(p.sample_bits(0x8000_0000), (0.75, 2.0));
     /// assert!(p.sample_bits(u32::MAX).0 < 1.0);
+    /// # }
     /// ```
     pub fn sample_bits(&self, u: u32) -> (f32, f32) {
         let n = self.bins.len();
@@ -124,10 +126,12 @@ impl<S: CdfStorage + ?Sized> PiecewiseConstant1DInner<S> {
     /// The density `p(x)`: `pmf(bin) · n` on `[0, 1)`, 0 outside it and for NaN.
     ///
     /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
     /// use vzorek::distribution::PiecewiseConstant1D;
     /// let p = PiecewiseConstant1D::from_values(&[1.0, 3.0, 0.0, 4.0]).unwrap(); // ∫f = 2
     /// assert_eq!((p.pdf(0.1), p.pdf(0.3), p.pdf(0.6), p.pdf(0.9)), (0.5, 1.5, 0.0, 2.0));
     /// assert_eq!((p.pdf(1.0), p.pdf(-0.1), p.pdf(f32::NAN)), (0.0, 0.0, 0.0));
+    /// # }
     /// ```
     pub fn pdf(&self, x: f32) -> f32 {
         if !(0.0..1.0).contains(&x) {
@@ -148,11 +152,13 @@ impl<S: CdfStorage + ?Sized> PiecewiseConstant1DInner<S> {
     /// `x ∈ [i/n, (i+1)/n)` (`x` clamped into `[0, 1)`).
     ///
     /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
     /// use vzorek::distribution::PiecewiseConstant1D;
     /// let p = PiecewiseConstant1D::from_values(&[1.0, 3.0]).unwrap();
     /// assert_eq!(p.invert(0.25), 0.125); // F(x) = x/2 on [0, ½)
     /// assert_eq!(p.invert(0.75), 0.625); // F(x) = ¼ + 1.5 (x − ½) on [½, 1)
     /// assert_eq!(p.sample(p.invert(0.75)).0, 0.75);
+    /// # }
     /// ```
     pub fn invert(&self, x: f32) -> f32 {
         let x = clamp_unit(x);
@@ -252,6 +258,7 @@ impl<S: CdfStorage + ?Sized> PiecewiseConstant2DInner<S> {
     /// The density at `p`: `pmf(cell) · columns · rows` on `[0, 1)²`, 0 outside it.
     ///
     /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
     /// use glam::Vec2;
     /// use vzorek::distribution::PiecewiseConstant2D;
     /// // 2 × 1 cells [1, 3]: ∫f = 2, so p = ½ on the left half and 3/2 on the right.
@@ -259,6 +266,7 @@ impl<S: CdfStorage + ?Sized> PiecewiseConstant2DInner<S> {
     /// assert_eq!(p.pdf(Vec2::new(0.25, 0.9)), 0.5);
     /// assert_eq!(p.pdf(Vec2::new(0.75, 0.1)), 1.5);
     /// assert_eq!(p.pdf(Vec2::new(0.75, 1.0)), 0.0);
+    /// # }
     /// ```
     pub fn pdf(&self, p: Vec2) -> f32 {
         if !(0.0..1.0).contains(&p.x) || !(0.0..1.0).contains(&p.y) {
@@ -272,11 +280,13 @@ impl<S: CdfStorage + ?Sized> PiecewiseConstant2DInner<S> {
     /// The `u` with `sample(u) ≈ p` (`p` clamped into `[0, 1)²`).
     ///
     /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
     /// use glam::Vec2;
     /// use vzorek::distribution::PiecewiseConstant2D;
     /// let p = PiecewiseConstant2D::from_values(2, 1, &[1.0, 3.0]).unwrap();
     /// // x = 0.75: F(x) = ¼ + ¾ · ½ = 0.625; the single row keeps y.
     /// assert_eq!(p.invert(Vec2::new(0.75, 0.5)), Vec2::new(0.625, 0.5));
+    /// # }
     /// ```
     pub fn invert(&self, p: Vec2) -> Vec2 {
         let p = crate::fixed::clamp_unit_vec2(p);
