@@ -75,6 +75,13 @@ impl EnvLight {
         })
     }
 
+    /// Whether every texel holds the same radiance (a constant environment). Next-event
+    /// estimation skips such an environment: see the integrator's documentation.
+    pub fn is_constant(&self) -> bool {
+        let first = self.image.pixels.first().copied().unwrap_or(Vec3::ZERO);
+        self.image.pixels.iter().all(|p| *p == first)
+    }
+
     /// The map.
     pub fn image(&self) -> &RgbImage {
         &self.image

@@ -5,6 +5,17 @@
 //! at most `max_depth` vertices after the camera, so 1 renders only emitters seen directly and
 //! 2 adds direct illumination.
 //!
+//! A *constant* environment (every texel equal, e.g. the white furnace's) is not light-sampled:
+//! `World::environment_probability` is 0 for it, so next-event estimation only chooses area
+//! lights and a BRDF-sampled ray that escapes gets MIS weight 1 (the light-sampling density
+//! toward it is 0). The reason: the environment sample would be a uniform sphere direction,
+//! whose density 1/(4π) is below the cosine density cos θ/π wherever cos θ > ¼, and half of
+//! it falls below the horizon and is wasted; for a diffuse surface it can only add variance.
+//! Under cosine sampling alone a diffuse surface of albedo ρ lit by radiance L returns exactly
+//! ρ·L per escaping sample, so the white furnace (ρ = L = 1, a convex sphere) is rendered
+//! with zero variance. Non-constant environments (lat-long maps, the sky) keep next-event
+//! estimation and MIS, where the environment's importance sampling finds small bright suns.
+//!
 //! Every camera sample draws the same dimensions in the same order, so the QMC samplers' d-th
 //! dimension always means the same thing: 2 for the film position, then per vertex 1 (light
 //! choice), 2 (point on the light / env direction), 1 (BRDF component), 2 (BRDF direction) and
@@ -125,13 +136,14 @@ struct Shading<'a> {
 }
 
 /// The environment's radiance along an escaping ray, MIS-weighted against env sampling when
-/// the ray was BRDF-sampled (`brdf_pdf > 0`).
+/// the ray was BRDF-sampled (`brdf_pdf > 0`) and the environment is light-sampled at all.
 #[inline]
 fn escaped_radiance(world: &World, ray: &Ray, brdf_pdf: f32) -> Vec3 {
     let Some(env) = &world.environment else {
         return Vec3::ZERO;
     };
-    let weight = if brdf_pdf > 0.0 {
+    // A constant environment is never light-sampled (probability 0): full weight.
+    let weight = if brdf_pdf > 0.0 && world.environment_probability > 0.0 {
         power_heuristic(
             brdf_pdf,
             world.environment_probability * env.pdf(ray.direction),

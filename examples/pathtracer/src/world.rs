@@ -44,7 +44,8 @@ pub struct World {
     /// Light from infinity.
     pub environment: Option<EnvLight>,
     /// The probability of choosing the environment (rather than an area light) for
-    /// next-event estimation: 0 or 1 when only one kind exists, ½ when both do.
+    /// next-event estimation: 0 or 1 when only one kind exists, ½ when both do; 0 for a
+    /// constant environment, which next-event estimation skips.
     pub environment_probability: f32,
     /// A length that scales ray offsets: the scene's bounding-box diagonal.
     pub scale: f32,
@@ -126,7 +127,10 @@ impl World {
                 environment_of(env, base).map_err(|e| invalid(path, "environment".into(), e))?,
             ),
         };
-        let environment_probability = match (environment.is_some(), light_distribution.is_some()) {
+        // A constant environment is never light-sampled (see `integrator`): its escapes get
+        // MIS weight 1 because the light-sampling density toward it is 0.
+        let sampled_environment = environment.as_ref().is_some_and(|e| !e.is_constant());
+        let environment_probability = match (sampled_environment, light_distribution.is_some()) {
             (true, true) => 0.5,
             (true, false) => 1.0,
             _ => 0.0,
