@@ -9,6 +9,10 @@ use glam::{Vec3, Vec3A};
 const BINS: usize = 12;
 /// Leaves may hold up to this many primitives when the SAH finds no better split.
 const MAX_LEAF: usize = 8;
+/// Scenes with at most this many primitives are not traversed but scanned in one loop: the
+/// Cornell box's 18 parallelograms (walls spanning the room make every box of a tree span
+/// it too, so a ray tested ~15 boxes on top of the primitives).
+const FLAT_SCAN: usize = 32;
 /// A box test's cost relative to a primitive test.
 const TRAVERSAL_COST: f32 = 0.5;
 /// The build stops splitting at this depth (2^32 leaves would be needed to reach it with
@@ -129,7 +133,8 @@ impl Bvh {
         t_far: &mut f32,
         mut on_hit: impl FnMut(u32, f32) -> bool,
     ) {
-        if self.primitives.is_empty() {
+        if self.primitives.len() <= FLAT_SCAN {
+            scan(&self.primitives, 0, ray, t_min, t_far, &mut on_hit);
             return;
         }
         let test = RayBoxTest::new(ray);
@@ -150,13 +155,8 @@ impl Bvh {
                 if node.count > 0 {
                     let first = node.offset as usize;
                     let leaf = &self.primitives[first..first + node.count as usize];
-                    for (k, prim) in leaf.iter().enumerate() {
-                        if let Some(t) = prim.intersect(ray, t_min, *t_far) {
-                            *t_far = t;
-                            if on_hit((first + k) as u32, t) {
-                                return;
-                            }
-                        }
+                    if scan(leaf, first, ray, t_min, t_far, &mut on_hit) {
+                        return;
                     }
                     break;
                 }
@@ -183,6 +183,28 @@ impl Bvh {
             }
         }
     }
+}
+
+/// Tests every primitive of `prims` (the first is number `first`), shrinking `t_far` to each
+/// hit; true when `on_hit` asked to stop.
+#[inline(always)]
+fn scan(
+    prims: &[Primitive],
+    first: usize,
+    ray: &Ray,
+    t_min: f32,
+    t_far: &mut f32,
+    on_hit: &mut impl FnMut(u32, f32) -> bool,
+) -> bool {
+    for (k, prim) in prims.iter().enumerate() {
+        if let Some(t) = prim.intersect(ray, t_min, *t_far) {
+            *t_far = t;
+            if on_hit((first + k) as u32, t) {
+                return true;
+            }
+        }
+    }
+    false
 }
 
 /// What the slab test needs of a ray, in SIMD-friendly `Vec3A`s.

@@ -45,6 +45,13 @@ pub struct Triangle {
     pub e2: Vec3,
     /// Unit geometric normal.
     pub normal: Vec3,
+    /// normal · p0: the plane is {x : normal · x = plane}.
+    pub plane: f32,
+    /// Dual edge vectors: a point q of the plane is p0 + (dual1·(q − p0))·e1 +
+    /// (dual2·(q − p0))·e2, with dual1 = (e2 × m)/|m|², dual2 = (m × e1)/|m|², m = e1 × e2.
+    pub dual1: Vec3,
+    /// See [`Triangle::dual1`].
+    pub dual2: Vec3,
 }
 
 impl Triangle {
@@ -54,12 +61,16 @@ impl Triangle {
         let e2 = p2 - p0;
         let cross = e1.cross(e2);
         let length = cross.length();
-        (length > 0.0 && length.is_finite()).then(|| Triangle {
+        let length_squared = cross.length_squared();
+        (length > 0.0 && length.is_finite() && length_squared > 0.0).then(|| Triangle {
             parallelogram: false,
             p0,
             e1,
             e2,
             normal: cross / length,
+            plane: (cross / length).dot(p0),
+            dual1: e2.cross(cross) / length_squared,
+            dual2: cross.cross(e1) / length_squared,
         })
     }
 
@@ -77,32 +88,27 @@ impl Triangle {
         if self.parallelogram { full } else { 0.5 * full }
     }
 
-    /// Möller–Trumbore (1997): the hit distance in (t_min, t_max), if any.
+    /// The hit distance in (t_min, t_max), if any: the plane is intersected first, so a
+    /// ray whose plane hit lies behind it or beyond the nearest hit so far is rejected after
+    /// two dot products and a division; then the hit point's coordinates along the edges
+    /// come from the precomputed dual vectors (the projection form of the barycentric test,
+    /// as in Shirley & Marschner's or PBRT's plane-based formulations).
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<f32> {
-        let p = ray.direction.cross(self.e2);
-        let det = self.e1.dot(p);
-        if det.abs() < 1e-12 {
+        let t = (self.plane - self.normal.dot(ray.origin)) / self.normal.dot(ray.direction);
+        // NaN (a ray in the plane) fails both comparisons.
+        if !(t > t_min && t < t_max) {
             return None;
         }
-        let inv_det = 1.0 / det;
-        let s = ray.origin - self.p0;
-        let b1 = s.dot(p) * inv_det;
-        if !(0.0..=1.0).contains(&b1) {
-            return None;
-        }
-        let q = s.cross(self.e1);
-        let b2 = ray.direction.dot(q) * inv_det;
+        let q = ray.origin + ray.direction * t - self.p0;
+        let b1 = self.dual1.dot(q);
+        let b2 = self.dual2.dot(q);
         let outside = if self.parallelogram {
-            b2 > 1.0
+            b1 > 1.0 || b2 > 1.0
         } else {
             b1 + b2 > 1.0
         };
-        if b2 < 0.0 || outside {
-            return None;
-        }
-        let t = self.e2.dot(q) * inv_det;
-        (t > t_min && t < t_max).then_some(t)
+        (b1 >= 0.0 && b2 >= 0.0 && !outside).then_some(t)
     }
 
     /// The point with barycentrics (b1, b2) for p1 and p2.
