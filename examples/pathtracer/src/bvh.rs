@@ -4,6 +4,7 @@
 //! Leaves hold up to 8 primitives when the SAH finds no cheaper split.
 
 use crate::geometry::{Primitive, Ray};
+use crate::packet::{Packet, scan_packets};
 use glam::{Vec3, Vec3A};
 
 const BINS: usize = 12;
@@ -36,6 +37,9 @@ struct Node {
 pub struct Bvh {
     nodes: Vec<Node>,
     primitives: Vec<Primitive>,
+    /// For a flat-scanned scene of triangles and parallelograms only: the primitives four
+    /// to a packet, tested with SIMD.
+    packets: Option<Vec<Packet>>,
 }
 
 /// The nearest hit.
@@ -78,14 +82,24 @@ impl Bvh {
                 offset: 0,
                 count: 0,
             });
-            return Bvh { nodes, primitives };
+            return Bvh {
+                nodes,
+                primitives,
+                packets: None,
+            };
         }
         let len = items.len();
         build_node(&mut nodes, &mut items, 0, len, 0);
-        let ordered = items.iter().map(|item| primitives[item.index]).collect();
+        let ordered: Vec<Primitive> = items.iter().map(|item| primitives[item.index]).collect();
+        let packets = if ordered.len() <= FLAT_SCAN {
+            Packet::pack(&ordered)
+        } else {
+            None
+        };
         Bvh {
             nodes,
             primitives: ordered,
+            packets,
         }
     }
 
@@ -133,6 +147,10 @@ impl Bvh {
         t_far: &mut f32,
         mut on_hit: impl FnMut(u32, f32) -> bool,
     ) {
+        if let Some(packets) = &self.packets {
+            scan_packets(packets, ray, t_min, t_far, &mut on_hit);
+            return;
+        }
         if self.primitives.len() <= FLAT_SCAN {
             scan(&self.primitives, 0, ray, t_min, t_far, &mut on_hit);
             return;

@@ -16,6 +16,7 @@ pub mod geometry;
 pub mod image_io;
 pub mod integrator;
 pub mod material;
+pub mod packet;
 pub mod plot;
 pub mod render;
 pub mod report;
