@@ -96,6 +96,13 @@ pub fn power_heuristic_n(
         return 0.0;
     }
     let ratio = other / chosen;
-    let weight = 1.0 / (1.0 + libm::pow(ratio, beta));
+    // β = 2 (the power heuristic proper) squares by one multiplication, which is correctly
+    // rounded and much cheaper than `pow`.
+    let powered = if beta == 2.0 {
+        ratio * ratio
+    } else {
+        libm::pow(ratio, beta)
+    };
+    let weight = 1.0 / (1.0 + powered);
     weight as f32
 }
