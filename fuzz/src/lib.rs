@@ -130,3 +130,181 @@ pub fn periodic_distance(a: f32, b: f32) -> f32 {
     let d = (a - b).abs();
     d.min(1.0 - d)
 }
+
+/// A weight for a distribution's constructor: mostly positive values spread over many
+/// decades (and exact zeros), sometimes the values a constructor must reject (NaN, ±inf,
+/// negative) or must survive (−0, subnormal, `f32::MAX`, whose sums overflow `f32`).
+pub fn any_weight(u: &mut Unstructured) -> Result<f32> {
+    const SPECIAL_WEIGHTS: [f32; 12] = [
+        0.0,
+        -0.0,
+        f32::from_bits(1),
+        f32::MIN_POSITIVE,
+        1.0e-30,
+        1.0,
+        1.0e30,
+        f32::MAX,
+        f32::NAN,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        -1.0,
+    ];
+    Ok(match u.int_in_range(0u8..=15)? {
+        0..=1 => SPECIAL_WEIGHTS[u.choose_index(SPECIAL_WEIGHTS.len())?],
+        2..=4 => 0.0,
+        5 => f32::from_bits(u.arbitrary()?),
+        // 2^(e/8) for e in −128 ..= 127: sixteen decades either side of 1, always positive.
+        _ => libm::exp2f(f32::from(u.arbitrary::<i8>()?) / 8.0),
+    })
+}
+
+/// Up to `max_len` weights from [`any_weight`] (possibly none).
+pub fn any_weights(u: &mut Unstructured, max_len: usize) -> Result<Vec<f32>> {
+    let len = u.int_in_range(0..=max_len)?;
+    (0..len).map(|_| any_weight(u)).collect()
+}
+
+/// The verdict a distribution constructor owes `weights`, by the documented rules: the index
+/// and value of the first weight that is NaN, infinite or negative; or that none is positive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WeightVerdict {
+    /// No weights.
+    Empty,
+    /// `weights[index]` is NaN or infinite.
+    NonFinite(usize),
+    /// `weights[index]` is negative.
+    Negative(usize),
+    /// All weights are zero.
+    ZeroTotal,
+    /// Valid.
+    Valid,
+}
+
+/// What the constructors must say about `weights` (before any capacity check).
+pub fn weight_verdict(weights: &[f32]) -> WeightVerdict {
+    if weights.is_empty() {
+        return WeightVerdict::Empty;
+    }
+    for (index, &w) in weights.iter().enumerate() {
+        if !w.is_finite() {
+            return WeightVerdict::NonFinite(index);
+        }
+        if w < 0.0 {
+            return WeightVerdict::Negative(index);
+        }
+    }
+    if weights.iter().any(|&w| w > 0.0) {
+        WeightVerdict::Valid
+    } else {
+        WeightVerdict::ZeroTotal
+    }
+}
+
+/// Panics unless `error` is the one `verdict` calls for (same variant, index and value bits).
+#[track_caller]
+pub fn assert_error_matches(error: &vzorek::Error, verdict: WeightVerdict, weights: &[f32]) {
+    use vzorek::Error;
+    let ok = match (verdict, error) {
+        (WeightVerdict::Empty, Error::Empty { .. }) => true,
+        (WeightVerdict::ZeroTotal, Error::ZeroTotal { .. }) => true,
+        (WeightVerdict::NonFinite(i), Error::NonFinite { index, value, .. })
+        | (WeightVerdict::Negative(i), Error::Negative { index, value, .. }) => {
+            *index == i && value.to_bits() == weights[i].to_bits()
+        }
+        _ => false,
+    };
+    assert!(ok, "error {error:?} where {verdict:?} was due");
+}
+
+/// A warp from the unit square to directions, with its density and inverse, and what the
+/// round trip can promise where.
+pub struct DirectionWarp<'a> {
+    /// The warp's name, for messages.
+    pub name: &'static str,
+    /// `sample_X(u)`.
+    pub sample: &'a dyn Fn(Vec2) -> Vec3,
+    /// `pdf_X(w)`, per unit solid angle.
+    pub pdf: &'a dyn Fn(Vec3) -> f32,
+    /// `invert_X(w)`.
+    pub invert: &'a dyn Fn(Vec3) -> Vec2,
+    /// Whether a sampled direction is inside the warp's domain (hemisphere, cap, sphere).
+    pub in_domain: &'a dyn Fn(Vec3) -> bool,
+    /// Whether `invert(sample(u)) ≈ u` is promised at `u` (false at the seams and poles,
+    /// where the map is not one-to-one or the inverse is ill-conditioned).
+    pub invertible_at: &'a dyn Fn(Vec2) -> bool,
+    /// Which coordinates of `u` are angles, compared modulo 1.
+    pub periodic: [bool; 2],
+}
+
+/// The documented round-trip tolerance of the warps, in `u` and in direction space.
+pub const WARP_ROUND_TRIP_TOLERANCE: f32 = 1.0e-5;
+
+/// Checks one warp on three inputs: `any_u` (any floats: the result must be a unit direction
+/// in the domain with a positive pdf, and its inverse in [0, 1)²), `unit_u` (a point of
+/// [0, 1)²: the round trips), and `any_w` (any vector: pdf finite ≥ 0, inverse in [0, 1)²).
+pub fn check_direction_warp(warp: &DirectionWarp, any_u: Vec2, unit_u: Vec2, any_w: Vec3) {
+    let name = warp.name;
+    let w = (warp.sample)(any_u);
+    assert_unit_length(w, 2.0e-6, name, &any_u);
+    assert!(
+        (warp.in_domain)(w),
+        "{name}({any_u}) = {w} is outside the domain"
+    );
+    assert_positive_density((warp.pdf)(w), name, &(any_u, w));
+    let back = (warp.invert)(w);
+    assert_unit_interval(back.x, name, &w);
+    assert_unit_interval(back.y, name, &w);
+
+    // Near a seam or pole the forward map itself is ill-conditioned (an f32 u near 1 is
+    // only resolved to 2⁻²⁴), so both round trips are promised away from them only.
+    let w = (warp.sample)(unit_u);
+    let back = (warp.invert)(w);
+    if (warp.invertible_at)(unit_u) {
+        let again = (warp.sample)(back);
+        let distance = (again - w).length();
+        assert!(
+            distance <= WARP_ROUND_TRIP_TOLERANCE,
+            "{name}: sample(invert(sample({unit_u}))) = {again} is {distance} from {w} (u' = {back})"
+        );
+        for axis in 0..2 {
+            let error = if warp.periodic[axis] {
+                periodic_distance(back[axis], unit_u[axis])
+            } else {
+                (back[axis] - unit_u[axis]).abs()
+            };
+            assert!(
+                error <= WARP_ROUND_TRIP_TOLERANCE,
+                "{name}: invert(sample({unit_u})) = {back}, off by {error} in u[{axis}]"
+            );
+        }
+    }
+
+    let density = (warp.pdf)(any_w);
+    assert!(
+        density.is_finite() && density >= 0.0,
+        "{name} pdf({any_w}) = {density}"
+    );
+    let back = (warp.invert)(any_w);
+    assert_unit_interval(back.x, name, &any_w);
+    assert_unit_interval(back.y, name, &any_w);
+}
+
+/// A direction-like vector: a quarter of the time any three floats, otherwise a unit vector
+/// (from two angles), sometimes scaled, sometimes mirrored below the horizon.
+pub fn any_direction(u: &mut Unstructured) -> Result<Vec3> {
+    if u.int_in_range(0u8..=3)? == 0 {
+        return any_vec3(u);
+    }
+    let (a, b) = (
+        vzorek::fixed::to_f32(u.arbitrary()?),
+        vzorek::fixed::to_f32(u.arbitrary()?),
+    );
+    let z = 1.0 - 2.0 * a;
+    let r = libm::sqrtf((1.0 - z * z).max(0.0));
+    let (s, c) = libm::sincosf(core::f32::consts::TAU * b);
+    let w = Vec3::new(r * c, r * s, z);
+    Ok(match u.int_in_range(0u8..=3)? {
+        0 => w * any_f32(u)?,
+        _ => w,
+    })
+}
