@@ -6,6 +6,7 @@
 #   fuzz/run.sh 600                  600 s per target (the long run)
 #   fuzz/run.sh 600 discrete_1d warp_disk
 #   FUZZ_JOBS=2 fuzz/run.sh 3600     two targets at a time (each one process)
+#   FUZZ_OPEN_FINDINGS=1 fuzz/run.sh 60 envmap   also assert the reported, unfixed findings
 #
 # Toolchain: `cargo +nightly fuzz` when a nightly toolchain is installed, otherwise the stable
 # one with RUSTC_BOOTSTRAP=1 (cargo-fuzz needs unstable -Z flags). Sanitizer: none — the
@@ -16,7 +17,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-usage() { sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ $# -ge 1 ]] || usage
 case "$1" in
   --smoke) seconds=15 ;;
@@ -36,6 +37,9 @@ if ! cargo fuzz --version >/dev/null 2>&1; then
   exit 2
 fi
 
+build_flags=(-s none)
+if [[ -n "${FUZZ_OPEN_FINDINGS:-}" ]]; then build_flags+=(--features open-findings); fi
+
 if [[ $# -gt 0 ]]; then
   targets=("$@")
 else
@@ -44,11 +48,11 @@ fi
 
 mkdir -p logs
 echo "building the fuzz targets (${fuzz[*]})"
-"${fuzz[@]}" build -s none
+"${fuzz[@]}" build "${build_flags[@]}"
 
 run_target() {
   local target=$1 log="logs/$1.log"
-  if nice -n 10 "${fuzz[@]}" run -s none "$target" -- -max_total_time="$seconds" \
+  if nice -n 10 "${fuzz[@]}" run "${build_flags[@]}" "$target" -- -max_total_time="$seconds" \
       -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 >"$log" 2>&1; then
     echo ok >"$log.status"
   else

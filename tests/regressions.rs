@@ -1,0 +1,33 @@
+#![cfg(feature = "alloc")]
+//! Every input a fuzz target (`fuzz/`) or a property test found to break a documented
+//! invariant, as a deterministic test. Each names the target that found it.
+
+use glam::{UVec2, Vec2};
+use vzorek::distribution::EnvMap;
+
+/// Found by `fuzz/fuzz_targets/envmap.rs` (input: a 2-row map, u.y = 0). At u.y = 0 in the
+/// top row the sampler returns the exact pole (0, 0, 1), where φ = atan2(0, 0) = 0, so the
+/// lookup lands in column 0 whatever column was sampled: a dark column 0 gives `pdf() = 0`
+/// for a direction that `sample` returned with a positive pdf. u = 0 is the first point of
+/// every Halton, Hammersley and Sobol sequence.
+#[test]
+fn envmap_sample_at_the_north_pole_looks_up_the_pixel_it_came_from() {
+    let env = EnvMap::from_luminance(4, 1, &[0.0, 1.0, 0.0, 0.0]).unwrap();
+    let s = env.sample(Vec2::new(0.0, 0.0));
+    assert_eq!(s.pixel, UVec2::new(1, 0));
+    assert_eq!(env.pixel(s.direction), Some(s.pixel), "{s:?}");
+    assert_eq!(env.pdf(s.direction), s.pdf, "{s:?}");
+}
+
+/// Found by `fuzz/fuzz_targets/envmap.rs`. At the far edge of a column (reused fraction
+/// within ~10⁻⁵ of 1), φ is computed in f64 but the direction is rounded to f32, and its
+/// azimuth lands in the next column: `pixel()` and `pdf()` then disagree with the sample
+/// (here the next column is dark, so `pdf() = 0`).
+#[test]
+fn envmap_sample_at_a_column_edge_looks_up_the_pixel_it_came_from() {
+    let env = EnvMap::from_luminance(3, 1, &[1.0, 0.0, 0.0]).unwrap();
+    let s = env.sample_bits(UVec2::new(4_294_967_283, 1_073_861_500));
+    assert_eq!(s.pixel, UVec2::new(0, 0));
+    assert_eq!(env.pixel(s.direction), Some(s.pixel), "{s:?}");
+    assert_eq!(env.pdf(s.direction), s.pdf, "{s:?}");
+}
