@@ -31,3 +31,37 @@ fn envmap_sample_at_a_column_edge_looks_up_the_pixel_it_came_from() {
     assert_eq!(env.pixel(s.direction), Some(s.pixel), "{s:?}");
     assert_eq!(env.pdf(s.direction), s.pdf, "{s:?}");
 }
+
+/// Found by `fuzz/fuzz_targets/continuous.rs` (inputs: a = −f64::MAX with b = 10³⁰⁰, and
+/// with b = f64::MIN_POSITIVE; a staircase CDF with its numerical derivative, u = 0 and
+/// u = 2⁻³²). `CdfInversion::new` accepts any finite a < b, but the linear first guess
+/// `a + u (b − a)` overflows when `b − a` does, and the bisection midpoint `0.5 (lo + hi)`
+/// overflows when lo and hi are both below −f64::MAX/2: the sample is −∞, outside [a, b]
+/// (documented: "The sample, always in `[a, b]`").
+#[test]
+fn cdf_inversion_stays_inside_huge_intervals() {
+    use vzorek::continuous::CdfInversion;
+    for (a, b) in [
+        (-f64::MAX, 1.0e300),
+        (-f64::MAX, f64::MIN_POSITIVE),
+        (-1e308, f64::MAX),
+    ] {
+        let position = |x: f64| ((x / 2.0 - a / 2.0) / (b / 2.0 - a / 2.0)).clamp(0.0, 1.0);
+        let staircase = |x: f64| (position(x) * 4.0).floor() + position(x) * 1e-9;
+        let derivative = |x: f64| {
+            let h = (b / 2.0 - a / 2.0) * 1e-7;
+            (staircase(x + h) - staircase(x - h)) / (2.0 * h)
+        };
+        let Ok(inversion) = CdfInversion::new(a, b) else {
+            continue; // Rejecting an interval whose width overflows would be a fix too.
+        };
+        for u in [0.0, 2.0f64.powi(-32), 0.25, 0.5, 0.75, 0.999] {
+            let s = inversion.sample(u, staircase, derivative);
+            assert!(
+                a <= s.x && s.x <= b,
+                "[{a:e}, {b:e}], u = {u:e}: x = {:e}",
+                s.x
+            );
+        }
+    }
+}
