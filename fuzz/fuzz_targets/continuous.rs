@@ -101,7 +101,7 @@ fn inversion(u: &mut Unstructured) -> Result<()> {
             0 => f64::from_bits(u.arbitrary()?),
             _ => 10f64.powi(-(u.int_in_range(0..=15)?)),
         };
-        match inversion.clone().with_tolerance(tolerance) {
+        match inversion.with_tolerance(tolerance) {
             Ok(tightened) => {
                 assert!(
                     (0.0..1.0).contains(&tolerance),
