@@ -65,3 +65,39 @@ fn cdf_inversion_stays_inside_huge_intervals() {
         }
     }
 }
+
+/// Found by `fuzz/fuzz_targets/phong_brdf.rs` (input: ρ_d = 0, ρ_s = (0, 0, 2⁻¹²⁶), n = 0,
+/// u_select = 0, u = (1, 0), Russian roulette). A valid material with a tiny specular reflectance gives
+/// a glossy sample with a subnormal pdf (c_s = max ρ_s); `BrdfSample::weight` computes
+/// `value · (cos θ / pdf)`, whose quotient overflows to +∞, so the weight is ∞ · 0 = NaN in
+/// the channels where ρ_s = 0 (and ∞ elsewhere) instead of the finite `value · cos / pdf`.
+#[test]
+fn phong_sample_weight_is_finite_for_a_tiny_specular_reflectance() {
+    use vzorek::brdf::{Phong, Selection};
+    let phong = Phong::new(
+        glam::Vec3::ZERO,
+        glam::Vec3::new(0.0, 0.0, f32::MIN_POSITIVE),
+        0.0,
+    )
+    .unwrap();
+    for selection in [Selection::Reflectance, Selection::ReflectanceWithAbsorption] {
+        let Some(s) = phong.sample(
+            glam::Vec3::Z,
+            glam::Vec3::Z,
+            0.0,
+            Vec2::new(1.0, 0.0),
+            selection,
+        ) else {
+            continue;
+        };
+        assert!(
+            s.pdf > 0.0 && s.pdf.is_finite() && s.value.is_finite(),
+            "{s:?}"
+        );
+        assert!(
+            s.weight().is_finite(),
+            "weight {} of {s:?} ({selection:?})",
+            s.weight()
+        );
+    }
+}
