@@ -43,7 +43,7 @@ fn run(u: &mut Unstructured) -> Result<()> {
     };
     let in_unit = |c: Vec3| c.to_array().iter().all(|v| (0.0..=1.0).contains(v));
     let conserves = (0..3).all(|k| diffuse[k] + specular[k] <= 1.0);
-    let exponent_ok = exponent.is_finite() && exponent >= 0.0 && exponent <= 1.0e7;
+    let exponent_ok = (0.0..=1.0e7).contains(&exponent);
     let valid = in_unit(diffuse) && in_unit(specular) && conserves && exponent_ok;
     let phong = match Phong::new(diffuse, specular, exponent) {
         Ok(p) => {
