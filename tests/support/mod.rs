@@ -103,11 +103,17 @@ pub fn unit_vec2() -> impl Strategy<Value = Vec2> {
 }
 
 /// Proptest's configuration: 2048 cases on the host, 8 under Miri (which interprets every
-/// instruction, about 10^5 times slower), and no failure files (Miri forbids file access;
-/// a failing case is printed, and goes into `tests/regressions.rs` by hand).
+/// instruction, about 10^5 times slower), a fixed seed so that CI runs are reproducible
+/// (`PROPTEST_RNG_SEED` overrides it for exploration), and no failure files (Miri forbids
+/// file access; a failing case is printed, and goes into `tests/regressions.rs` by hand).
 pub fn config() -> Config {
+    let seed = std::env::var("PROPTEST_RNG_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0x7a0e_2e4b);
     Config {
         cases: if cfg!(miri) { 8 } else { 2048 },
+        rng_seed: proptest::test_runner::RngSeed::Fixed(seed),
         failure_persistence: None,
         ..Config::default()
     }
