@@ -10,8 +10,8 @@
 # Installs what it needs: the nightly toolchain's miri and rust-src components.
 # `--features libm/force-soft-floats` keeps libm off its inline assembly, which Miri cannot
 # interpret. Tests that sweep 2^32 values or draw 10^6 samples are too slow under Miri (about
-# 10^5 times slower than a release build); the subset skips them by name (see SKIP) and the
-# property tests shrink their sample counts with `cfg!(miri)`.
+# 10^5 times slower than a release build): the subset is chosen below, and the property
+# tests shrink their sample counts with `cfg!(miri)`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TERM_COLOR=never
@@ -39,20 +39,38 @@ EOF
 chmod +x "$tools/host-cc"
 export CC_s390x_unknown_linux_gnu="$tools/host-cc" CC_i686_unknown_linux_gnu="$tools/host-cc"
 
-# Tests left out of the subset, by exact name: exhaustive 2^32 sweeps and statistical tests
-# with ~10^6 samples. Everything else in the library, its unit and integration tests, runs.
+# The CI subset: the library's unit tests (less the two that sweep millions of values), the
+# property tests (tests/properties_*.rs, which shrink their counts under Miri) and the
+# regression tests. The other integration tests are statistical (χ² with 10⁶ samples, 2³²
+# sweeps) and take hours under Miri; MIRI_FULL=1 runs everything.
+targets=(--lib --test regressions)
+for file in tests/properties_*.rs; do
+  name=$(basename "$file" .rs)
+  targets+=(--test "$name")
+done
 SKIP=(
-  to_f32_is_below_one_exact_and_monotone_for_every_u32
+  distribution::table::tests::reused_bits_equals_the_integer_quotient
+  warp::disk::tests::polar_map_at_u_one_stays_inside_the_disk
 )
 SKIP=("${SKIP[@]/#/--skip=}")
-if [[ -n "${MIRI_FULL:-}" ]]; then SKIP=(); fi
+if [[ -n "${MIRI_FULL:-}" ]]; then
+  targets=(--lib --tests)
+  SKIP=()
+fi
 
 features=(--all-features --features libm/force-soft-floats)
+failed=()
 for target in x86_64-unknown-linux-gnu s390x-unknown-linux-gnu i686-unknown-linux-gnu; do
   step "miri: $target"
   start=$SECONDS
+  # --no-fail-fast: every test binary runs, so one failure does not hide the others.
   MIRIFLAGS="${MIRIFLAGS:-} -Zmiri-strict-provenance" \
-    cargo +nightly miri test "${features[@]}" --target "$target" --lib --tests -- --exact "${SKIP[@]}"
+    cargo +nightly miri test --no-fail-fast "${features[@]}" --target "$target" \
+    "${targets[@]}" -- --exact "${SKIP[@]}" || failed+=("$target")
   echo "miri on $target took $((SECONDS - start)) s"
 done
+if [[ ${#failed[@]} -gt 0 ]]; then
+  echo "miri: tests failed on ${failed[*]}" >&2
+  exit 1
+fi
 step "miri: done"

@@ -133,7 +133,7 @@ fn envmap_returns_unit_directions_with_positive_pdf_for_every_special_input() {
         let s = env.sample(u);
         check(s.direction, s.pdf, s.pixel);
     }
-    for w in special_vec3s() {
+    for w in special_vec3s().step_by(if cfg!(miri) { 7 } else { 1 }) {
         assert_density(env.pdf(w), "envmap pdf");
         let back = env.invert(w);
         assert_unit_interval(back.x, "invert.x");
@@ -159,8 +159,8 @@ proptest! {
 
     #[test]
     fn discrete_1d_tiles_the_code_points_and_never_samples_a_zero_bin(
-        weights in proptest::collection::vec(weight(), 1..64),
-        bits in proptest::collection::vec(any::<u32>(), 16),
+        weights in proptest::collection::vec(weight(), 1..if cfg!(miri) { 12 } else { 64 }),
+        bits in proptest::collection::vec(any::<u32>(), if cfg!(miri) { 4 } else { 16 }),
     ) {
         prop_assume!(weights.iter().any(|&w| w > 0.0));
         let d = Discrete1D::from_weights(&weights).unwrap();

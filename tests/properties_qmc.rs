@@ -54,7 +54,7 @@ fn radical_inverses_match_the_reference_and_stay_below_one_for_special_bases_and
             );
             assert_unit_interval(radical_inverse_f32(base, index), "radical_inverse_f32");
             assert!((0.0..1.0).contains(&radical_inverse_f64(base, index)));
-            for &seed in &SPECIAL_U32 {
+            for &seed in &SPECIAL_U32[..if cfg!(miri) { 2 } else { SPECIAL_U32.len() }] {
                 // Both scrambles are total; in base ≥ 2 digit 0 is a permutation of a₀.
                 let permuted = radical_inverse_permuted(base, index, seed);
                 let owen = radical_inverse_owen(base, index, seed);
@@ -141,7 +141,7 @@ proptest! {
 
     #[test]
     fn scrambles_keep_the_first_digit_stratum_of_every_base(
-        base in prop::sample::select(&PRIMES[..32]),
+        base in prop::sample::select(&PRIMES[..if cfg!(miri) { 6 } else { 32 }]),
         seed in any::<u32>(),
         start in any::<u64>(),
     ) {

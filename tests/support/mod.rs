@@ -102,7 +102,7 @@ pub fn unit_vec2() -> impl Strategy<Value = Vec2> {
         .prop_map(|(x, y)| Vec2::new(vzorek::fixed::to_f32(x), vzorek::fixed::to_f32(y)))
 }
 
-/// Proptest's configuration: 2048 cases on the host, 8 under Miri (which interprets every
+/// Proptest's configuration: 2048 cases on the host, 4 under Miri (which interprets every
 /// instruction, about 10^5 times slower), a fixed seed so that CI runs are reproducible
 /// (`PROPTEST_RNG_SEED` overrides it for exploration), and no failure files (Miri forbids
 /// file access; a failing case is printed, and goes into `tests/regressions.rs` by hand).
@@ -112,7 +112,7 @@ pub fn config() -> Config {
         .and_then(|s| s.parse().ok())
         .unwrap_or(0x7a0e_2e4b);
     Config {
-        cases: if cfg!(miri) { 8 } else { 2048 },
+        cases: if cfg!(miri) { 4 } else { 2048 },
         rng_seed: proptest::test_runner::RngSeed::Fixed(seed),
         failure_persistence: None,
         ..Config::default()
