@@ -43,18 +43,24 @@ export CC_s390x_unknown_linux_gnu="$tools/host-cc" CC_i686_unknown_linux_gnu="$t
 # property tests (tests/properties_*.rs, which shrink their counts under Miri) and the
 # regression tests. The other integration tests are statistical (χ² with 10⁶ samples, 2³²
 # sweeps) and take hours under Miri; MIRI_FULL=1 runs everything.
-targets=(--lib --test regressions)
+# On the host: all of it. On s390x (big-endian) and i686 (32-bit usize), where what can
+# differ is integer code (fixed point, radical inverses, scrambles, CDF tables), only the
+# unit tests, the fixed-point, QMC and distribution properties and the regressions.
+host_targets=(--lib --test regressions)
 for file in tests/properties_*.rs; do
   name=$(basename "$file" .rs)
-  targets+=(--test "$name")
+  host_targets+=(--test "$name")
 done
+cross_targets=(--lib --test regressions --test properties_fixed --test properties_qmc
+  --test properties_distribution)
 SKIP=(
   distribution::table::tests::reused_bits_equals_the_integer_quotient
   warp::disk::tests::polar_map_at_u_one_stays_inside_the_disk
 )
 SKIP=("${SKIP[@]/#/--skip=}")
 if [[ -n "${MIRI_FULL:-}" ]]; then
-  targets=(--lib --tests)
+  host_targets=(--lib --tests)
+  cross_targets=(--lib --tests)
   SKIP=()
 fi
 
@@ -63,6 +69,7 @@ failed=()
 for target in x86_64-unknown-linux-gnu s390x-unknown-linux-gnu i686-unknown-linux-gnu; do
   step "miri: $target"
   start=$SECONDS
+  if [[ $target == x86_64-* ]]; then targets=("${host_targets[@]}"); else targets=("${cross_targets[@]}"); fi
   # --no-fail-fast: every test binary runs, so one failure does not hide the others.
   MIRIFLAGS="${MIRIFLAGS:-} -Zmiri-strict-provenance" \
     cargo +nightly miri test --no-fail-fast "${features[@]}" --target "$target" \

@@ -57,7 +57,10 @@ fn samplers_stay_in_the_unit_interval_for_special_pixels_indices_and_seeds() {
         &[1, 2, 3, 16, 1000, u32::MAX]
     };
     for &spp in counts {
-        for seed in SEEDS {
+        for seed in SEEDS
+            .into_iter()
+            .take(if cfg!(miri) { 2 } else { SEEDS.len() })
+        {
             for mut sampler in samplers(spp, seed) {
                 for &x in &SPECIAL_U32[SPECIAL_U32.len() - specials..] {
                     for &index in &SPECIAL_U32[..specials] {
@@ -142,12 +145,10 @@ fn phong_sample_is_total_for_every_special_direction_and_sample() {
         Vec3::new(0.0, 0.0, 1.0 + 1e-4),
     ];
     // Every special direction as wo (and as n against +z), every special u.
-    for w in special_vec3s().step_by(if cfg!(miri) { 97 } else { 1 }) {
-        for (k, p) in materials
-            .iter()
-            .enumerate()
-            .step_by(if cfg!(miri) { 7 } else { 1 })
-        {
+    // Under Miri, a sample of the grid (about a hundred calls in all).
+    let (w_step, m_step, u_step) = if cfg!(miri) { (191, 17, 67) } else { (1, 1, 1) };
+    for w in special_vec3s().step_by(w_step) {
+        for (k, p) in materials.iter().enumerate().step_by(m_step) {
             let selection = selections[k % 3];
             for n in normals {
                 check_brdf_sample(p, w, n, 0.3, Vec2::new(0.2, 0.7), selection);
@@ -162,10 +163,10 @@ fn phong_sample_is_total_for_every_special_direction_and_sample() {
             );
         }
     }
-    for u in special_vec2s().step_by(if cfg!(miri) { 37 } else { 1 }) {
-        for p in &materials {
+    for u in special_vec2s().step_by(u_step) {
+        for p in materials.iter().step_by(m_step) {
             for selection in selections {
-                for &u_select in &SPECIAL_F32[..if cfg!(miri) { 3 } else { SPECIAL_F32.len() }] {
+                for &u_select in &SPECIAL_F32[..if cfg!(miri) { 2 } else { SPECIAL_F32.len() }] {
                     check_brdf_sample(p, Vec3::new(0.0, 0.6, 0.8), Vec3::Z, u_select, u, selection);
                 }
             }

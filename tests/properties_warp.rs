@@ -13,6 +13,10 @@ use support::{
 use vzorek::frame::Frame;
 use vzorek::warp::*;
 
+/// Under Miri the special-value sweeps take every `MIRI_STEP`-th input (a prime, so every
+/// special value still appears in some combination).
+const MIRI_STEP: usize = if cfg!(miri) { 23 } else { 1 };
+
 /// Exponents and cone angles a caller may pass, sensible or not.
 const PARAMETERS: [f32; 16] = [
     0.0,
@@ -82,7 +86,7 @@ fn direction_trios() -> [DirectionTrio; 4] {
 
 #[test]
 fn direction_warps_return_unit_directions_with_positive_pdf_for_every_special_pair() {
-    for u in special_vec2s() {
+    for u in special_vec2s().step_by(MIRI_STEP) {
         for (name, sample, pdf, invert, in_domain) in direction_trios() {
             let w = sample(u);
             assert_unit_length(w, 2e-6, name);
@@ -106,7 +110,7 @@ fn direction_warps_return_unit_directions_with_positive_pdf_for_every_special_pa
 
 #[test]
 fn planar_warps_stay_in_their_domain_with_positive_pdf_for_every_special_pair() {
-    for u in special_vec2s() {
+    for u in special_vec2s().step_by(MIRI_STEP) {
         for (name, sample, invert) in [
             (
                 "polar disk",
@@ -141,7 +145,7 @@ fn planar_warps_stay_in_their_domain_with_positive_pdf_for_every_special_pair() 
 
 #[test]
 fn pdfs_and_inverses_accept_every_special_vector() {
-    for w in special_vec3s() {
+    for w in special_vec3s().step_by(MIRI_STEP * 3) {
         for (name, _, pdf, invert, _) in direction_trios() {
             assert_density(pdf(w), name);
             assert_unit_square(invert(w), name);
@@ -159,7 +163,7 @@ fn pdfs_and_inverses_accept_every_special_vector() {
 
 #[test]
 fn frame_from_any_unit_normal_is_orthonormal_and_round_trips() {
-    for w in special_vec3s() {
+    for w in special_vec3s().step_by(MIRI_STEP) {
         let Some(n) = w.try_normalize() else { continue };
         let frame = Frame::from_normal(n);
         for v in [Vec3::X, Vec3::Y, Vec3::Z, Vec3::new(0.6, 0.0, 0.8)] {
