@@ -38,6 +38,10 @@
 //! # Ok::<(), vzorek::Error>(())
 //! ```
 
+//! A new BRDF goes in its own file here with `eval`, `pdf` and `sample` side by side (the
+//! density per unit solid angle, the value not multiplied by the cosine), a validating
+//! constructor, and χ², albedo and unbiasedness tests in `tests/brdf_*.rs`.
+
 mod albedo;
 mod phong;
 mod selection;
@@ -161,6 +165,11 @@ impl BrdfSample {
     /// ```
     #[inline]
     pub fn weight(&self) -> Vec3 {
-        self.value * (self.cos_theta / self.pdf)
+        // `(value · cos) / pdf`, not `value · (cos / pdf)`: with a tiny reflectance the pdf
+        // can be subnormal, `cos / pdf` overflows and a zero channel becomes 0 · ∞ = NaN.
+        if self.pdf.is_nan() || self.pdf <= 0.0 {
+            return Vec3::ZERO;
+        }
+        self.value * self.cos_theta / self.pdf
     }
 }

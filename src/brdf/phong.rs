@@ -67,9 +67,9 @@ pub(super) struct Densities {
     pub(super) wi: Vec3,
     pub(super) cos_i: f32,
     /// `pdf_cosine_hemisphere` of `wi`: `cos θ_i / π`.
-    pub(super) diffuse: f32,
+    pub(super) diffuse_pdf: f32,
     /// `pdf_phong_lobe` of `wi` around `ω_r`: `(n+1)/(2π) cosⁿ α`, 0 for `cos α ≤ 0`.
-    pub(super) glossy: f32,
+    pub(super) glossy_pdf: f32,
 }
 
 /// `v` itself if its squared length is within `1e-5` of 1, else `v` normalised; `None` when
@@ -81,8 +81,7 @@ fn unit_within_tolerance(v: Vec3) -> Option<Vec3> {
     if (length_squared - 1.0).abs() <= 1e-5 {
         return Some(v);
     }
-    let unit = v.normalize_or_zero();
-    if unit == Vec3::ZERO { None } else { Some(unit) }
+    crate::frame::unit_direction(v)
 }
 
 /// A unit vector at angle `acos(cos)` from `+z`, for the warps' pdfs (which read `z`).
@@ -120,10 +119,7 @@ impl Shading {
     /// `None` when `wo` or `n` is degenerate or `wo` is on or below the surface.
     #[inline]
     pub(super) fn new(wo: Vec3, n: Vec3) -> Option<Shading> {
-        let n = n.normalize_or_zero();
-        if n == Vec3::ZERO {
-            return None;
-        }
+        let n = crate::frame::unit_direction(n)?;
         let wo = unit_within_tolerance(wo)?;
         let cos_o = wo.dot(n).min(1.0);
         if cos_o.is_nan() || cos_o <= 0.0 {
@@ -276,7 +272,7 @@ impl Phong {
     /// ```
     pub fn eval(&self, wo: Vec3, wi: Vec3, n: Vec3) -> Vec3 {
         match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
-            Some(d) => self.diffuse_value() + self.glossy_value(d.glossy),
+            Some(d) => self.diffuse_value() + self.glossy_value(d.glossy_pdf),
             None => Vec3::ZERO,
         }
     }
@@ -286,6 +282,18 @@ impl Phong {
     /// [`Phong::selection_probabilities`], 0 below the surface. For the two reflectance
     /// strategies this is bit for bit the `pdf` of the sample that produced `wi`; for
     /// [`Selection::Value`] it is the deterministic MIS stand-in described there.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// use vzorek::brdf::{Phong, Selection};
+    /// let p = Phong::new(Vec3::splat(0.5), Vec3::splat(0.5), 10.0)?;
+    /// let (wo, mirror) = (Vec3::new(0.6, 0.0, 0.8), Vec3::new(-0.6, 0.0, 0.8));
+    /// // At the mirror direction: ½ · cos θ/π + ½ · (n+1)/(2π).
+    /// let expected = 0.5 * 0.8 / core::f32::consts::PI + 0.5 * 11.0 / core::f32::consts::TAU;
+    /// assert!((p.pdf(wo, mirror, Vec3::Z, Selection::Reflectance) - expected).abs() < 1e-5);
+    /// assert_eq!(p.pdf(wo, -mirror, Vec3::Z, Selection::Reflectance), 0.0);
+    /// # Ok::<(), vzorek::Error>(())
+    /// ```
     pub fn pdf(&self, wo: Vec3, wi: Vec3, n: Vec3, selection: Selection) -> f32 {
         match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
             Some(d) => self.combined_pdf(&d, selection),
@@ -319,7 +327,7 @@ impl Phong {
         match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
             Some(d) => match component {
                 Component::Diffuse => self.diffuse_value(),
-                Component::Glossy => self.glossy_value(d.glossy),
+                Component::Glossy => self.glossy_value(d.glossy_pdf),
             },
             None => Vec3::ZERO,
         }
@@ -330,8 +338,8 @@ impl Phong {
     pub fn pdf_component(&self, component: Component, wo: Vec3, wi: Vec3, n: Vec3) -> f32 {
         match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
             Some(d) => match component {
-                Component::Diffuse => d.diffuse,
-                Component::Glossy => d.glossy,
+                Component::Diffuse => d.diffuse_pdf,
+                Component::Glossy => d.glossy_pdf,
             },
             None => 0.0,
         }
@@ -384,15 +392,15 @@ impl Phong {
         if cos_i.is_nan() || cos_i <= 0.0 {
             return None;
         }
-        let glossy = match lobe_offset_squared(shading, wi, cos_i) {
+        let glossy_pdf = match lobe_offset_squared(shading, wi, cos_i) {
             d2 if d2 < 2.0 => pdf_phong_lobe(lobe_direction(d2), self.exponent),
             _ => 0.0,
         };
         Some(Densities {
             wi,
             cos_i,
-            diffuse: pdf_cosine_hemisphere(direction_at_cosine(cos_i)),
-            glossy,
+            diffuse_pdf: pdf_cosine_hemisphere(direction_at_cosine(cos_i)),
+            glossy_pdf,
         })
     }
 
@@ -400,7 +408,7 @@ impl Phong {
     #[inline]
     pub(super) fn combined_pdf(&self, d: &Densities, selection: Selection) -> f32 {
         let (c_d, c_s) = self.selection_probabilities(selection);
-        c_d * d.diffuse + c_s * d.glossy
+        c_d * d.diffuse_pdf + c_s * d.glossy_pdf
     }
 
     /// `ρ_d / π`.

@@ -124,7 +124,8 @@ pub fn sidak_alpha(alpha: f64, tests: usize) -> f64 {
 /// Cells are visited in order of increasing expected count and merged until each pooled
 /// cell expects at least `min_expected` samples (5 is the usual rule); a trailing remainder
 /// is merged into the last pooled cell. The statistic `Σ (O − E)² / E` over the pooled cells
-/// has `cells − 1` degrees of freedom. Cells with zero expected count must also have zero
+/// has `cells − 1` degrees of freedom (a pooled cell always expects more than 0, whatever
+/// `min_expected`). Cells with zero expected count must also have zero
 /// observed count; the caller checks that (a sample in a zero-pdf cell is a failure by
 /// itself, whatever the statistic says).
 ///
@@ -155,7 +156,28 @@ pub fn pearson_test(
         *slot = i;
     }
     order.sort_unstable_by(|&i, &j| expected[i].total_cmp(&expected[j]));
+    let (statistic, cells) = pooled_statistic(order, observed, expected, min_expected)?;
+    if cells < 2 {
+        return None;
+    }
+    let degrees_of_freedom = cells - 1;
+    Some(Chi2Outcome {
+        statistic,
+        degrees_of_freedom,
+        p_value: chi2_survival(statistic, degrees_of_freedom),
+    })
+}
 
+/// Pearson's statistic `Σ (O − E)² / E` and the number of pooled cells, visiting the cells
+/// in `order` and closing a pooled cell once it expects at least `min_expected` (and more
+/// than 0); a remainder is folded into the last closed cell. `None` if no cell closes
+/// although some count remains.
+fn pooled_statistic(
+    order: &[usize],
+    observed: &[f64],
+    expected: &[f64],
+    min_expected: f64,
+) -> Option<(f64, usize)> {
     let mut statistic = 0.0;
     let mut cells = 0usize;
     let (mut pooled_observed, mut pooled_expected) = (0.0, 0.0);
@@ -164,7 +186,9 @@ pub fn pearson_test(
     for &i in order.iter() {
         pooled_observed += observed[i];
         pooled_expected += expected[i];
-        if pooled_expected >= min_expected {
+        // `> 0` too: with `min_expected ≤ 0`, a cell expecting nothing must not close on its
+        // own (its term would be 0/0); it merges into the next one instead.
+        if pooled_expected > 0.0 && pooled_expected >= min_expected {
             statistic += pearson_term(pooled_observed, pooled_expected);
             cells += 1;
             last_observed = pooled_observed;
@@ -183,15 +207,7 @@ pub fn pearson_test(
             last_expected + pooled_expected,
         );
     }
-    if cells < 2 {
-        return None;
-    }
-    let degrees_of_freedom = cells - 1;
-    Some(Chi2Outcome {
-        statistic,
-        degrees_of_freedom,
-        p_value: chi2_survival(statistic, degrees_of_freedom),
-    })
+    Some((statistic, cells))
 }
 
 fn pearson_term(observed: f64, expected: f64) -> f64 {

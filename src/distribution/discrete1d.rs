@@ -4,7 +4,7 @@ use super::storage::CdfStorage;
 use super::table::{self, ONE_FIXED};
 use crate::Error;
 use crate::error::check_weight;
-use crate::fixed::{from_f32, to_f32};
+use crate::fixed::from_f32;
 
 /// 2⁻³² as `f32` (exact).
 const INV_2_POW_32_F32: f32 = 1.0 / 4_294_967_296.0;
@@ -55,6 +55,8 @@ pub struct DiscreteSample {
 pub struct Discrete1DInner<S: ?Sized> {
     len: usize,
     weight_sum: f64,
+    /// A copy of the table's header words, so sampling does not read them.
+    header: table::Header,
     storage: S,
 }
 
@@ -83,16 +85,22 @@ pub const fn storage_words(bins: usize) -> usize {
     }
 }
 
-/// Checks `weights` and that one is positive; the shared first step of every build.
-pub(crate) fn validate_weights(what: &'static str, weights: &[f32]) -> Result<(), Error> {
+/// Checks `weights` and that one is positive; returns their sum (in index order, `f64`) and
+/// the number of positive ones.
+pub(crate) fn validate_weights(what: &'static str, weights: &[f32]) -> Result<(f64, u64), Error> {
     check_bins(what, weights.len())?;
-    let mut any_positive = false;
+    let (mut total, mut positives) = (0.0f64, 0u64);
     for (index, &value) in weights.iter().enumerate() {
-        check_weight(what, index, value)?;
-        any_positive |= value > 0.0;
+        // Non-negative finite f32s are exactly the bit patterns below +inf's; the rest
+        // (negatives, -0.0 included, and non-finite values) take the full check.
+        if value.to_bits() >= f32::INFINITY.to_bits() {
+            check_weight(what, index, value)?;
+        }
+        total += value as f64;
+        positives += (value > 0.0) as u64;
     }
-    if any_positive {
-        Ok(())
+    if positives > 0 {
+        Ok((total, positives))
     } else {
         Err(Error::ZeroTotal { what })
     }
@@ -134,11 +142,22 @@ impl<S: CdfStorage> Discrete1DInner<S> {
     /// naming the first bad `weights[index]` and its value; [`Error::ZeroTotal`] when all are
     /// zero; [`Error::CapacityExceeded`] (needed and available words) when `storage` is too
     /// small for [`storage_words`]`(weights.len())`.
+    ///
+    /// ```
+    /// use vzorek::{Error, distribution::{Discrete1D, storage_words}};
+    /// let mut buffer = [0u32; storage_words(3)];
+    /// let e = Discrete1D::new_in(&[1.0, f32::NAN, 2.0], &mut buffer[..]).unwrap_err();
+    /// assert!(matches!(e, Error::NonFinite { what: "weights", index: 1, .. }));
+    /// assert!(matches!(Discrete1D::new_in(&[0.0; 3], &mut buffer[..]), Err(Error::ZeroTotal { .. })));
+    /// let mut small = [0u32; 4];
+    /// assert!(matches!(Discrete1D::new_in(&[1.0; 3], &mut small[..]), Err(Error::CapacityExceeded { .. })));
+    /// ```
     pub fn new_in(weights: &[f32], mut storage: S) -> Result<Self, Error> {
-        let weight_sum = build_into(&mut storage, weights)?;
+        let (weight_sum, header) = build_into(&mut storage, weights)?;
         Ok(Self {
             len: weights.len(),
             weight_sum,
+            header,
             storage,
         })
     }
@@ -164,7 +183,7 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
     /// assert_eq!(d.len(), 3);
     /// ```
     pub fn rebuild(&mut self, weights: &[f32]) -> Result<(), Error> {
-        self.weight_sum = build_into(&mut self.storage, weights)?;
+        (self.weight_sum, self.header) = build_into(&mut self.storage, weights)?;
         self.len = weights.len();
         Ok(())
     }
@@ -198,13 +217,23 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
 
     /// Samples the bin owning code point `u` (a 0.32 fraction): the largest `i` with
     /// `cdf(i − 1) ≤ u`, among bins with positive weight.
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete1D, storage_words};
+    /// // A weight of 10⁻³⁰ next to 1 owns one code point: only `sample_bits` can reach it.
+    /// let mut buffer = [0u32; storage_words(2)];
+    /// let d = Discrete1D::new_in(&[1.0, 1.0e-30], &mut buffer[..]).unwrap();
+    /// assert_eq!(d.sample_bits(u32::MAX).index, 1);
+    /// assert_eq!(d.sample(1.0).index, 0);
+    /// assert_eq!(d.pmf_bits(1), 1);
+    /// ```
     #[inline]
     pub fn sample_bits(&self, u: u32) -> DiscreteSample {
-        let found = table::find(self.storage.words(), self.len, u);
+        let found = table::find_with(self.storage.words(), self.len, self.header, u);
         DiscreteSample {
             index: found.index,
-            pmf: found.width() as f32 * INV_2_POW_32_F32,
-            reused: to_f32(found.reused_bits(u)),
+            pmf: found.width() as i64 as f32 * INV_2_POW_32_F32,
+            reused: found.reused_f32(u),
         }
     }
 
@@ -212,13 +241,13 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
     /// reused fraction).
     #[inline]
     pub fn sample_index_bits(&self, u: u32) -> usize {
-        table::find(self.storage.words(), self.len, u).index
+        table::find_index_with(self.storage.words(), self.len, self.header, u)
     }
 
     /// The bin owning `u` and the reused fraction as 0.32 fixed point (full precision).
     #[inline]
     pub fn sample_index_and_reused_bits(&self, u: u32) -> (usize, u32) {
-        let found = table::find(self.storage.words(), self.len, u);
+        let found = table::find_with(self.storage.words(), self.len, self.header, u);
         (found.index, found.reused_bits(u))
     }
 
@@ -324,10 +353,16 @@ impl Discrete1DInner<alloc::vec::Vec<u32>> {
     }
 }
 
-/// Validates, then builds `weights` into `storage`; nothing is written on error.
-fn build_into<S: CdfStorage + ?Sized>(storage: &mut S, weights: &[f32]) -> Result<f64, Error> {
-    validate_weights("weights", weights)?;
+/// Validates, then builds `weights` into `storage`; nothing is written on error. Returns
+/// the weights' sum and the table's header.
+fn build_into<S: CdfStorage + ?Sized>(
+    storage: &mut S,
+    weights: &[f32],
+) -> Result<(f64, table::Header), Error> {
+    let (total, positives) = validate_weights("weights", weights)?;
     let n = weights.len();
     let words = words_for(storage, storage_words(n))?;
-    table::build(words, n, |i| weights[i] as f64).ok_or(Error::ZeroTotal { what: "weights" })
+    let total = table::build_with_total(words, n, total, positives, |i| weights[i] as f64)
+        .ok_or(Error::ZeroTotal { what: "weights" })?;
+    Ok((total, table::Header::read(words, n)))
 }

@@ -214,6 +214,17 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     /// Samples a cell from 0.32 fractions: the row owning `u.y` in the marginal CDF, then the
     /// column owning `u.x` in that row's conditional CDF. Every cell with positive weight
     /// owns at least one pair of code points.
+    ///
+    /// ```
+    /// use glam::UVec2;
+    /// use vzorek::distribution::{Discrete2D, storage_words_2d};
+    /// // Row 0 = [1, 1], row 1 = [0, 2]: p(row 1) = ½, p(column 1 | row 1) = 1.
+    /// let mut buffer = [0u32; storage_words_2d(2, 2)];
+    /// let d = Discrete2D::new_in(2, 2, &[1.0, 1.0, 0.0, 2.0], &mut buffer[..]).unwrap();
+    /// let s = d.sample_bits(UVec2::new(0, u32::MAX));
+    /// assert_eq!((s.column, s.row, s.pmf), (1, 1, 0.5));
+    /// assert_eq!(d.sample_bits(UVec2::ZERO).pmf, 0.25);
+    /// ```
     pub fn sample_bits(&self, u: UVec2) -> Discrete2DSample {
         let (cell, reused) = self.sample_cell_bits(u);
         self.sample_from(cell, reused)
@@ -226,6 +237,16 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     /// The column then only sees as many distinct values as the row owns code points, so a
     /// tiny cell in a narrow row may be unreachable this way; [`sample`](Self::sample) reaches
     /// every positive cell.
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete2D, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(2, 2)];
+    /// let d = Discrete2D::new_in(2, 2, &[1.0, 1.0, 1.0, 1.0], &mut buffer[..]).unwrap();
+    /// // u = 0.875: row 1 (u ≥ ½) with reused 0.75, then column 1 (0.75 ≥ ½) with reused ½.
+    /// let s = d.sample_reusing(0.875);
+    /// assert_eq!((s.column, s.row), (1, 1));
+    /// assert_eq!((s.reused.x, s.reused.y), (0.5, 0.75));
+    /// ```
     pub fn sample_reusing(&self, u: f32) -> Discrete2DSample {
         self.sample_reusing_bits(from_f32(u))
     }
@@ -272,6 +293,13 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     }
 
     /// The probability of cell `(column, row)`: `p(row) · p(column | row)` (0 out of range).
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete2D, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(2, 1)];
+    /// let d = Discrete2D::new_in(2, 1, &[1.0, 3.0], &mut buffer[..]).unwrap();
+    /// assert_eq!((d.pmf(0, 0), d.pmf(1, 0), d.pmf(2, 0)), (0.25, 0.75, 0.0));
+    /// ```
     pub fn pmf(&self, column: usize, row: usize) -> f32 {
         let (row_width, column_width) = self.pmf_bits(column, row);
         ((row_width as f64 * column_width as f64) * INV_2_POW_64) as f32
@@ -289,8 +317,8 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     /// The `u` pair (0.32 fractions) that [`sample_bits`](Self::sample_bits) maps to cell
     /// `(column, row)` with reused fractions `within`; indices are clamped into the grid.
     pub fn invert_bits(&self, column: usize, row: usize, within: UVec2) -> UVec2 {
-        let (u, _, _) = self.invert_parts(column, row, within);
-        UVec2::new(u.0 as u32, u.1 as u32)
+        let cell = self.invert_cell(column, row, within);
+        UVec2::new(cell.u.0 as u32, cell.u.1 as u32)
     }
 
     /// The `u` that [`sample`](Self::sample) maps to cell `(column, row)` with reused
@@ -309,29 +337,41 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     /// ```
     pub fn invert(&self, column: usize, row: usize, within: Vec2) -> Vec2 {
         let within = UVec2::new(from_f32(within.x), from_f32(within.y));
-        let (u, (c0, c1), (r0, r1)) = self.invert_parts(column, row, within);
+        let InvertedCell {
+            u,
+            columns: (c0, c1),
+            rows: (r0, r1),
+        } = self.invert_cell(column, row, within);
         Vec2::new(
             table::fixed_to_f32_in(u.0, c0, c1.max(c0 + 1)),
             table::fixed_to_f32_in(u.1, r0, r1.max(r0 + 1)),
         )
     }
 
-    /// `(u.x, u.y)` as `u64` with the column's and the row's code-point ranges.
-    #[allow(clippy::type_complexity)]
-    fn invert_parts(
-        &self,
-        column: usize,
-        row: usize,
-        within: UVec2,
-    ) -> ((u64, u64), (u64, u64), (u64, u64)) {
+    /// The code points that sample cell `(column, row)` (clamped into the grid) with reused
+    /// fractions `within`, with the cell's code-point ranges.
+    fn invert_cell(&self, column: usize, row: usize, within: UVec2) -> InvertedCell {
         let row = row.min(self.rows.saturating_sub(1));
         let column = column.min(self.columns.saturating_sub(1));
         let (r0, r1) = table::bin_range(self.marginal(), self.rows, row);
         let (c0, c1) = table::bin_range(self.conditional(row), self.columns, column);
         let ux = (c0 + ((within.x as u64 * (c1 - c0)) >> 32)).min(u32::MAX as u64);
         let uy = (r0 + ((within.y as u64 * (r1 - r0)) >> 32)).min(u32::MAX as u64);
-        ((ux, uy), (c0, c1), (r0, r1))
+        InvertedCell {
+            u: (ux, uy),
+            columns: (c0, c1),
+            rows: (r0, r1),
+        }
     }
+}
+
+/// What [`Discrete2DInner::invert_cell`] finds: the code-point pair `u = (x, y)` and the
+/// half-open code-point ranges of the column (in its row's conditional CDF) and of the row
+/// (in the marginal CDF) it lies in.
+struct InvertedCell {
+    u: (u64, u64),
+    columns: (u64, u64),
+    rows: (u64, u64),
 }
 
 impl<const N: usize> Discrete2DInner<heapless::Vec<u32, N>> {

@@ -52,6 +52,15 @@
 //! sampler.start_pixel_sample(UVec2::new(3, 5), 2);
 //! assert_eq!(sampler.next_2d(), film);
 //! ```
+//!
+//! # Adding a sampler
+//!
+//! A new sampler goes in its own file here: a struct with a `key: SampleKey` field and a
+//! `new(samples_per_pixel, seed) -> Result<_, Error>` constructor (validated with
+//! `check_samples_per_pixel`), an implementation of [`SamplePattern`] that is a pure function
+//! of the key (random bits from `hash_key` with a salt of its own in `salt`), and
+//! `sampler_over_pattern!` for the [`Sampler`] layer. It gets a row in the table above and
+//! its properties (range, order independence, stratification) in `tests/sampler.rs`.
 
 use crate::fixed;
 use glam::{UVec2, Vec2};
@@ -143,6 +152,48 @@ pub trait Sampler {
     fn next_2d(&mut self) -> Vec2 {
         let bits = self.next_2d_bits();
         Vec2::new(fixed::to_f32(bits.x), fixed::to_f32(bits.y))
+    }
+}
+
+/// A borrowed sampler is a sampler, so generic code can take `&mut dyn Sampler` or `&mut S`.
+impl<S: Sampler + ?Sized> Sampler for &mut S {
+    #[inline]
+    fn samples_per_pixel(&self) -> u32 {
+        (**self).samples_per_pixel()
+    }
+    #[inline]
+    fn start_pixel_sample(&mut self, pixel: UVec2, index: u32) {
+        (**self).start_pixel_sample(pixel, index)
+    }
+    #[inline]
+    fn next_bits(&mut self) -> u32 {
+        (**self).next_bits()
+    }
+    #[inline]
+    fn next_2d_bits(&mut self) -> UVec2 {
+        (**self).next_2d_bits()
+    }
+}
+
+/// With feature `alloc`, a boxed sampler (e.g. `Box<dyn Sampler + Send>` chosen at run time)
+/// is a sampler.
+#[cfg(feature = "alloc")]
+impl<S: Sampler + ?Sized> Sampler for alloc::boxed::Box<S> {
+    #[inline]
+    fn samples_per_pixel(&self) -> u32 {
+        (**self).samples_per_pixel()
+    }
+    #[inline]
+    fn start_pixel_sample(&mut self, pixel: UVec2, index: u32) {
+        (**self).start_pixel_sample(pixel, index)
+    }
+    #[inline]
+    fn next_bits(&mut self) -> u32 {
+        (**self).next_bits()
+    }
+    #[inline]
+    fn next_2d_bits(&mut self) -> UVec2 {
+        (**self).next_2d_bits()
     }
 }
 

@@ -7,12 +7,12 @@
 //!
 //! | family | sample | measure of the pdf |
 //! |---|---|---|
-//! | [disk](disk) | [`sample_uniform_disk_polar`], [`sample_uniform_disk_concentric`] | area |
-//! | [hemisphere](hemisphere) | [`sample_uniform_hemisphere`], [`sample_cosine_hemisphere`], [`sample_cosine_hemisphere_polar`] | solid angle |
-//! | [sphere](sphere) | [`sample_uniform_sphere`] | solid angle |
-//! | [cone](cone) | [`sample_uniform_cone`] | solid angle |
-//! | [Phong lobe](phong_lobe) | [`sample_phong_lobe`] | solid angle |
-//! | [triangle](triangle) | [`sample_uniform_triangle`] | area of the reference triangle |
+//! | [`disk`] | [`sample_uniform_disk_polar`], [`sample_uniform_disk_concentric`] | area |
+//! | [`hemisphere`] | [`sample_uniform_hemisphere`], [`sample_cosine_hemisphere`], [`sample_cosine_hemisphere_polar`] | solid angle |
+//! | [`sphere`] | [`sample_uniform_sphere`] | solid angle |
+//! | [`cone`] | [`sample_uniform_cone`] | solid angle |
+//! | [`phong_lobe`] | [`sample_phong_lobe`] | solid angle |
+//! | [`triangle`] | [`sample_uniform_triangle`] | area of the reference triangle |
 //!
 //! ## The contract at the edges
 //!
@@ -29,6 +29,14 @@
 //!
 //! Local frame: directions are expressed with `+z` as the normal (or lobe axis); use
 //! [`crate::frame::Frame`] to move them into the world.
+//!
+//! ## Adding a warp
+//!
+//! A new warp goes in its own file here (or next to its family), as a `sample_`/`pdf_`/
+//! `invert_` trio whose doc comments state the formulas, with a runnable example each. It is
+//! re-exported below, gets a row in the table above, a χ² test in `tests/chi2_warps.rs`, a
+//! round trip in `tests/warp_round_trip.rs`, a pdf integral in `tests/warp_pdf_integral.rs`,
+//! special floats in `tests/warp_special_floats.rs` and golden bits in `tests/warp_golden.rs`.
 
 pub mod cone;
 pub mod disk;
@@ -85,11 +93,12 @@ pub(crate) fn spherical_direction(sin_theta: f32, cos_theta: f32, u_phi: f32) ->
     Vec3::new(ring.x, ring.y, cos_theta)
 }
 
-/// `w` scaled to unit length, or `None` when that is impossible (zero, NaN, infinite).
+/// `w` scaled to unit length, or `None` when that is impossible (zero, NaN, infinite); also
+/// right for finite vectors whose squared length leaves the `f32` range
+/// ([`crate::frame::unit_direction`]).
 #[inline]
 pub(crate) fn unit_or_none(w: Vec3) -> Option<Vec3> {
-    let n = w.normalize_or_zero();
-    if n == Vec3::ZERO { None } else { Some(n) }
+    crate::frame::unit_direction(w)
 }
 
 /// `1 − z` for a unit vector, computed without cancellation near `z = 1`: there it equals
