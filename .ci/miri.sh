@@ -38,6 +38,9 @@ exec gcc "${args[@]}"
 EOF
 chmod +x "$tools/host-cc"
 export CC_s390x_unknown_linux_gnu="$tools/host-cc" CC_i686_unknown_linux_gnu="$tools/host-cc"
+# The plotting dev-dependency's fontconfig binding asks pkg-config for the target's library,
+# which does not exist here; in dlopen mode it links nothing (and Miri never loads it).
+export RUST_FONTCONFIG_DLOPEN=1
 
 # The CI subset: the library's unit tests (less the two that sweep millions of values), the
 # property tests (tests/properties_*.rs, which shrink their counts under Miri) and the

@@ -6,7 +6,6 @@
 #   fuzz/run.sh 600                  600 s per target (the long run)
 #   fuzz/run.sh 600 discrete_1d warp_disk
 #   FUZZ_JOBS=2 fuzz/run.sh 3600     two targets at a time (each one process)
-#   FUZZ_OPEN_FINDINGS=1 fuzz/run.sh 60 envmap   also assert the reported, unfixed findings
 #
 # Toolchain: `cargo +nightly fuzz` when a nightly toolchain is installed, otherwise the stable
 # one with RUSTC_BOOTSTRAP=1 (cargo-fuzz needs unstable -Z flags). Sanitizer: none — the
@@ -17,7 +16,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-usage() { sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ $# -ge 1 ]] || usage
 case "$1" in
   --smoke) seconds=15 ;;
@@ -38,7 +37,6 @@ if ! cargo fuzz --version >/dev/null 2>&1; then
 fi
 
 build_flags=(-s none)
-if [[ -n "${FUZZ_OPEN_FINDINGS:-}" ]]; then build_flags+=(--features open-findings); fi
 
 if [[ $# -gt 0 ]]; then
   targets=("$@")

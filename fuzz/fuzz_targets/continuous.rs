@@ -80,7 +80,7 @@ impl Cdf {
 fn inversion(u: &mut Unstructured) -> Result<()> {
     let (a, b) = (any_bound(u)?, any_bound(u)?);
     let built = CdfInversion::new(a, b);
-    let valid = a.is_finite() && b.is_finite() && a < b;
+    let valid = a.is_finite() && b.is_finite() && a < b && (b - a).is_finite();
     assert_eq!(
         built.is_ok(),
         valid,
@@ -89,13 +89,6 @@ fn inversion(u: &mut Unstructured) -> Result<()> {
     let Ok(mut inversion) = built else {
         return Ok(());
     };
-    // Open finding (tests/regressions.rs, cdf_inversion_stays_inside_huge_intervals): when
-    // b − a or a bisection midpoint lo + hi overflows, samples leave [a, b]; asserted only
-    // with the fuzz crate's feature `open-findings`.
-    let huge = a.abs() > f64::MAX / 4.0 || b.abs() > f64::MAX / 4.0;
-    if huge && !cfg!(feature = "open-findings") {
-        return Ok(());
-    }
     if u.arbitrary::<bool>()? {
         let tolerance = match u.int_in_range(0u8..=2)? {
             0 => f64::from_bits(u.arbitrary()?),

@@ -4,7 +4,7 @@
 #![no_main]
 
 use arbitrary::{Result, Unstructured};
-use glam::{UVec2, Vec3};
+use glam::{UVec2, Vec2, Vec3};
 use libfuzzer_sys::fuzz_target;
 use vzorek::Error;
 use vzorek::distribution::EnvMap;
@@ -105,13 +105,7 @@ fn check_sample(
         "dark pixel {pixel} from {input:?}"
     );
     // The direction looks up the pixel it was drawn from, so pdf() agrees with the sample.
-    // Open finding (tests/regressions.rs, envmap_sample_at_*): at the north pole and at a
-    // column's far edge the f32 direction looks up a neighbour; asserted only with the fuzz
-    // crate's feature `open-findings` (FUZZ_OPEN_FINDINGS=1 fuzz/run.sh).
-    let looks_up_its_pixel = env.pixel(direction) == Some(pixel);
-    if !(cfg!(feature = "open-findings") || looks_up_its_pixel) {
-        return;
-    }
+    // (tests/regressions.rs, envmap_sample_at_*: found here, fixed in ce40115.)
     assert_eq!(
         env.pixel(direction),
         Some(pixel),
@@ -135,10 +129,24 @@ fn check_sample(
         // square root of that.
         let (dx, dz) = (512.0 / column_width as f32, 1024.0 / row_width as f32);
         let tolerance = 1.0e-4 + core::f32::consts::TAU * dx + dz + libm::sqrtf(2.0 * dz);
-        let distance = (again.direction - direction).length();
+        // A u whose direction would leave its texel (on the pole, or rounded across an
+        // edge) is pulled towards the texel's centre by `sample` (so pdf() stays right), and
+        // then lands off `direction` by a fraction of the texel: recognised by its inverse.
+        // (The pull is 1/16 of the texel or more; a texel spans width / 2³² of u.)
+        let moved = (env.invert(again.direction) - back).abs();
+        let texel = Vec2::new(column_width as f32, row_width as f32) / 4_294_967_296.0;
+        let pulled = moved.x > texel.x / 64.0 + 1.0e-7 || moved.y > texel.y / 64.0 + 1.0e-7;
+        let distance = if pulled {
+            0.0
+        } else {
+            (again.direction - direction).length()
+        };
         assert!(
             distance <= tolerance,
-            "sample(invert({direction})) = {again:?}, {input:?}"
+            "sample(invert({direction})) = {again:?} (u = {back}), {input:?}, \
+             {}×{} map, pixel widths {row_width}, {column_width}",
+            env.width(),
+            env.height()
         );
     }
 }

@@ -97,9 +97,10 @@ fn run(u: &mut Unstructured) -> Result<()> {
             };
             assert_unit_length(s.wi, 1.0e-5, "wi", &(input, selection));
             assert!(s.cos_theta > 0.0, "{s:?} for {input:?}, {selection:?}");
-            // cos θ = wi · n̂. (For |n|² below f32::MIN_POSITIVE glam's normalisation loses
-            // precision, and cos θ is off by ~1e-4: not checked there; noted in the report.)
-            if n.length_squared() >= f32::MIN_POSITIVE {
+            // cos θ = wi · n̂, where n̂ can be computed plainly. (For |n|² below
+            // f32::MIN_POSITIVE glam's normalisation loses precision and the library's cos θ
+            // is off by ~1e-4: not checked there.)
+            if (f32::MIN_POSITIVE..f32::MAX).contains(&n.length_squared()) {
                 let unit_n = n.normalize();
                 assert!(
                     (s.wi.dot(unit_n) - s.cos_theta).abs() <= 1.0e-5,
@@ -114,12 +115,9 @@ fn run(u: &mut Unstructured) -> Result<()> {
                 s.value.is_finite() && s.value.min_element() >= 0.0,
                 "{s:?} for {input:?}"
             );
-            // Open finding (tests/regressions.rs, phong_sample_weight_is_finite_for_a_tiny_
-            // specular_reflectance): weight() = value · (cos / pdf) overflows for a subnormal
-            // pdf; asserted only with the fuzz crate's feature `open-findings`.
-            if cfg!(feature = "open-findings") || (s.cos_theta / s.pdf).is_finite() {
-                assert!(s.weight().is_finite(), "{s:?} for {input:?}, {selection:?}");
-            }
+            // (tests/regressions.rs, phong_sample_weight_is_finite_for_a_tiny_specular_
+            // reflectance: found here, fixed in ce40115.)
+            assert!(s.weight().is_finite(), "{s:?} for {input:?}, {selection:?}");
             let eval = phong.eval(wo, s.wi, n);
             assert!(
                 (eval - s.value).abs().max_element() <= 1.0e-5 * eval.max_element().max(1.0),
