@@ -25,8 +25,8 @@ fi
 rustup +nightly component add miri rust-src
 cargo +nightly miri setup
 
-# The C code of a dev-dependency (criterion's `alloca`) is never run under Miri, but its
-# build script still compiles it for the target. No cross compiler is needed for that: a
+# The C and C++ code of dev-dependencies (criterion's `alloca`, the plots' freetype) is never
+# run under Miri, but their build scripts still compile it for the target. No cross compiler is needed for that: a
 # wrapper runs the host gcc without the target's -m32/-march flags, and Miri never links it.
 tools=$(mktemp -d)
 trap 'rm -rf "$tools"' EXIT
@@ -36,8 +36,10 @@ args=()
 for a in "$@"; do case "$a" in -m32|-m64|-march=*|-mtune=*) ;; *) args+=("$a") ;; esac; done
 exec gcc "${args[@]}"
 EOF
-chmod +x "$tools/host-cc"
+sed 's/^exec gcc/exec g++/' "$tools/host-cc" >"$tools/host-cxx"
+chmod +x "$tools/host-cc" "$tools/host-cxx"
 export CC_s390x_unknown_linux_gnu="$tools/host-cc" CC_i686_unknown_linux_gnu="$tools/host-cc"
+export CXX_s390x_unknown_linux_gnu="$tools/host-cxx" CXX_i686_unknown_linux_gnu="$tools/host-cxx"
 # The plotting dev-dependency's fontconfig binding asks pkg-config for the target's library,
 # which does not exist here; in dlopen mode it links nothing (and Miri never loads it).
 export RUST_FONTCONFIG_DLOPEN=1
