@@ -48,6 +48,12 @@
 //! | — | proving a sampler matches its pdf (χ² goodness of fit) | [`chi2::pearson_test`], `chi2::Chi2Test` (feature `alloc`) |
 //! | — | random bits | [`rng::Pcg32`], [`rng::RandomBits`], [`fixed`] |
 //!
+//! Beyond the library, in the repository: the example path tracer (`examples/pathtracer`:
+//! NEE on area lights and the environment, MIS with the power heuristic, Russian roulette,
+//! every sampler, a convergence report), cross-target golden vectors (`examples/golden`,
+//! `tests/golden/vectors.txt`, checked on wasm32 and Cortex-M by `.ci/targets.sh`), and the
+//! robustness checks (`fuzz/`, `tests/properties_*.rs`, `tests/regressions.rs`, `.ci/miri.sh`).
+//!
 //! ## Where a new piece goes
 //!
 //! * a warp: its own file in `src/warp/`, as a `sample_`/`pdf_`/`invert_` trio, plus a χ²
