@@ -63,6 +63,16 @@ SKIP=(
   warp::disk::tests::polar_map_at_u_one_stays_inside_the_disk
 )
 SKIP=("${SKIP[@]/#/--skip=}")
+FILTERS=()
+# MIRI_QUICK=1 (what .ci/run uses, a few minutes per target, most of it building the
+# dev-dependencies for the interpreter): the fixed-point, PCG32 and error unit tests and the
+# regression tests, on all three targets.
+if [[ -n "${MIRI_QUICK:-}" ]]; then
+  host_targets=(--lib --test regressions)
+  cross_targets=(--lib --test regressions)
+  SKIP=()
+  FILTERS=(fixed:: rng:: error:: envmap cdf_inversion phong_sample_weight)
+fi
 if [[ -n "${MIRI_FULL:-}" ]]; then
   host_targets=(--lib --tests)
   cross_targets=(--lib --tests)
@@ -78,7 +88,7 @@ for target in x86_64-unknown-linux-gnu s390x-unknown-linux-gnu i686-unknown-linu
   # --no-fail-fast: every test binary runs, so one failure does not hide the others.
   MIRIFLAGS="${MIRIFLAGS:-} -Zmiri-strict-provenance" \
     cargo +nightly miri test --no-fail-fast "${features[@]}" --target "$target" \
-    "${targets[@]}" -- --exact "${SKIP[@]}" || failed+=("$target")
+    "${targets[@]}" -- "${FILTERS[@]}" "${SKIP[@]}" || failed+=("$target")
   echo "miri on $target took $((SECONDS - start)) s"
 done
 if [[ ${#failed[@]} -gt 0 ]]; then
