@@ -62,7 +62,7 @@ fn to_local_and_to_world_are_inverse_and_local_z_is_the_normal() {
 }
 
 #[test]
-fn degenerate_normals_give_a_finite_orthonormal_frame() {
+fn zero_nan_infinite_tiny_and_huge_normals_give_a_finite_orthonormal_frame() {
     for n in [
         Vec3::ZERO,
         Vec3::splat(f32::NAN),
