@@ -1,92 +1,120 @@
-//! `next_2d` throughput of every sampler against `sobol_burley::sample_4d` and
-//! `halton::Sequence`, in one criterion group. One iteration starts a pixel sample and draws
-//! four 2D values (eight dimensions); throughput is per 2D value.
+//! Per-dimension cost of every sampler against openqmc-rs (Sobol, Lattice, PMJ) and
+//! `sobol_burley::sample_4d`, in one criterion group. One iteration starts a pixel sample
+//! (pixels and indices varying) and draws four dimensions: `next_4d` or two `next_2d` for
+//! vzorek, root + `new_domain` + `draw_sample_f32::<4>` for openqmc-rs, one `sample_4d` for
+//! sobol_burley. Throughput is per dimension.
 //!
 //! Time: `taskset -c 1 cargo bench --bench sampler -- --warm-up-time 1 --measurement-time 2`.
 //! Instructions (repeatable on a loaded machine): build with `cargo bench --bench sampler
 //! --no-run`, then run the binary under `valgrind --tool=callgrind` with
 //! `VZOREK_SAMPLER_INSTRUCTIONS=0` (or any first iteration, e.g. `4194304` for sample
 //! index 1024), which runs every variant for `COUNTED_ITERATIONS` iterations from there
-//! instead of running criterion; `callgrind_annotate --inclusive=yes` then gives
-//! each `sampler::draw_*` / `sampler::peer_*` function's count, ÷ (4 × 4096) per 2D value.
+//! instead of running criterion; `callgrind_annotate --inclusive=yes` then gives each
+//! `sampler::draw_*` / `sampler::peer_*` function's count, ÷ (4 × 4096) per dimension.
 
 use criterion::{Criterion, Throughput};
-use glam::{UVec2, Vec2};
+use glam::{UVec2, Vec4};
+use openqmc::{LatticeSampler, PmjSampler, SobolSampler};
 use std::hint::black_box;
 use vzorek::sampler::{
     Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
 };
 
-const VALUES_PER_ITERATION: u64 = 4;
+const DIMENSIONS_PER_ITERATION: u64 = 4;
 /// Iterations per variant in the instruction-count mode.
 const COUNTED_ITERATIONS: u32 = 4096;
 
-/// `iterations` iterations from iteration `first`: start a pixel sample (pixels and indices
-/// varying) and draw four 2D values.
+/// The pixel and sample index of iteration `i`: 64 × 64 pixels, then the next index.
 #[inline(always)]
-fn draw<S: Sampler>(sampler: &mut S, first: u32, iterations: u32) -> Vec2 {
-    let mut acc = Vec2::ZERO;
+fn pixel_sample(i: u32) -> (UVec2, u32) {
+    (UVec2::new(i & 63, (i >> 6) & 63), i >> 12)
+}
+
+/// `iterations` iterations from `first`: start a pixel sample, draw two 2D values.
+#[inline(always)]
+fn draw_2d_pairs<S: Sampler>(sampler: &mut S, first: u32, iterations: u32) -> Vec4 {
+    let mut acc = Vec4::ZERO;
     for i in first..first.wrapping_add(iterations) {
-        sampler.start_pixel_sample(UVec2::new(i & 63, (i >> 6) & 63), i >> 12);
-        for _ in 0..VALUES_PER_ITERATION {
-            acc += sampler.next_2d();
-        }
+        let (pixel, index) = pixel_sample(i);
+        sampler.start_pixel_sample(pixel, index);
+        let (a, b) = (sampler.next_2d(), sampler.next_2d());
+        acc += Vec4::new(a.x, a.y, b.x, b.y);
     }
     acc
 }
 
-/// Defines one `#[inline(never)]` [`draw`] per variant, so callgrind counts each by name
-/// (the distinct `black_box` tag keeps LLVM from merging the identical Halton bodies).
+/// `iterations` iterations from `first`: start a pixel sample, draw one 4D value.
+#[inline(always)]
+fn draw_4d<S: Sampler>(sampler: &mut S, first: u32, iterations: u32) -> Vec4 {
+    let mut acc = Vec4::ZERO;
+    for i in first..first.wrapping_add(iterations) {
+        let (pixel, index) = pixel_sample(i);
+        sampler.start_pixel_sample(pixel, index);
+        acc += sampler.next_4d();
+    }
+    acc
+}
+
+/// Defines one `#[inline(never)]` draw per variant, so callgrind counts each by name (the
+/// distinct `black_box` tag keeps LLVM from merging identical bodies).
 macro_rules! named_draws {
-    ($($name:ident: $sampler:ty;)*) => {
+    ($($name:ident: $sampler:ty => $draw:ident;)*) => {
         $(
             #[inline(never)]
-            fn $name(sampler: &mut $sampler, first: u32, iterations: u32) -> Vec2 {
+            fn $name(sampler: &mut $sampler, first: u32, iterations: u32) -> Vec4 {
                 black_box(stringify!($name));
-                draw(sampler, first, iterations)
+                $draw(sampler, first, iterations)
             }
         )*
     };
 }
 
 named_draws! {
-    draw_independent: Independent;
-    draw_stratified: Stratified;
-    draw_latin_hypercube: LatinHypercube;
-    draw_halton_owen: Halton;
-    draw_halton_permuted: Halton;
-    draw_halton_unscrambled: Halton;
-    draw_hammersley: Hammersley;
-    draw_sobol: Sobol;
+    draw_independent: Independent => draw_4d;
+    draw_stratified: Stratified => draw_4d;
+    draw_latin_hypercube: LatinHypercube => draw_4d;
+    draw_halton: Halton => draw_4d;
+    draw_halton_owen: Halton => draw_4d;
+    draw_halton_unscrambled: Halton => draw_4d;
+    draw_hammersley: Hammersley => draw_4d;
+    draw_sobol_4d: Sobol => draw_4d;
+    draw_sobol_2d_pairs: Sobol => draw_2d_pairs;
 }
 
-/// The peer: two `sample_4d` calls are four 2D values.
+/// The openqmc-rs peers: root per (pixel, index), one domain, a draw of four.
+macro_rules! openqmc_peers {
+    ($($name:ident: $sampler:ty;)*) => {
+        $(
+            #[inline(never)]
+            fn $name(first: u32, iterations: u32) -> f32 {
+                black_box(stringify!($name));
+                let mut acc = 0.0;
+                for i in first..first.wrapping_add(iterations) {
+                    let (pixel, index) = pixel_sample(i);
+                    let root = <$sampler>::new(pixel.x as i32, pixel.y as i32, 0, index as i32);
+                    let [a, b, c, d] = root.new_domain(0).draw_sample_f32::<4>();
+                    acc += a + b + c + d;
+                }
+                acc
+            }
+        )*
+    };
+}
+
+openqmc_peers! {
+    peer_openqmc_sobol: SobolSampler;
+    peer_openqmc_lattice: LatticeSampler;
+    peer_openqmc_pmj: PmjSampler;
+}
+
+/// The sobol_burley peer: one `sample_4d` (dimension set 0, the pixel as the seed).
 #[inline(never)]
 fn peer_sobol_burley(first: u32, iterations: u32) -> f32 {
     let mut acc = 0.0;
     for i in first..first.wrapping_add(iterations) {
-        let seed = i >> 6;
-        let (a, c) = (
-            sobol_burley::sample_4d(i, 0, seed),
-            sobol_burley::sample_4d(i, 1, seed),
-        );
-        acc += a.iter().chain(&c).sum::<f32>();
-    }
-    acc
-}
-
-/// The peer: two `halton::Sequence` iterators (bases 2 and 3), four values each.
-#[inline(never)]
-fn peer_halton_sequence(
-    xs: &mut halton::Sequence,
-    ys: &mut halton::Sequence,
-    iterations: u32,
-) -> f64 {
-    let mut acc = 0.0;
-    for _ in 0..iterations {
-        for _ in 0..VALUES_PER_ITERATION {
-            acc += xs.next().unwrap_or(0.0) + ys.next().unwrap_or(0.0);
-        }
+        let (pixel, index) = pixel_sample(i);
+        let seed = pixel.x | pixel.y << 6;
+        acc += sobol_burley::sample_4d(index, 0, seed).iter().sum::<f32>();
     }
     acc
 }
@@ -97,14 +125,24 @@ type Variant = (&'static str, Box<dyn FnMut(u32) -> f64>);
 fn sampler_variant<S: Sampler + 'static>(
     name: &'static str,
     mut sampler: S,
-    draw_named: fn(&mut S, u32, u32) -> Vec2,
+    draw_named: fn(&mut S, u32, u32) -> Vec4,
     first: u32,
 ) -> Variant {
     let mut next = first;
     let run = move |iterations: u32| {
         let acc = draw_named(&mut sampler, black_box(next), iterations);
         next = next.wrapping_add(iterations);
-        (acc.x + acc.y) as f64
+        acc.element_sum() as f64
+    };
+    (name, Box::new(run))
+}
+
+fn peer_variant(name: &'static str, peer: fn(u32, u32) -> f32, first: u32) -> Variant {
+    let mut next = first;
+    let run = move |iterations: u32| {
+        let acc = peer(black_box(next), iterations);
+        next = next.wrapping_add(iterations);
+        acc as f64
     };
     (name, Box::new(run))
 }
@@ -113,13 +151,16 @@ fn sampler_variant<S: Sampler + 'static>(
 fn variants(first: u32) -> Vec<Variant> {
     let spp = 64;
     let halton = Halton::new(spp, 1).unwrap();
-    let permuted = halton
-        .clone()
-        .with_scramble(HaltonScramble::DigitPermutation);
-    let plain = halton.clone().with_scramble(HaltonScramble::None);
-    let mut sobol_next = first;
-    let (mut xs, mut ys) = (halton::Sequence::new(2), halton::Sequence::new(3));
+    let owen = halton.with_scramble(HaltonScramble::Owen);
+    let plain = halton.with_scramble(HaltonScramble::None);
+    let sobol = Sobol::new(spp, 1).unwrap();
     vec![
+        peer_variant("openqmc-rs SobolSampler", peer_openqmc_sobol, first),
+        peer_variant("openqmc-rs LatticeSampler", peer_openqmc_lattice, first),
+        peer_variant("openqmc-rs PmjSampler", peer_openqmc_pmj, first),
+        peer_variant("sobol_burley sample_4d", peer_sobol_burley, first),
+        sampler_variant("vzorek Sobol next_4d", sobol, draw_sobol_4d, first),
+        sampler_variant("vzorek Sobol 2x next_2d", sobol, draw_sobol_2d_pairs, first),
         sampler_variant(
             "vzorek Independent",
             Independent::new(spp, 1).unwrap(),
@@ -138,13 +179,8 @@ fn variants(first: u32) -> Vec<Variant> {
             draw_latin_hypercube,
             first,
         ),
-        sampler_variant("vzorek Halton (Owen)", halton, draw_halton_owen, first),
-        sampler_variant(
-            "vzorek Halton (digit permutation)",
-            permuted,
-            draw_halton_permuted,
-            first,
-        ),
+        sampler_variant("vzorek Halton (block-affine)", halton, draw_halton, first),
+        sampler_variant("vzorek Halton (Owen)", owen, draw_halton_owen, first),
         sampler_variant(
             "vzorek Halton (unscrambled)",
             plain,
@@ -157,24 +193,6 @@ fn variants(first: u32) -> Vec<Variant> {
             draw_hammersley,
             first,
         ),
-        sampler_variant(
-            "vzorek Sobol",
-            Sobol::new(spp, 1).unwrap(),
-            draw_sobol,
-            first,
-        ),
-        (
-            "sobol_burley sample_4d",
-            Box::new(move |iterations| {
-                let acc = peer_sobol_burley(black_box(sobol_next), iterations);
-                sobol_next = sobol_next.wrapping_add(iterations);
-                acc as f64
-            }),
-        ),
-        (
-            "halton Sequence (bases 2, 3)",
-            Box::new(move |iterations| peer_halton_sequence(&mut xs, &mut ys, iterations)),
-        ),
     ]
 }
 
@@ -182,6 +200,8 @@ fn main() {
     let counted = std::env::var("VZOREK_SAMPLER_INSTRUCTIONS").ok();
     // The value, if a number, is the first iteration counted (default 0: sample index 0).
     let first = counted.as_deref().and_then(|v| v.parse().ok()).unwrap_or(0);
+    // openqmc-rs builds its PMJ and lattice tables on first use: not part of a draw.
+    black_box(peer_openqmc_pmj(0, 1) + peer_openqmc_lattice(0, 1));
     let mut variants = variants(first);
     if counted.is_some() {
         for (_, run) in &mut variants {
@@ -190,8 +210,8 @@ fn main() {
         return;
     }
     let mut criterion = Criterion::default().configure_from_args();
-    let mut group = criterion.benchmark_group("sampler_next_2d");
-    group.throughput(Throughput::Elements(VALUES_PER_ITERATION));
+    let mut group = criterion.benchmark_group("sampler_per_dimension");
+    group.throughput(Throughput::Elements(DIMENSIONS_PER_ITERATION));
     for (name, run) in &mut variants {
         group.bench_function(*name, |b| b.iter(|| black_box(run(1))));
     }

@@ -62,7 +62,7 @@ fn samplers() -> Vec<(&'static str, RGBColor, MakeSampler)> {
         ("LatinHypercube", RGBColor(160, 60, 200), |n, s| {
             Box::new(LatinHypercube::new(n, s).unwrap())
         }),
-        ("Halton (Owen)", RGBColor(20, 90, 200), |n, s| {
+        ("Halton (block-affine)", RGBColor(20, 90, 200), |n, s| {
             Box::new(Halton::new(n, s).unwrap())
         }),
         ("Hammersley (padded)", RGBColor(20, 160, 60), |n, s| {

@@ -15,7 +15,7 @@ use vzorek::brdf::{Phong, Selection};
 use vzorek::continuous::{CdfInversion, RejectionSampler};
 use vzorek::rng::Pcg32;
 use vzorek::sampler::{
-    Halton, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
+    Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
 };
 
 const SEEDS: [u64; 4] = [0, 1, u64::MAX, 0x8000_0000_0000_0000];
@@ -33,6 +33,8 @@ fn samplers(spp: u32, seed: u64) -> Vec<Box<dyn Sampler>> {
     }
     if let Ok(s) = Halton::new(spp, seed) {
         all.push(Box::new(s));
+        all.push(Box::new(s.with_scramble(HaltonScramble::Owen)));
+        all.push(Box::new(s.with_scramble(HaltonScramble::None)));
     }
     if let Ok(s) = Hammersley::new(spp, seed) {
         all.push(Box::new(s));
@@ -70,6 +72,10 @@ fn samplers_stay_in_the_unit_interval_for_special_pixels_indices_and_seeds() {
                             let p = sampler.next_2d();
                             assert_unit_interval(p.x, "next_2d.x");
                             assert_unit_interval(p.y, "next_2d.y");
+                            let q = sampler.next_4d();
+                            for c in q.to_array() {
+                                assert_unit_interval(c, "next_4d");
+                            }
                         }
                     }
                 }

@@ -11,7 +11,7 @@ use vzorek::qmc::{
     radical_inverse_owen, radical_inverse_permuted,
 };
 use vzorek::rng::Pcg32;
-use vzorek::sampler::{Halton, HaltonScramble, SampleKey, SamplePattern, Sampler};
+use vzorek::sampler::{Halton, HaltonScramble, SampleKey, Sampler};
 
 mod reference {
     //! The scrambles and the radical inverse as first written: slow, obviously right.
@@ -364,6 +364,7 @@ fn halton_sampler_streams_match_their_golden_digests() {
         HaltonScramble::Owen,
         HaltonScramble::DigitPermutation,
         HaltonScramble::None,
+        HaltonScramble::BlockAffine,
     ] {
         for (seed, resolution) in [(0u64, 128u32), (1, 128), (0xfeed, 16), (u64::MAX, 1)] {
             let mut sampler = Halton::with_resolution(8, seed, UVec2::new(resolution, resolution))
@@ -375,19 +376,24 @@ fn halton_sampler_streams_match_their_golden_digests() {
     assert_eq!(digests, GOLDEN_DIGESTS, "{digests:#x?}");
 }
 
-/// Digests of the streams before the fast paths (Owen, digit permutation, unscrambled; each
-/// for the four (seed, resolution) pairs above).
-const GOLDEN_DIGESTS: [u64; 12] = [
-    0x0037_f923_4f60_ae7f,
-    0x0476_7ae1_25ed_742d,
-    0xe879_e2f7_bd62_7e09,
-    0xbb27_e1b7_4ee9_8ec1,
-    0x8b67_8142_7a6d_9f54,
-    0xc057_9e6a_56ac_a041,
-    0xecb2_5b6b_b92c_b8d8,
-    0x5cc8_1a35_aefe_2837,
+/// Digests of the streams (Owen, digit permutation, unscrambled, block-affine; each for the
+/// four (seed, resolution) pairs above). The unscrambled ones are those from before the fast
+/// paths; the scrambled ones were re-pinned when the samplers moved to 32-bit keys (#12).
+const GOLDEN_DIGESTS: [u64; 16] = [
+    0xc2a3_ea72_21d8_8925,
+    0x6d96_8117_9bef_cdae,
+    0x8fe7_7115_81c8_5bf0,
+    0x4706_5db5_2086_2f07,
+    0x1128_4a5d_50fe_f30f,
+    0xf15d_858d_88c6_49be,
+    0xd23c_d8f3_20c7_f5cd,
+    0xa578_76f6_bc9e_93d2,
     0x258d_c82f_5de9_f538,
     0x258d_c82f_5de9_f538,
     0xed4a_0d59_ef1d_2bda,
     0x2e75_e4cc_5d01_1dd3,
+    0xf3e4_a794_4b05_bfc8,
+    0xbf5a_d5bc_8b1f_49f2,
+    0xb06e_40e4_078c_f2a5,
+    0xa31b_4a89_00e1_fee5,
 ];

@@ -1,20 +1,34 @@
 //! Properties every sampler must have (range, determinism, order independence) and the
 //! structure each one promises (strata, rooks, nets, the pixel-indexed Halton layout).
 
-use glam::{UVec2, Vec2};
+use glam::{UVec2, UVec4, Vec2};
 use vzorek::chi2::pearson_test;
 use vzorek::fixed::{scale_to_range, to_f32};
 use vzorek::qmc::radical_inverse;
 use vzorek::rng::Pcg32;
 use vzorek::sampler::{
     Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, SampleKey, SamplePattern,
-    Sampler, Sobol, Stratified, sobol_2d,
+    Sampler, Sobol, Stratified, Stream, sobol_2d, sobol_4d,
 };
 use vzorek::stratify::shuffle;
 
 /// A sampler with its pure core, as a trait object.
-trait Both: Sampler + SamplePattern {}
-impl<T: Sampler + SamplePattern> Both for T {}
+trait Both: Sampler {
+    fn sample_1d_bits(&self, key: SampleKey) -> u32;
+    fn sample_2d_bits(&self, key: SampleKey) -> UVec2;
+    fn sample_4d_bits(&self, key: SampleKey) -> UVec4;
+}
+impl<P: SamplePattern> Both for Stream<P> {
+    fn sample_1d_bits(&self, key: SampleKey) -> u32 {
+        Stream::sample_1d_bits(self, key)
+    }
+    fn sample_2d_bits(&self, key: SampleKey) -> UVec2 {
+        Stream::sample_2d_bits(self, key)
+    }
+    fn sample_4d_bits(&self, key: SampleKey) -> UVec4 {
+        Stream::sample_4d_bits(self, key)
+    }
+}
 
 fn all_samplers(samples_per_pixel: u32, seed: u64) -> Vec<(&'static str, Box<dyn Both>)> {
     vec![
@@ -51,16 +65,28 @@ fn all_samplers(samples_per_pixel: u32, seed: u64) -> Vec<(&'static str, Box<dyn
             ),
         ),
         (
+            "Halton (Owen)",
+            Box::new(
+                Halton::new(samples_per_pixel, seed)
+                    .unwrap()
+                    .with_scramble(HaltonScramble::Owen),
+            ),
+        ),
+        (
             "Hammersley",
             Box::new(Hammersley::new(samples_per_pixel, seed).unwrap()),
+        ),
+        (
+            "Sobol",
+            Box::new(Sobol::new(samples_per_pixel, seed).unwrap()),
         ),
     ]
 }
 
-/// The values of one path: a fixed mix of 1D and 2D requests over 12 dimensions.
-fn path(sampler: &mut dyn Both, pixel: UVec2, index: u32) -> [u32; 12] {
+/// The values of one path: a fixed mix of 1D, 2D and 4D requests over 16 dimensions.
+fn path(sampler: &mut dyn Both, pixel: UVec2, index: u32) -> [u32; 16] {
     sampler.start_pixel_sample(pixel, index);
-    let mut out = [0u32; 12];
+    let mut out = [0u32; 16];
     let a = sampler.next_2d_bits();
     let b = sampler.next_bits();
     let c = sampler.next_2d_bits();
@@ -69,7 +95,10 @@ fn path(sampler: &mut dyn Both, pixel: UVec2, index: u32) -> [u32; 12] {
     let f = sampler.next_2d_bits();
     let g = sampler.next_bits();
     let h = sampler.next_bits();
-    out.copy_from_slice(&[a.x, a.y, b, c.x, c.y, d, e.x, e.y, f.x, f.y, g, h]);
+    let q = sampler.next_4d_bits();
+    out.copy_from_slice(&[
+        a.x, a.y, b, c.x, c.y, d, e.x, e.y, f.x, f.y, g, h, q.x, q.y, q.z, q.w,
+    ]);
     out
 }
 
@@ -147,11 +176,11 @@ fn values_depend_only_on_pixel_index_and_dimension_not_on_call_order() {
         let mut keys: Vec<(UVec2, u32)> = (0..8)
             .flat_map(|p| (0..20).map(move |i| (UVec2::new(p * 37, p * 11 + 1), i)))
             .collect();
-        let reference: Vec<[u32; 12]> = keys
+        let reference: Vec<[u32; 16]> = keys
             .iter()
             .map(|&(p, i)| path(sampler.as_mut(), p, i))
             .collect();
-        let lookup: std::collections::HashMap<(UVec2, u32), [u32; 12]> = keys
+        let lookup: std::collections::HashMap<(UVec2, u32), [u32; 16]> = keys
             .iter()
             .copied()
             .zip(reference.iter().copied())
@@ -180,6 +209,11 @@ fn values_depend_only_on_pixel_index_and_dimension_not_on_call_order() {
                 "{name}"
             );
             assert_eq!(sampler.sample_1d_bits(at(11)), v[11], "{name}");
+            assert_eq!(
+                sampler.sample_4d_bits(at(12)),
+                UVec4::new(v[12], v[13], v[14], v[15]),
+                "{name}"
+            );
         }
     }
 }
@@ -459,7 +493,7 @@ fn halton_dimensions_past_the_prime_table_are_scrambled_copies() {
         sampler.sample_1d_bits(key),
         sampler.sample_1d_bits(key.with_dimension(1024))
     );
-    let plain = sampler.clone().with_scramble(HaltonScramble::None);
+    let plain = sampler.with_scramble(HaltonScramble::None);
     assert_eq!(
         plain.sample_1d_bits(key),
         plain.sample_1d_bits(key.with_dimension(1024))
@@ -501,11 +535,92 @@ fn borrowed_and_boxed_samplers_give_the_same_values_as_the_sampler() {
         sampler.next_2d()
     }
     let mut sobol = Sobol::new(8, 1).unwrap();
-    let direct = first_value(sobol.clone());
+    let direct = first_value(sobol);
     assert_eq!(first_value(&mut sobol), direct);
     #[cfg(feature = "alloc")]
     {
         let boxed: Box<dyn Sampler> = Box::new(sobol);
         assert_eq!(first_value(boxed), direct);
+    }
+}
+
+#[test]
+fn sobol_2d_and_1d_requests_are_the_leading_coordinates_of_the_4d_request() {
+    let sampler = Sobol::new(64, 21).unwrap();
+    for pixel in [UVec2::ZERO, UVec2::new(17, 4), UVec2::MAX] {
+        for index in [0u32, 1, 63, 64, u32::MAX] {
+            for dimension in [0u32, 1, 4, 1000, u32::MAX - 3, u32::MAX] {
+                let key = SampleKey::new(pixel, index, dimension);
+                let four = sampler.sample_4d_bits(key);
+                assert_eq!(sampler.sample_2d_bits(key), UVec2::new(four.x, four.y));
+                assert_eq!(sampler.sample_1d_bits(key), four.x);
+            }
+        }
+    }
+}
+
+#[test]
+fn every_power_of_two_prefix_of_a_sobol_4d_request_is_stratified_in_each_coordinate() {
+    // Pairs (0, 1) are (0, m, 2)-nets; each coordinate alone is a (0, m, 1)-net (one point in
+    // each of 2^m intervals), and the unscrambled points in an aligned block are too.
+    let sampler = Sobol::new(1024, 13).unwrap();
+    for pixel in [UVec2::ZERO, UVec2::new(640, 480)] {
+        for dimension in [0u32, 4, 9] {
+            for m in [0u32, 3, 6, 10] {
+                let points: Vec<UVec4> = (0..1u32 << m)
+                    .map(|i| sampler.sample_4d_bits(SampleKey::new(pixel, i, dimension)))
+                    .collect();
+                let pairs: Vec<UVec2> = points.iter().map(|p| UVec2::new(p.x, p.y)).collect();
+                assert!(is_zero_m_two_net(&pairs, m), "{pixel} d {dimension} m {m}");
+                for coordinate in 0..4 {
+                    let mut seen = vec![false; 1 << m];
+                    for p in &points {
+                        let cell = if m == 0 {
+                            0
+                        } else {
+                            p.to_array()[coordinate] >> (32 - m)
+                        };
+                        assert!(!std::mem::replace(&mut seen[cell as usize], true));
+                    }
+                }
+                let block: Vec<UVec4> = (0..1u32 << m).map(|i| sobol_4d((3 << m) + i)).collect();
+                for coordinate in 0..4 {
+                    let mut cells: Vec<u32> = block
+                        .iter()
+                        .map(|p| {
+                            if m == 0 {
+                                0
+                            } else {
+                                p.to_array()[coordinate] >> (32 - m)
+                            }
+                        })
+                        .collect();
+                    cells.sort();
+                    assert_eq!(cells, (0..1u32 << m).collect::<Vec<_>>());
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn next_4d_advances_four_dimensions_for_every_sampler() {
+    for (name, mut sampler) in all_samplers(16, 31) {
+        let pixel = UVec2::new(5, 6);
+        sampler.start_pixel_sample(pixel, 3);
+        let _ = sampler.next_4d_bits();
+        let after = sampler.next_bits();
+        assert_eq!(
+            after,
+            sampler.sample_1d_bits(SampleKey::new(pixel, 3, 4)),
+            "{name}"
+        );
+        sampler.start_pixel_sample(pixel, 3);
+        let f = sampler.next_4d();
+        let b = sampler.sample_4d_bits(SampleKey::new(pixel, 3, 0));
+        assert_eq!(
+            f,
+            glam::Vec4::new(to_f32(b.x), to_f32(b.y), to_f32(b.z), to_f32(b.w))
+        );
     }
 }

@@ -8,8 +8,8 @@
 use arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
 use vzorek::qmc::{
-    PRIMES, cranley_patterson, owen_scramble_base2, permute, radical_inverse_owen,
-    radical_inverse_permuted,
+    PRIMES, cranley_patterson, owen_scramble_base2, owen_scramble_reversed, permute,
+    radical_inverse_affine, radical_inverse_owen, radical_inverse_permuted,
 };
 
 fuzz_target!(|data: &[u8]| {
@@ -88,14 +88,19 @@ fn run(u: &mut Unstructured) -> Result<()> {
         radical_inverse_owen(base, i, seed),
         radical_inverse_owen(base, j, seed),
     );
+    let (ai, aj) = (
+        radical_inverse_affine(base, i, seed),
+        radical_inverse_affine(base, j, seed),
+    );
     if base < 2 {
-        assert_eq!((pi, oi), (0, 0));
+        assert_eq!((pi, oi, ai), (0, 0, 0));
         return Ok(());
     }
     let k = scrambled_digits(base);
     let (di, dj) = (index_digits(i, base, k), index_digits(j, base, k));
     let (spi, spj) = (leading_digits(pi, base, k), leading_digits(pj, base, k));
     let (soi, soj) = (leading_digits(oi, base, k), leading_digits(oj, base, k));
+    let (sai, saj) = (leading_digits(ai, base, k), leading_digits(aj, base, k));
     let mut same_prefix = true;
     for position in 0..k as usize {
         // Random digit permutation: digit j of the result is π_j(a_j).
@@ -111,12 +116,22 @@ fn run(u: &mut Unstructured) -> Result<()> {
                 soi[position] == soj[position],
                 "Owen base {base}, seed {seed}: indices {i}, {j} at digit {position}"
             );
+            // Block-affine: the k leading digits are a bijection of the k lowest index
+            // digits at every k, so a shared prefix is kept exactly (in base 2 a shift).
+            assert_eq!(
+                di[position] == dj[position],
+                sai[position] == saj[position],
+                "affine base {base}, seed {seed}: indices {i}, {j} at digit {position}"
+            );
         }
         same_prefix &= di[position] == dj[position];
     }
     // owen_scramble_base2 keeps exactly the common leading bits.
     let (x, y) = (u.arbitrary::<u32>()?, u.arbitrary::<u32>()?);
     let (sx, sy) = (owen_scramble_base2(x, seed), owen_scramble_base2(y, seed));
+    // The Laine–Karras form: bits below k decide bit k, so common low bits stay common.
+    let (rx, ry) = (owen_scramble_reversed(x, seed), owen_scramble_reversed(y, seed));
+    assert_eq!((x ^ y).trailing_zeros(), (rx ^ ry).trailing_zeros(), "{x:#x} {y:#x} {seed}");
     assert_eq!(
         (x ^ y).leading_zeros(),
         (sx ^ sy).leading_zeros(),

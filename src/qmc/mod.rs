@@ -10,7 +10,8 @@
 //! | [`inverse_radical_inverse`] | the `i < b^m` whose `Φ_b(i)` has given leading digits |
 //! | [`permute`] | a hashed permutation of `0..len` (Kensler 2013) |
 //! | [`radical_inverse_permuted`] | random digit permutations per base and position |
-//! | [`radical_inverse_owen`], [`owen_scramble_base2`] | Owen's nested uniform scramble |
+//! | [`radical_inverse_affine`] | one b-adic affine map per block of digits (fast Halton scramble) |
+//! | [`radical_inverse_owen`], [`owen_scramble_base2`], [`owen_scramble_reversed`] | Owen's nested uniform scramble |
 //! | [`cranley_patterson`] | `(x + offset) mod 1` |
 //! | [`van_der_corput`] | `Φ₂(i)` |
 //! | [`halton`], [`halton_f32`] | `(Φ₂(i), Φ₃(i), Φ₅(i), …)` |
@@ -22,11 +23,15 @@
 //! assert_eq!(radical_inverse(3, 2), 0xAAAA_AAAA); // ⌊2/3 · 2³²⌋
 //! ```
 
+mod affine;
 mod points;
 mod primes;
 mod radical_inverse;
 mod scramble;
 
+pub(crate) use scramble::mix32;
+
+pub use affine::radical_inverse_affine;
 pub use points::{
     halton, halton_base, halton_f32, halton_fixed, halton_point_fixed, hammersley, hammersley_2d,
     hammersley_first_fixed, van_der_corput, van_der_corput_f32,
@@ -37,5 +42,6 @@ pub use radical_inverse::{
     radical_inverse_f64, radical_inverse_u64, resolvable_digits, reverse_digits,
 };
 pub use scramble::{
-    cranley_patterson, owen_scramble_base2, permute, radical_inverse_owen, radical_inverse_permuted,
+    cranley_patterson, owen_scramble_base2, owen_scramble_reversed, permute, radical_inverse_owen,
+    radical_inverse_permuted,
 };

@@ -364,14 +364,50 @@ fn owen_in_base(base: u32, digits: u32, power: u64, mut index: u64, base_seed: u
     place_in_cell(numerator, power, mix32_with(prefix_hash, fold_u64(index)))
 }
 
+/// The even multipliers of [`owen_scramble_reversed`]: this crate's own, the best of a small
+/// random search by the nesting statistic of `tests/qmc_scramble.rs` (pairwise flip agreement
+/// of distinct prefixes across seeds, at every depth below 28).
+const LAINE_KARRAS_MULTIPLIERS: [u32; 3] = [0x745e_f2ac, 0x4d4f_172c, 0xa919_0b34];
+
+/// The Laine–Karras permutation: a bijection of `u32` in which bit `k` of the result is bit
+/// `k` of `v` flipped by a function of the seed and bits `0 … k−1` of `v` only.
+///
+/// `v ^= v·e₁; v += seed; v ·= (seed >> 16) | 1; v ^= v·e₂; v ^= v·e₃` with even `eᵢ`
+/// (`LAINE_KARRAS_MULTIPLIERS`): adding, multiplying by an odd number and `v ^= v · even` each
+/// change bit `k` only by a function of the bits below it (S. Laine and T. Karras,
+/// *Stratified sampling for stochastic transparency*, 2011). Four multiply steps, the cost of
+/// B. Burley's hash (*Practical Hash-based Owen Scrambling*, JCGT 9(4), 2020); the seed also
+/// chooses the odd multiplier, as in N. Vegdahl's "Building a better LK hash" (2021).
+///
+/// Applied to a *reversed* fraction (bit 0 = the leading binary digit) this is Owen's nested
+/// scramble: digit `k` is flipped by a function of the `k` digits before it. `seed` should be
+/// well mixed (a hash output); [`owen_scramble_base2`] hashes it first. Only 32-bit integer
+/// operations, so a shader can reproduce it.
+///
+/// ```
+/// use vzorek::qmc::owen_scramble_reversed;
+/// // Bits below k decide bit k: values sharing their low 8 bits keep sharing them.
+/// let (a, b) = (0x1234_5678u32, 0xabcd_ef78u32);
+/// let s = 0x9e37_79b9;
+/// assert_eq!(owen_scramble_reversed(a, s) & 0xff, owen_scramble_reversed(b, s) & 0xff);
+/// ```
+#[inline(always)]
+pub const fn owen_scramble_reversed(mut v: u32, seed: u32) -> u32 {
+    let [e1, e2, e3] = LAINE_KARRAS_MULTIPLIERS;
+    v ^= v.wrapping_mul(e1);
+    v = v.wrapping_add(seed);
+    v = v.wrapping_mul((seed >> 16) | 1);
+    v ^= v.wrapping_mul(e2);
+    v ^= v.wrapping_mul(e3);
+    v
+}
+
 /// Owen-scrambles a 0.32 fraction in base 2: each bit is flipped by a hash of the seed and
 /// all the bits above it.
 ///
-/// Works on the reversed bits, where "the bits above" become the lower ones: adding a
-/// constant, multiplying by an odd number and `v ^= v · even` each change bit `k` only by a
-/// function of bits `0 … k-1` (Laine–Karras; Burley 2020). The multipliers are this crate's
-/// own. A bijection of `u32`, and `x`, `y` share their leading `k` bits exactly when their
-/// scrambles do.
+/// `reverse(owen_scramble_reversed(reverse(x), mix32(seed)))`, where `mix32` is C. Wellons'
+/// `lowbias32` (see [`owen_scramble_reversed`]). A bijection of `u32`, and `x`, `y` share
+/// their leading `k` bits exactly when their scrambles do.
 ///
 /// ```
 /// use vzorek::qmc::owen_scramble_base2;
@@ -380,16 +416,8 @@ fn owen_in_base(base: u32, digits: u32, power: u64, mut index: u64, base_seed: u
 /// assert_eq!(owen_scramble_base2(a, 3) >> 1, owen_scramble_base2(b, 3) >> 1);
 /// ```
 #[inline]
-pub fn owen_scramble_base2(x: u32, seed: u32) -> u32 {
-    let s = mix32(seed);
-    let mut v = x.reverse_bits();
-    v = v.wrapping_add(s);
-    v = v.wrapping_mul(mix32_with(s, 1) | 1);
-    v ^= v.wrapping_mul(0x2c1b_3c6e);
-    v = v.wrapping_add(mix32_with(s, 2));
-    v ^= v.wrapping_mul(0x9a45_f1d2);
-    v ^= v.wrapping_mul(0x5e2f_7a18);
-    v.reverse_bits()
+pub const fn owen_scramble_base2(x: u32, seed: u32) -> u32 {
+    owen_scramble_reversed(x.reverse_bits(), mix32(seed)).reverse_bits()
 }
 
 /// Cranley–Patterson rotation: `(x + offset) mod 1` on 0.32 fractions, a wrapping add.

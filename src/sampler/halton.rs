@@ -1,30 +1,53 @@
 //! The pixel-indexed, scrambled global Halton sampler.
 
-use super::{SampleKey, SamplePattern, Sampler, check_samples_per_pixel, mix64, salt};
+use super::hash::{dimension_hash, fold_seed, pixel_key, salt};
+use super::strata::Strata;
+use super::{SamplePattern, Stream, check_samples_per_pixel};
 use crate::Error;
 use crate::qmc::{
-    PRIMES, inverse_radical_inverse, radical_inverse, radical_inverse_owen,
+    PRIMES, owen_scramble_reversed, radical_inverse, radical_inverse_affine, radical_inverse_owen,
     radical_inverse_permuted,
 };
 use glam::UVec2;
 
-/// How [`Halton`] randomises its digits.
+/// How [`Halton`] randomises its digits (each with the per-tile, per-dimension seed
+/// `dimension_hash(tile key, d)`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum HaltonScramble {
     /// The plain radical inverse: deterministic, with the Halton sequence's visible
     /// correlations between high dimensions.
     None,
-    /// A random permutation of the digits at each position ([`crate::qmc::radical_inverse_permuted`]).
-    DigitPermutation,
-    /// Owen's nested uniform scrambling ([`crate::qmc::radical_inverse_owen`]): the default.
+    /// The default: one b-adic affine map per block of digits
+    /// ([`crate::qmc::radical_inverse_affine`]), and in base 2 (dimension 0) the Owen
+    /// scramble `rev(LK(m, seed))` of [`crate::qmc::owen_scramble_reversed`]. The cost does
+    /// not grow with a hash per digit.
     #[default]
+    BlockAffine,
+    /// A random permutation of the digits at each position, one hash per digit
+    /// ([`crate::qmc::radical_inverse_permuted`]).
+    DigitPermutation,
+    /// Owen's nested uniform scrambling, one hash per digit
+    /// ([`crate::qmc::radical_inverse_owen`]).
     Owen,
 }
 
 /// The largest pixel tile the Halton index layout covers in each axis (as in PBRT-v4).
 const MAX_TILE_RESOLUTION: u32 = 128;
 
-/// The pixel-indexed global Halton sampler (PBRT-v4's `HaltonSampler`, Owen-scrambled).
+/// The pixel-indexed global Halton sampler: [`Stream`] over [`HaltonPattern`].
+///
+/// ```
+/// use vzorek::sampler::{Halton, Sampler};
+/// let mut s = Halton::new(64, 0).unwrap();
+/// assert_eq!(s.tile(), glam::UVec2::new(128, 243));
+/// s.start_pixel_sample(glam::UVec2::new(10, 20), 5);
+/// let p = s.next_2d();
+/// assert!(p.x < 1.0 && p.y < 1.0);
+/// assert!(Halton::new(0, 1).is_err());
+/// ```
+pub type Halton = Stream<HaltonPattern>;
+
+/// The pixel-indexed global Halton pattern (PBRT-v4's `HaltonSampler`, scrambled).
 ///
 /// One Halton sequence covers a tile of `2^j × 3^k` pixels (the smallest powers at least the
 /// resolution, capped at 128, so 128 × 243 by default): point `h` lies in the pixel whose
@@ -38,7 +61,11 @@ const MAX_TILE_RESOLUTION: u32 = 128;
 /// Dimensions 0 and 1 are the position inside the pixel, `Φ₂(h) · 2^j − x` and
 /// `Φ₃(h) · 3^k − y`, that is `Φ₂(⌊h / 2^j⌋)` and `Φ₃(⌊h / 3^k⌋)`; scrambling these digits
 /// moves a point only inside its pixel. Dimension `d ≥ 2` is `Φ_{p_d}(h)` with the `d`-th
-/// prime. Each dimension has its own scramble seed, drawn per (seed, tile, dimension).
+/// prime. Dimension `d`'s scramble seed is `dimension_hash(t, d) = mix32(t + d·0x9e3779b9)`
+/// with the tile key `t = pixel_key(s, pixel / tile)` and
+/// `s = mix32(mix32(seed_hi ⊕ 0xa54ff53a) ⊕ seed_lo)` (see `hash.rs`), and the digits are
+/// randomised as [`HaltonScramble`] says (default [`HaltonScramble::BlockAffine`]). A 2D or
+/// 4D request is its dimensions' 1D values.
 ///
 /// **Past the resolution limits** (defined behaviour, never a panic):
 /// * pixels outside the tile wrap modulo `2^j × 3^k` and get the tile's index layout with
@@ -47,48 +74,34 @@ const MAX_TILE_RESOLUTION: u32 = 128;
 ///   scrambles;
 /// * the 0.32 fixed-point radical inverse keeps 32 base-2 digits (about 20 base-3 digits), so
 ///   base-2 coordinates repeat once `h` exceeds 2³²; every value stays in [0, 1).
-///
-/// ```
-/// use vzorek::sampler::{Halton, Sampler};
-/// let mut s = Halton::new(64, 0).unwrap();
-/// assert_eq!(s.tile(), glam::UVec2::new(128, 243));
-/// s.start_pixel_sample(glam::UVec2::new(10, 20), 5);
-/// let p = s.next_2d();
-/// assert!(p.x < 1.0 && p.y < 1.0);
-/// ```
-#[derive(Debug, Clone)]
-pub struct Halton {
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct HaltonPattern {
     samples_per_pixel: u32,
     scramble: HaltonScramble,
     /// `j`, `k`: the tile is `2^j × 3^k`.
     exponents: UVec2,
     tile: UVec2,
-    /// `(3^k)⁻¹ mod 2^j` and `(2^j)⁻¹ mod 3^k`.
-    inverses: UVec2,
-    /// `hash_key(seed, SCRAMBLE, ·, ·, ·)`'s first two rounds, which only depend on the seed.
-    seed_hash: u64,
-    key: SampleKey,
-    /// The global index of `key`'s pixel sample (set by `start_pixel_sample`).
+    /// The Chinese-remainder weights `3^k·((3^k)⁻¹ mod 2^j)` and `2^j·((2^j)⁻¹ mod 3^k)`,
+    /// reduced modulo `2^j 3^k`.
+    weights: UVec2,
+    /// Division by `3^k` (rows of the tile).
+    rows: Strata,
+    /// Division by `2^j 3^k` (the stride between a pixel's samples).
+    stride: Strata,
+    /// The folded seed `s`.
+    seed: u32,
+}
+
+/// [`HaltonPattern`]'s per-pixel-sample key: the global index `h`, `⌊h / 3^k⌋` and the tile
+/// key.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct HaltonKey {
     global: u64,
-    /// [`Halton::tile_hash`] of `key`'s pixel (set by `start_pixel_sample`).
-    tile_hash: u64,
+    over_three_k: u64,
+    tile: u32,
 }
 
 impl Halton {
-    /// A Halton sampler for images of up to 128 × 128 pixels per tile, Owen-scrambled.
-    ///
-    /// # Errors
-    /// [`Error::Invalid`] if `samples_per_pixel` is 0.
-    ///
-    /// ```
-    /// use vzorek::sampler::Halton;
-    /// assert!(Halton::new(0, 1).is_err());
-    /// assert_eq!(Halton::new(16, 1).unwrap().tile(), glam::UVec2::new(128, 243));
-    /// ```
-    pub fn new(samples_per_pixel: u32, seed: u64) -> Result<Halton, Error> {
-        Halton::with_resolution(samples_per_pixel, seed, UVec2::splat(MAX_TILE_RESOLUTION))
-    }
-
     /// A Halton sampler whose tile is the smallest `2^j × 3^k` covering
     /// `min(resolution, 128)` in each axis.
     ///
@@ -109,6 +122,40 @@ impl Halton {
         seed: u64,
         resolution: UVec2,
     ) -> Result<Halton, Error> {
+        HaltonPattern::with_resolution(samples_per_pixel, seed, resolution)
+            .map(Stream::from_pattern)
+    }
+
+    /// The same sampler with another randomisation.
+    pub fn with_scramble(self, scramble: HaltonScramble) -> Halton {
+        Stream::from_pattern(HaltonPattern {
+            scramble,
+            ..*self.pattern()
+        })
+    }
+
+    /// The pixel tile `(2^j, 3^k)` one sequence covers.
+    pub fn tile(&self) -> UVec2 {
+        self.pattern().tile
+    }
+
+    /// The global Halton index of sample `index` in `pixel` ([`HaltonPattern::global_index`]).
+    pub fn global_index(&self, pixel: UVec2, index: u32) -> u64 {
+        self.pattern().global_index(pixel, index)
+    }
+}
+
+impl HaltonPattern {
+    /// The pattern whose tile covers `min(resolution, 128)` (see [`Halton::with_resolution`]).
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] if `samples_per_pixel` is 0; [`Error::Empty`] if the resolution is 0
+    /// in an axis.
+    pub fn with_resolution(
+        samples_per_pixel: u32,
+        seed: u64,
+        resolution: UVec2,
+    ) -> Result<HaltonPattern, Error> {
         check_samples_per_pixel(samples_per_pixel)?;
         if resolution.x == 0 || resolution.y == 0 {
             return Err(Error::Empty {
@@ -121,84 +168,76 @@ impl Halton {
             covering_exponent(3, capped.y),
         );
         let tile = UVec2::new(1 << exponents.x, 3u32.pow(exponents.y));
+        let stride = tile.x * tile.y;
         let inverses = UVec2::new(
             modular_inverse(tile.y as u64 % tile.x as u64, tile.x as u64),
             modular_inverse(tile.x as u64 % tile.y as u64, tile.y as u64),
         );
-        let mut halton = Halton {
+        let weights = UVec2::new(
+            (tile.y as u64 * inverses.x as u64 % stride as u64) as u32,
+            (tile.x as u64 * inverses.y as u64 % stride as u64) as u32,
+        );
+        Ok(HaltonPattern {
             samples_per_pixel,
-            scramble: HaltonScramble::Owen,
+            scramble: HaltonScramble::default(),
             exponents,
             tile,
-            inverses,
-            seed_hash: mix64(mix64(seed) ^ salt::SCRAMBLE),
-            key: SampleKey::default(),
-            global: 0,
-            tile_hash: 0,
-        };
-        halton.global = halton.global_index(UVec2::ZERO, 0);
-        halton.tile_hash = halton.tile_hash(UVec2::ZERO);
-        Ok(halton)
-    }
-
-    /// The same sampler with another randomisation.
-    pub fn with_scramble(self, scramble: HaltonScramble) -> Halton {
-        Halton { scramble, ..self }
-    }
-
-    /// The pixel tile `(2^j, 3^k)` one sequence covers.
-    pub fn tile(&self) -> UVec2 {
-        self.tile
+            weights,
+            rows: Strata::new(tile.y),
+            stride: Strata::new(stride),
+            seed: fold_seed(seed, salt::HALTON),
+        })
     }
 
     /// The global Halton index of sample `index` in `pixel`:
-    /// `h₀(pixel mod tile) + index · 2^j 3^k`.
+    /// `h₀(pixel mod tile) + index · 2^j 3^k`, with
+    /// `h₀ = (a·3^k·((3^k)⁻¹ mod 2^j) + b·2^j·((2^j)⁻¹ mod 3^k)) mod 2^j 3^k` for the `j`-bit
+    /// reversal `a` of the column and the `k`-digit base-3 reversal `b` of the row.
     pub fn global_index(&self, pixel: UVec2, index: u32) -> u64 {
-        let local = pixel % self.tile;
+        self.pixel_offset(pixel) + index as u64 * self.stride.count() as u64
+    }
+
+    /// `h₀(pixel mod tile)`.
+    #[inline]
+    fn pixel_offset(&self, pixel: UVec2) -> u64 {
         let (j, k) = (self.exponents.x, self.exponents.y);
-        // The 0.32 fractions x / 2^j and y / 3^k, whose leading j (k) digits are the pixel
-        // coordinates; inverse_radical_inverse reads truncated fractions correctly.
-        let fraction_x = if j == 0 { 0 } else { local.x << (32 - j) };
-        let fraction_y = (((local.y as u64) << 32) / self.tile.y as u64) as u32;
-        let a = inverse_radical_inverse(2, fraction_x, j);
-        let b = inverse_radical_inverse(3, fraction_y, k);
-        let (two_j, three_k) = (self.tile.x as u64, self.tile.y as u64);
-        let stride = two_j * three_k;
-        let offset = (a * three_k % stride * self.inverses.x as u64
-            + b * two_j % stride * self.inverses.y as u64)
-            % stride;
-        offset + index as u64 * stride
+        let column = pixel.x & (self.tile.x - 1);
+        let row = pixel.y - self.rows.split(pixel.y).0 * self.tile.y;
+        let a = if j == 0 {
+            0
+        } else {
+            column.reverse_bits() >> (32 - j)
+        };
+        let (mut rest, mut b) = (row, 0u32);
+        for _ in 0..k {
+            b = b * 3 + rest % 3;
+            rest /= 3;
+        }
+        let sum = a as u64 * self.weights.x as u64 + b as u64 * self.weights.y as u64;
+        sum - self.stride.divide(sum) * self.stride.count() as u64
     }
 
-    /// The per-pixel part of the scramble seeds: `hash_key(seed, SCRAMBLE, tile, ·, ·)` up to
-    /// its last round, for the tile that holds `pixel`.
-    fn tile_hash(&self, pixel: UVec2) -> u64 {
-        let tile = pixel / self.tile;
-        mix64(self.seed_hash ^ (tile.x as u64 | (tile.y as u64) << 32))
-    }
-
-    /// The scramble seed of `dimension` from [`Halton::tile_hash`]: the high half of
-    /// `hash_key(seed, SCRAMBLE, tile, dimension, 0)`.
-    fn scramble_seed(tile_hash: u64, dimension: u32) -> u32 {
-        (mix64(tile_hash ^ dimension as u64) >> 32) as u32
-    }
-
+    #[inline(always)]
     fn scrambled(&self, base: u32, index: u64, seed: u32) -> u32 {
         match self.scramble {
             HaltonScramble::None => radical_inverse(base, index),
+            HaltonScramble::BlockAffine if base == 2 => {
+                owen_scramble_reversed(index as u32, seed).reverse_bits()
+            }
+            HaltonScramble::BlockAffine => radical_inverse_affine(base, index, seed),
             HaltonScramble::DigitPermutation => radical_inverse_permuted(base, index, seed),
             HaltonScramble::Owen => radical_inverse_owen(base, index, seed),
         }
     }
 
-    /// Dimension `dimension` of global index `h`, scrambled with the seed drawn from
-    /// `tile_hash`.
-    fn dimension_bits(&self, h: u64, tile_hash: u64, dimension: u32) -> u32 {
-        let seed = Halton::scramble_seed(tile_hash, dimension);
+    /// Dimension `dimension` of `key`'s sample.
+    #[inline(always)]
+    fn dimension_bits(&self, key: &HaltonKey, dimension: u32) -> u32 {
+        let seed = dimension_hash(key.tile, dimension);
         match dimension {
-            0 => self.scrambled(2, h >> self.exponents.x, seed),
-            1 => self.scrambled(3, h / self.tile.y as u64, seed),
-            d => self.scrambled(PRIMES[wrapped_prime_index(d)], h, seed),
+            0 => self.scrambled(2, key.global >> self.exponents.x, seed),
+            1 => self.scrambled(3, key.over_three_k, seed),
+            d => self.scrambled(PRIMES[wrapped_prime_index(d)], key.global, seed),
         }
     }
 }
@@ -239,87 +278,49 @@ fn modular_inverse(a: u64, m: u64) -> u32 {
     old_s.rem_euclid(m as i64) as u32
 }
 
-impl SamplePattern for Halton {
+impl SamplePattern for HaltonPattern {
+    type Key = HaltonKey;
+
+    /// The pattern for images of up to 128 × 128 pixels per tile.
+    fn new(samples_per_pixel: u32, seed: u64) -> Result<HaltonPattern, Error> {
+        HaltonPattern::with_resolution(samples_per_pixel, seed, UVec2::splat(MAX_TILE_RESOLUTION))
+    }
+
+    #[inline]
     fn samples_per_pixel(&self) -> u32 {
         self.samples_per_pixel
     }
 
-    fn sample_1d_bits(&self, key: SampleKey) -> u32 {
-        let h = self.global_index(key.pixel, key.index);
-        self.dimension_bits(h, self.tile_hash(key.pixel), key.dimension)
+    /// Finds the global index, its quotient by `3^k` and the tile key once, so each value
+    /// costs one hash and its scrambled radical inverse.
+    #[inline]
+    fn key(&self, pixel: UVec2, index: u32) -> HaltonKey {
+        let global = self.global_index(pixel, index);
+        let tile = UVec2::new(pixel.x >> self.exponents.x, self.rows.split(pixel.y).0);
+        HaltonKey {
+            global,
+            over_three_k: self.rows.divide(global),
+            tile: pixel_key(self.seed, tile),
+        }
     }
 
-    fn sample_2d_bits(&self, key: SampleKey) -> UVec2 {
-        let (h, tile_hash) = (
-            self.global_index(key.pixel, key.index),
-            self.tile_hash(key.pixel),
-        );
+    #[inline]
+    fn bits_1d(&self, key: &HaltonKey, dimension: u32) -> u32 {
+        self.dimension_bits(key, dimension)
+    }
+
+    #[inline]
+    fn bits_2d(&self, key: &HaltonKey, dimension: u32) -> UVec2 {
         UVec2::new(
-            self.dimension_bits(h, tile_hash, key.dimension),
-            self.dimension_bits(h, tile_hash, key.dimension.wrapping_add(1)),
+            self.dimension_bits(key, dimension),
+            self.dimension_bits(key, dimension.wrapping_add(1)),
         )
-    }
-}
-
-impl Sampler for Halton {
-    fn samples_per_pixel(&self) -> u32 {
-        self.samples_per_pixel
-    }
-
-    /// Also finds the global index and the pixel's part of the scramble seeds once, so each
-    /// further value costs one hash and its radical inverse.
-    fn start_pixel_sample(&mut self, pixel: UVec2, index: u32) {
-        self.key = SampleKey::new(pixel, index, 0);
-        self.global = self.global_index(pixel, index);
-        self.tile_hash = self.tile_hash(pixel);
-    }
-
-    fn next_bits(&mut self) -> u32 {
-        let bits = self.dimension_bits(self.global, self.tile_hash, self.key.dimension);
-        self.key.dimension = self.key.dimension.wrapping_add(1);
-        bits
-    }
-
-    fn next_2d_bits(&mut self) -> UVec2 {
-        let dimension = self.key.dimension;
-        let bits = UVec2::new(
-            self.dimension_bits(self.global, self.tile_hash, dimension),
-            self.dimension_bits(self.global, self.tile_hash, dimension.wrapping_add(1)),
-        );
-        self.key.dimension = dimension.wrapping_add(2);
-        bits
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn scramble_seeds_equal_the_hash_of_seed_tile_and_dimension() {
-        let halton = Halton::with_resolution(4, 0xfeed_beef, UVec2::new(16, 9)).unwrap();
-        for pixel in [
-            UVec2::ZERO,
-            UVec2::new(15, 8),
-            UVec2::new(16, 9),
-            UVec2::MAX,
-        ] {
-            for dimension in [0, 1, 2, 1023, u32::MAX] {
-                let expected = super::super::hash_key(
-                    0xfeed_beef,
-                    salt::SCRAMBLE,
-                    pixel / halton.tile,
-                    dimension,
-                    0,
-                ) >> 32;
-                let seed = Halton::scramble_seed(halton.tile_hash(pixel), dimension);
-                assert_eq!(
-                    seed as u64, expected,
-                    "pixel {pixel}, dimension {dimension}"
-                );
-            }
-        }
-    }
 
     #[test]
     fn modular_inverses_multiply_to_one() {

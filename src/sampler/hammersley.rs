@@ -1,31 +1,17 @@
 //! Padded 2D Hammersley sets.
 
-use super::stratified::{jitter_of, stratum_of};
-use super::{SampleKey, SamplePattern, check_samples_per_pixel, hash_key, salt};
+use super::hash::{dimension_hash, fold_seed, salt};
+use super::strata::{Strata, strata_key};
+use super::{SamplePattern, Stream, check_samples_per_pixel};
 use crate::Error;
-use crate::qmc::{owen_scramble_base2, radical_inverse};
-use crate::stratify::jittered;
-use glam::UVec2;
+use crate::qmc::{mix32, owen_scramble_reversed};
+use glam::{UVec2, UVec3};
 
-/// The lecture's "padded Hammersley": every 2D dimension pair of a pixel's
-/// `n = samples_per_pixel` samples is a randomised 2D Hammersley set
-/// `{(j/n, Φ₂(j)) : j < n}`, and the pairs are decorrelated by a shuffle per (pixel, pair).
-///
-/// Sample `index` of a pixel takes Hammersley point `j = π(index)` of each pair, with `π`
-/// drawn per (pixel, dimension) as in [`crate::sampler::Stratified`]. The point is
-/// randomised without losing its structure: `x` is jittered inside its column `[j/n, (j+1)/n)`,
-/// and `y = Φ₂(j)` is Owen-scrambled ([`crate::qmc::owen_scramble_base2`], seed per pixel and
-/// pair); for `n = 2^m`, `x` is Owen-scrambled too (columns map onto columns). So every
-/// column holds one point, and for `n = 2^m` the set is a fully Owen-scrambled (0, m, 2)-net
-/// in base 2 (RMSE ~ `N^-1.5` on smooth integrands, against `N^-1` with jitter alone), while
-/// each point is uniformly distributed, which makes estimates unbiased. 1D dimensions are
-/// stratified into `n` strata.
-///
-/// Past `samples_per_pixel`, each round of `n` indices is another padded set with its own
-/// shuffles and scrambles.
+/// Padded 2D Hammersley sets: [`Stream`] over [`HammersleyPattern`].
 ///
 /// ```
 /// use vzorek::sampler::{Hammersley, Sampler};
+/// assert!(Hammersley::new(0, 1).is_err());
 /// let mut s = Hammersley::new(16, 9).unwrap();
 /// let mut quadrants = [0; 4];
 /// for i in 0..16 {
@@ -35,68 +21,76 @@ use glam::UVec2;
 /// }
 /// assert_eq!(quadrants, [4; 4]);
 /// ```
-#[derive(Debug, Clone)]
-pub struct Hammersley {
-    samples_per_pixel: u32,
-    seed: u64,
-    key: SampleKey,
+pub type Hammersley = Stream<HammersleyPattern>;
+
+/// The padded Hammersley of the lecture: every 2D request of a pixel's
+/// `n = samples_per_pixel` samples is a randomised 2D Hammersley set
+/// `{(j/n, Φ₂(j)) : j < n}`, and the requests are decorrelated by a shuffle per (pixel, d).
+///
+/// Exactly, with the key `(p, j, w)` of `strata.rs`: the 2D request at dimension `d` takes
+/// point `t = permute_below(w, n, h)`, `h = dimension_hash(p, d)`, with `σ = mix32(h ⊕
+/// 0x3c6ef372)`; `x = jittered(t, n, dimension_hash(j, d))` (one point per column
+/// `[t/n, (t+1)/n)`), Owen-scrambled as `rev(LK(rev(x), σ))` when `n = 2^m` (columns map onto
+/// columns); `y = rev(LK(t, rotr(σ, 16)))`, the Owen scramble of `Φ₂(t)` (whose reversal is
+/// `t`), `LK` = [`crate::qmc::owen_scramble_reversed`]. So every column holds one point, and
+/// for `n = 2^m` the set is a fully Owen-scrambled (0, m, 2)-net in base 2 (RMSE ~ `N^-1.5`
+/// on smooth integrands), each point uniformly distributed. 1D requests are stratified into
+/// `n` jittered strata (`x` above, unscrambled); a 4D request is two 2D requests.
+///
+/// Past `samples_per_pixel`, each round of `n` indices is another padded set with its own
+/// shuffles and scrambles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct HammersleyPattern {
+    strata: Strata,
+    seed: u32,
 }
 
-impl Hammersley {
-    /// A padded Hammersley sampler: 2D pairs are the `samples_per_pixel`-point Hammersley set
-    /// `(i/n, Φ₂(i))` (jittered in x, Owen-scrambled), shuffled per pixel and pair.
-    ///
-    /// # Errors
-    /// [`Error::Invalid`] if `samples_per_pixel` is 0.
-    ///
-    /// ```
-    /// use vzorek::sampler::{Hammersley, Sampler};
-    /// assert!(Hammersley::new(0, 1).is_err());
-    /// let mut s = Hammersley::new(16, 1).unwrap();
-    /// let mut columns: Vec<u32> = (0..16)
-    ///     .map(|i| { s.start_pixel_sample(glam::UVec2::ZERO, i); (s.next_2d().x * 16.0) as u32 })
-    ///     .collect();
-    /// columns.sort();
-    /// assert_eq!(columns, (0..16).collect::<Vec<_>>()); // one point per column
-    /// ```
-    pub fn new(samples_per_pixel: u32, seed: u64) -> Result<Hammersley, Error> {
+impl SamplePattern for HammersleyPattern {
+    /// `(p, j, w)` of `strata.rs`.
+    type Key = UVec3;
+
+    fn new(samples_per_pixel: u32, seed: u64) -> Result<HammersleyPattern, Error> {
         check_samples_per_pixel(samples_per_pixel)?;
-        Ok(Hammersley {
-            samples_per_pixel,
-            seed,
-            key: SampleKey::default(),
+        Ok(HammersleyPattern {
+            strata: Strata::new(samples_per_pixel),
+            seed: fold_seed(seed, salt::SCRAMBLE),
         })
     }
-}
 
-impl SamplePattern for Hammersley {
+    #[inline]
     fn samples_per_pixel(&self) -> u32 {
-        self.samples_per_pixel
+        self.strata.count()
     }
 
-    fn sample_1d_bits(&self, key: SampleKey) -> u32 {
-        let count = self.samples_per_pixel;
-        let stratum = stratum_of(self.seed, count, key);
-        jittered(stratum, count, jitter_of(self.seed, key) as u32)
+    #[inline]
+    fn key(&self, pixel: UVec2, index: u32) -> UVec3 {
+        strata_key(self.seed, &self.strata, pixel, index)
     }
 
-    fn sample_2d_bits(&self, key: SampleKey) -> UVec2 {
-        let count = self.samples_per_pixel;
-        let point = stratum_of(self.seed, count, key);
-        let round = key.index / count;
-        let scramble = hash_key(self.seed, salt::SCRAMBLE, key.pixel, key.dimension, round);
-        let jittered_x = jittered(point, count, jitter_of(self.seed, key) as u32);
+    #[inline]
+    fn bits_1d(&self, key: &UVec3, dimension: u32) -> u32 {
+        let point = self.strata.permute(key.z, dimension_hash(key.x, dimension));
+        self.strata
+            .jittered(point, dimension_hash(key.y, dimension))
+    }
+
+    #[inline]
+    fn bits_2d(&self, key: &UVec3, dimension: u32) -> UVec2 {
+        let h = dimension_hash(key.x, dimension);
+        let point = self.strata.permute(key.z, h);
+        let scramble = mix32(h ^ salt::SCRAMBLE);
+        let jittered_x = self
+            .strata
+            .jittered(point, dimension_hash(key.y, dimension));
         // For n = 2^m the column index is the leading m bits of x, so an Owen scramble of x
-        // moves whole columns onto columns and keeps one point in each: the pair becomes a
-        // fully scrambled (0, m, 2)-net. Other n keep the jittered columns.
-        let x = if count.is_power_of_two() {
-            owen_scramble_base2(jittered_x, scramble as u32)
+        // moves whole columns onto columns and keeps one point in each. Other n keep the
+        // jittered columns.
+        let x = if self.strata.count().is_power_of_two() {
+            owen_scramble_reversed(jittered_x.reverse_bits(), scramble).reverse_bits()
         } else {
             jittered_x
         };
-        let y = owen_scramble_base2(radical_inverse(2, point as u64), (scramble >> 32) as u32);
+        let y = owen_scramble_reversed(point, scramble.rotate_right(16)).reverse_bits();
         UVec2::new(x, y)
     }
 }
-
-super::sampler_over_pattern!(Hammersley);

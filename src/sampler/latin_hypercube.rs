@@ -1,21 +1,16 @@
 //! Latin hypercube (N-rooks) samples.
 
-use super::stratified::{jitter_of, stratum_of};
-use super::{SampleKey, SamplePattern, check_samples_per_pixel};
+use super::hash::{dimension_hash, fold_seed, salt};
+use super::strata::{Strata, strata_key};
+use super::{SamplePattern, Stream, check_samples_per_pixel};
 use crate::Error;
-use crate::stratify::jittered;
-use glam::UVec2;
+use glam::{UVec2, UVec3, UVec4};
 
-/// Latin hypercube (N-rooks) samples: with `n = samples_per_pixel`, every dimension of a
-/// pixel's `n` samples has exactly one sample in each of its `n` strata, each dimension with
-/// its own permutation of strata (drawn per pixel and dimension) and its own jitter.
-///
-/// In 2D this is the lecture's N-rooks pattern: one sample in every row and every column of
-/// the `n × n` board, with `n` samples instead of a full grid's `n²`. Past
-/// `samples_per_pixel`, each further round of `n` indices is another Latin hypercube.
+/// Latin hypercube (N-rooks) samples: [`Stream`] over [`LatinHypercubePattern`].
 ///
 /// ```
 /// use vzorek::sampler::{LatinHypercube, Sampler};
+/// assert!(LatinHypercube::new(0, 1).is_err());
 /// let mut s = LatinHypercube::new(8, 1).unwrap();
 /// let (mut rows, mut columns) = ([0; 8], [0; 8]);
 /// for i in 0..8 {
@@ -26,63 +21,67 @@ use glam::UVec2;
 /// }
 /// assert_eq!((rows, columns), ([1; 8], [1; 8]));
 /// ```
-#[derive(Debug, Clone)]
-pub struct LatinHypercube {
-    samples_per_pixel: u32,
-    seed: u64,
-    key: SampleKey,
+pub type LatinHypercube = Stream<LatinHypercubePattern>;
+
+/// Latin hypercube (N-rooks) samples: with `n = samples_per_pixel`, every dimension of a
+/// pixel's `n` samples has exactly one sample in each of its `n` strata, each dimension with
+/// its own permutation of strata and its own jitter.
+///
+/// Exactly, with the key `(p, j, w)` of `strata.rs`: dimension `d` is
+/// `jittered(permute_below(w, n, dimension_hash(p, d)), n, dimension_hash(j, d))`; a 2D or 4D
+/// request is that for each of its dimensions. In 2D this is the N-rooks pattern: one sample
+/// in every row and every column of the `n × n` board, with `n` samples instead of a full
+/// grid's `n²`. Past `samples_per_pixel`, each further round of `n` indices is another Latin
+/// hypercube.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LatinHypercubePattern {
+    strata: Strata,
+    seed: u32,
 }
 
-impl LatinHypercube {
-    /// A Latin hypercube sampler: each coordinate of each dimension is one jittered sample
-    /// in each of `samples_per_pixel` strata, shuffled on its own.
-    ///
-    /// # Errors
-    /// [`Error::Invalid`] if `samples_per_pixel` is 0.
-    ///
-    /// ```
-    /// use vzorek::sampler::{LatinHypercube, Sampler};
-    /// assert!(LatinHypercube::new(0, 1).is_err());
-    /// let mut s = LatinHypercube::new(4, 1).unwrap();
-    /// let (mut xs, mut ys) = (Vec::new(), Vec::new());
-    /// for i in 0..4 {
-    ///     s.start_pixel_sample(glam::UVec2::ZERO, i);
-    ///     let p = s.next_2d();
-    ///     xs.push((p.x * 4.0) as u32);
-    ///     ys.push((p.y * 4.0) as u32);
-    /// }
-    /// xs.sort();
-    /// ys.sort();
-    /// assert_eq!((xs, ys), (vec![0, 1, 2, 3], vec![0, 1, 2, 3])); // N rooks
-    /// ```
-    pub fn new(samples_per_pixel: u32, seed: u64) -> Result<LatinHypercube, Error> {
+impl SamplePattern for LatinHypercubePattern {
+    /// `(p, j, w)` of `strata.rs`.
+    type Key = UVec3;
+
+    fn new(samples_per_pixel: u32, seed: u64) -> Result<LatinHypercubePattern, Error> {
         check_samples_per_pixel(samples_per_pixel)?;
-        Ok(LatinHypercube {
-            samples_per_pixel,
-            seed,
-            key: SampleKey::default(),
+        Ok(LatinHypercubePattern {
+            strata: Strata::new(samples_per_pixel),
+            seed: fold_seed(seed, salt::PERMUTATION),
         })
     }
-}
 
-impl SamplePattern for LatinHypercube {
+    #[inline]
     fn samples_per_pixel(&self) -> u32 {
-        self.samples_per_pixel
+        self.strata.count()
     }
 
-    fn sample_1d_bits(&self, key: SampleKey) -> u32 {
-        let stratum = stratum_of(self.seed, self.samples_per_pixel, key);
-        jittered(
-            stratum,
-            self.samples_per_pixel,
-            jitter_of(self.seed, key) as u32,
+    #[inline]
+    fn key(&self, pixel: UVec2, index: u32) -> UVec3 {
+        strata_key(self.seed, &self.strata, pixel, index)
+    }
+
+    #[inline]
+    fn bits_1d(&self, key: &UVec3, dimension: u32) -> u32 {
+        let stratum = self.strata.permute(key.z, dimension_hash(key.x, dimension));
+        self.strata
+            .jittered(stratum, dimension_hash(key.y, dimension))
+    }
+
+    #[inline]
+    fn bits_2d(&self, key: &UVec3, dimension: u32) -> UVec2 {
+        UVec2::new(
+            self.bits_1d(key, dimension),
+            self.bits_1d(key, dimension.wrapping_add(1)),
         )
     }
 
-    fn sample_2d_bits(&self, key: SampleKey) -> UVec2 {
-        let next = key.with_dimension(key.dimension.wrapping_add(1));
-        UVec2::new(self.sample_1d_bits(key), self.sample_1d_bits(next))
+    #[inline]
+    fn bits_4d(&self, key: &UVec3, dimension: u32) -> UVec4 {
+        let (a, b) = (
+            self.bits_2d(key, dimension),
+            self.bits_2d(key, dimension.wrapping_add(2)),
+        );
+        UVec4::new(a.x, a.y, b.x, b.y)
     }
 }
-
-super::sampler_over_pattern!(LatinHypercube);

@@ -1,38 +1,40 @@
-//! Per-pixel sample streams: the [`Sampler`] trait and its implementations.
+//! Per-pixel sample streams: the [`Sampler`] trait, the pure [`SamplePattern`]s behind it,
+//! and [`Stream`], the one implementation that joins them.
 //!
-//! # Design: an order-independent core with a thin stateful layer
+//! # Design: pure patterns, one stateful layer
 //!
-//! Every sampler here is a pure function of a [`SampleKey`] `(pixel, index, dimension)` and
-//! its construction parameters ([`SamplePattern`]): nothing depends on the order in which
-//! values are requested, or on which other values were requested before. The same key gives
-//! the same bits on every call, thread, machine and target, so a render can be split across
-//! threads or machines and still produce the image a single thread would. This follows the
-//! pass-by-value design of ASWF's OpenQMC, where a sampler is a small value keyed by pixel
-//! and sample index, and each further dimension is derived from it rather than drawn from a
-//! shared mutable stream.
+//! Every sampler here is a pure function of `(pixel, index, dimension)` and its construction
+//! parameters: a [`SamplePattern`], a small `Copy` value that threads share. Nothing depends
+//! on the order in which values are requested, so a render split across threads or machines
+//! produces the image a single thread would. The per-pixel-sample work is done once:
+//! [`SamplePattern::key`] derives a key from (seed, pixel, index), and each dimension's value
+//! comes from that key by one cheap step (one 32-bit hash, see `hash.rs`). This follows the
+//! pass-by-value design of ASWF's OpenQMC, where a sampler is a small value keyed by pixel and
+//! sample index and each further domain is derived from it.
 //!
-//! [`Sampler`] is the thin stateful layer renderers are written against: it holds the
-//! current key and advances its `dimension` by one per [`Sampler::next_1d`] and by two per
-//! [`Sampler::next_2d`].
+//! [`Stream<P>`] is the one [`Sampler`] implementation: it holds the pattern, the current key
+//! and the dimension, which advances by one per [`Sampler::next_1d`], two per
+//! [`Sampler::next_2d`] and four per [`Sampler::next_4d`]. Each sampler is a type alias,
+//! e.g. [`Sobol`] = `Stream<SobolPattern>`.
 //!
 //! # Fixed point end to end
 //!
-//! The core returns 0.32 fixed-point fractions (`u32`, see [`crate::fixed`]);
-//! [`Sampler::next_bits`] and [`Sampler::next_2d_bits`] hand them out unchanged, so a caller
-//! that feeds them to [`crate::distribution`]'s bit-level sampling keeps every bit.
-//! [`Sampler::next_1d`] / [`Sampler::next_2d`] are the `f32` view `(x >> 8) · 2⁻²⁴`, which is
-//! never 1.0.
+//! Patterns return 0.32 fixed-point fractions (`u32`, see [`crate::fixed`]);
+//! [`Sampler::next_bits`], [`Sampler::next_2d_bits`] and [`Sampler::next_4d_bits`] hand them
+//! out unchanged, so a caller that feeds them to [`crate::distribution`]'s bit-level sampling
+//! keeps every bit. [`Sampler::next_1d`] / [`Sampler::next_2d`] / [`Sampler::next_4d`] are the
+//! `f32` view `(x >> 8) · 2⁻²⁴`, which is never 1.0.
 //!
 //! # The samplers
 //!
-//! | sampler | 1D | 2D | past `samples_per_pixel` |
+//! | sampler | a request at dimension `d` | 4D request | past `samples_per_pixel` |
 //! |---|---|---|---|
-//! | [`Independent`] | PCG32 | PCG32 | just more random samples |
-//! | [`Stratified`] | `n` jittered strata, shuffled per pixel and dimension | `nx × ny` jittered grid, shuffled | a new shuffle and jitter per round of `n` |
-//! | [`LatinHypercube`] | as stratified | N-rooks: each coordinate shuffled on its own | as stratified |
-//! | [`Halton`] | Owen-scrambled Halton, one global sequence over the pixel tile | the same, two primes | the global sequence continues |
-//! | [`Hammersley`] | stratified | padded 2D Hammersley, shuffled per pixel and pair, Owen-scrambled | a new shuffle and scramble per round |
-//! | [`Sobol`] | Owen-scrambled Sobol, index shuffled per pixel and dimension | padded 2D Sobol, the same | the sequence continues (2³² points) |
+//! | [`Independent`] | `mix32` of the sample key and `d` per value | four such values | just more random samples |
+//! | [`Stratified`] | `n` jittered strata (1D) or an `nx × ny` grid (2D), shuffled per pixel and `d` | two 2D grids | a new shuffle and jitter per round of `n` |
+//! | [`LatinHypercube`] | one shuffled jittered stratum per coordinate (N-rooks) | four coordinates | as stratified |
+//! | [`Halton`] | pixel-indexed global Halton, block-affine scrambled per tile and dimension | four dimensions | the global sequence continues |
+//! | [`Hammersley`] | padded 2D Hammersley, shuffled and Owen-scrambled per pixel and `d` | two 2D sets | a new shuffle and scramble per round |
+//! | [`Sobol`] | Sobol dimensions 0–1 (0 for 1D), index shuffled and Owen-scrambled per pixel and `d` | Sobol dimensions 0–3, one shuffle | the sequence continues (2³² points) |
 //!
 //! On smooth 2D integrands the RMSE over scrambles falls as about `N^-1.5` for [`Sobol`] and
 //! [`Hammersley`] (fully scrambled (0, m, 2)-nets), `N^-1` for [`Stratified`] and [`Halton`],
@@ -45,9 +47,9 @@
 //! let mut sampler = Halton::new(16, 7).unwrap();
 //! sampler.start_pixel_sample(UVec2::new(3, 5), 2);
 //! let film = sampler.next_2d(); // position inside pixel (3, 5)
-//! let lens = sampler.next_2d();
+//! let bounce = sampler.next_4d(); // BRDF 2D + light 2D
 //! let u = sampler.next_1d();
-//! assert!(film.x < 1.0 && lens.y < 1.0 && u < 1.0);
+//! assert!(film.x < 1.0 && bounce.w < 1.0 && u < 1.0);
 //! // Order-independent: the same key gives the same value.
 //! sampler.start_pixel_sample(UVec2::new(3, 5), 2);
 //! assert_eq!(sampler.next_2d(), film);
@@ -55,34 +57,40 @@
 //!
 //! # Adding a sampler
 //!
-//! A new sampler goes in its own file here: a struct with a `key: SampleKey` field and a
-//! `new(samples_per_pixel, seed) -> Result<_, Error>` constructor (validated with
-//! `check_samples_per_pixel`), an implementation of [`SamplePattern`] that is a pure function
-//! of the key (random bits from `hash_key` with a salt of its own in `salt`), and
-//! `sampler_over_pattern!` for the [`Sampler`] layer. It gets a row in the table above and
-//! its properties (range, order independence, stratification) in `tests/sampler.rs`.
+//! A new sampler is one file here and one trait: a `Copy` pattern struct implementing
+//! [`SamplePattern`] (`new` validates with `check_samples_per_pixel` and folds the seed with
+//! `hash::fold_seed` and a salt of its own added to `hash::salt`; `key` does the
+//! per-(pixel, index) work; `bits_1d` / `bits_2d` / `bits_4d` the per-dimension step), and
+//! `pub type Name = Stream<NamePattern>;` re-exported below. Random bits come from `hash.rs`,
+//! strata and jitter from `strata.rs`; no sampler file borrows from another. It gets a row in
+//! the table above, a golden-vector entry (`examples/golden/src/sampler.rs`) and its
+//! properties (range, order independence, stratification) in `tests/sampler.rs`.
 
 use crate::fixed;
-use glam::{UVec2, Vec2};
+use glam::{UVec2, UVec4, Vec2, Vec4};
 
 mod halton;
 mod hammersley;
+pub(crate) mod hash;
 mod independent;
 mod latin_hypercube;
 mod sobol;
+pub(crate) mod strata;
 mod stratified;
+mod stream;
 
-pub use halton::{Halton, HaltonScramble};
-pub use hammersley::Hammersley;
-pub use independent::Independent;
-pub use latin_hypercube::LatinHypercube;
-pub use sobol::{Sobol, sobol_2d};
-pub use stratified::Stratified;
+pub use halton::{Halton, HaltonKey, HaltonPattern, HaltonScramble};
+pub use hammersley::{Hammersley, HammersleyPattern};
+pub use independent::{Independent, IndependentPattern};
+pub use latin_hypercube::{LatinHypercube, LatinHypercubePattern};
+pub use sobol::{Sobol, SobolPattern, sobol_2d, sobol_4d};
+pub use stratified::{Stratified, StratifiedPattern};
+pub use stream::Stream;
 
 /// Which sample value: pixel, sample index within the pixel, and dimension.
 ///
 /// A 1D value occupies one dimension, a 2D value two consecutive ones (`dimension` and
-/// `dimension + 1`).
+/// `dimension + 1`), a 4D value four.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct SampleKey {
     /// The pixel.
@@ -112,17 +120,53 @@ impl SampleKey {
     }
 }
 
-/// The order-independent core of a sampler: a pure function from a [`SampleKey`] to 0.32
-/// fixed-point fractions.
+/// The order-independent core of a sampler: a pure function from (pixel, index, dimension)
+/// to 0.32 fixed-point fractions, split so that the per-(pixel, index) work is done once.
 ///
-/// `sample_2d_bits(key)` occupies dimensions `key.dimension` and `key.dimension + 1`.
-pub trait SamplePattern {
+/// `bits_2d(key, d)` occupies dimensions `d` and `d + 1`, `bits_4d` four (all wrapping at
+/// 2³²). Every method accepts every input without panicking.
+pub trait SamplePattern: Copy {
+    /// What [`key`](SamplePattern::key) derives once per (pixel, index).
+    type Key: Copy + core::fmt::Debug;
+
+    /// The pattern for `samples_per_pixel` and `seed`.
+    ///
+    /// # Errors
+    /// [`crate::Error::Invalid`] if `samples_per_pixel` is 0.
+    fn new(samples_per_pixel: u32, seed: u64) -> Result<Self, crate::Error>;
     /// Samples per pixel the pattern is designed for.
     fn samples_per_pixel(&self) -> u32;
-    /// The 1D value at `key`, as a 0.32 fraction.
-    fn sample_1d_bits(&self, key: SampleKey) -> u32;
+    /// The per-(pixel, index) key.
+    fn key(&self, pixel: UVec2, index: u32) -> Self::Key;
+    /// The 1D value at dimension `dimension` of `key`'s sample.
+    fn bits_1d(&self, key: &Self::Key, dimension: u32) -> u32;
+    /// The 2D value at dimensions `dimension`, `dimension + 1`.
+    fn bits_2d(&self, key: &Self::Key, dimension: u32) -> UVec2;
+    /// The 4D value at dimensions `dimension … dimension + 3`; by default two 2D values.
+    #[inline]
+    fn bits_4d(&self, key: &Self::Key, dimension: u32) -> UVec4 {
+        let (a, b) = (
+            self.bits_2d(key, dimension),
+            self.bits_2d(key, dimension.wrapping_add(2)),
+        );
+        UVec4::new(a.x, a.y, b.x, b.y)
+    }
+
+    /// The 1D value at `key`: `bits_1d(&key(pixel, index), dimension)`.
+    #[inline]
+    fn sample_1d_bits(&self, key: SampleKey) -> u32 {
+        self.bits_1d(&self.key(key.pixel, key.index), key.dimension)
+    }
     /// The 2D value at `key` (dimensions `key.dimension` and `key.dimension + 1`).
-    fn sample_2d_bits(&self, key: SampleKey) -> UVec2;
+    #[inline]
+    fn sample_2d_bits(&self, key: SampleKey) -> UVec2 {
+        self.bits_2d(&self.key(key.pixel, key.index), key.dimension)
+    }
+    /// The 4D value at `key` (dimensions `key.dimension … key.dimension + 3`).
+    #[inline]
+    fn sample_4d_bits(&self, key: SampleKey) -> UVec4 {
+        self.bits_4d(&self.key(key.pixel, key.index), key.dimension)
+    }
 }
 
 /// A per-pixel stream of sample values, as a renderer consumes them.
@@ -140,6 +184,13 @@ pub trait Sampler {
     fn next_bits(&mut self) -> u32;
     /// The next two dimensions as 0.32 fixed-point fractions.
     fn next_2d_bits(&mut self) -> UVec2;
+    /// The next four dimensions as 0.32 fixed-point fractions; by default two
+    /// [`next_2d_bits`](Sampler::next_2d_bits). [`Sobol`] draws Sobol dimensions 0–3 here.
+    #[inline]
+    fn next_4d_bits(&mut self) -> UVec4 {
+        let (a, b) = (self.next_2d_bits(), self.next_2d_bits());
+        UVec4::new(a.x, a.y, b.x, b.y)
+    }
 
     /// The next dimension as an `f32` in `[0, ONE_MINUS_EPSILON]`: `to_f32(next_bits())`.
     #[inline]
@@ -152,6 +203,18 @@ pub trait Sampler {
     fn next_2d(&mut self) -> Vec2 {
         let bits = self.next_2d_bits();
         Vec2::new(fixed::to_f32(bits.x), fixed::to_f32(bits.y))
+    }
+
+    /// The next four dimensions as `f32`s in `[0, ONE_MINUS_EPSILON]`.
+    #[inline]
+    fn next_4d(&mut self) -> Vec4 {
+        let bits = self.next_4d_bits();
+        Vec4::new(
+            fixed::to_f32(bits.x),
+            fixed::to_f32(bits.y),
+            fixed::to_f32(bits.z),
+            fixed::to_f32(bits.w),
+        )
     }
 }
 
@@ -172,6 +235,10 @@ impl<S: Sampler + ?Sized> Sampler for &mut S {
     #[inline]
     fn next_2d_bits(&mut self) -> UVec2 {
         (**self).next_2d_bits()
+    }
+    #[inline]
+    fn next_4d_bits(&mut self) -> UVec4 {
+        (**self).next_4d_bits()
     }
 }
 
@@ -195,36 +262,11 @@ impl<S: Sampler + ?Sized> Sampler for alloc::boxed::Box<S> {
     fn next_2d_bits(&mut self) -> UVec2 {
         (**self).next_2d_bits()
     }
+    #[inline]
+    fn next_4d_bits(&mut self) -> UVec4 {
+        (**self).next_4d_bits()
+    }
 }
-
-/// Implements [`Sampler`] for a [`SamplePattern`] with a `key: SampleKey` field.
-macro_rules! sampler_over_pattern {
-    ($name:ty) => {
-        impl $crate::sampler::Sampler for $name {
-            #[inline]
-            fn samples_per_pixel(&self) -> u32 {
-                $crate::sampler::SamplePattern::samples_per_pixel(self)
-            }
-            #[inline]
-            fn start_pixel_sample(&mut self, pixel: glam::UVec2, index: u32) {
-                self.key = $crate::sampler::SampleKey::new(pixel, index, 0);
-            }
-            #[inline]
-            fn next_bits(&mut self) -> u32 {
-                let bits = $crate::sampler::SamplePattern::sample_1d_bits(self, self.key);
-                self.key.dimension = self.key.dimension.wrapping_add(1);
-                bits
-            }
-            #[inline]
-            fn next_2d_bits(&mut self) -> glam::UVec2 {
-                let bits = $crate::sampler::SamplePattern::sample_2d_bits(self, self.key);
-                self.key.dimension = self.key.dimension.wrapping_add(2);
-                bits
-            }
-        }
-    };
-}
-pub(crate) use sampler_over_pattern;
 
 /// `samples_per_pixel = 0` is the one invalid parameter every sampler shares.
 pub(crate) fn check_samples_per_pixel(samples_per_pixel: u32) -> Result<(), crate::Error> {
@@ -236,38 +278,4 @@ pub(crate) fn check_samples_per_pixel(samples_per_pixel: u32) -> Result<(), crat
     } else {
         Ok(())
     }
-}
-
-/// The splitmix64 finaliser (Steele, Lea and Flood, *Fast Splittable Pseudorandom Number
-/// Generators*, 2014, constants from Stafford's "Mix13"): a bijective 64-bit mixer whose
-/// every output bit depends on every input bit.
-#[inline]
-pub(crate) const fn mix64(x: u64) -> u64 {
-    let x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    let x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    x ^ (x >> 31)
-}
-
-/// A 64-bit hash of a seed, a domain-separating `salt`, a pixel and two more words (e.g.
-/// dimension and round): chained [`mix64`], so `(a, b)` and `(b, a)` hash differently and
-/// values drawn for different purposes (`salt`) are independent.
-#[inline]
-pub(crate) const fn hash_key(seed: u64, salt: u64, pixel: UVec2, a: u32, b: u32) -> u64 {
-    let h = mix64(mix64(seed) ^ salt);
-    let h = mix64(h ^ (pixel.x as u64 | (pixel.y as u64) << 32));
-    mix64(h ^ (a as u64 | (b as u64) << 32))
-}
-
-/// Salts for [`hash_key`]: one per purpose, so no two purposes share random bits.
-pub(crate) mod salt {
-    /// PCG32 state of [`super::Independent`].
-    pub const INDEPENDENT: u64 = 0x1d8e_4e27_c47d_124f;
-    /// Stratum permutations (per pixel, dimension and round).
-    pub const PERMUTATION: u64 = 0x6a09_e667_f3bc_c908;
-    /// Jitter inside a stratum (per pixel, index and dimension).
-    pub const JITTER: u64 = 0xbb67_ae85_84ca_a73b;
-    /// Owen scrambles (per tile or pixel, dimension and round).
-    pub const SCRAMBLE: u64 = 0x3c6e_f372_fe94_f82b;
-    /// Index shuffle and scrambles of [`super::Sobol`] (per pixel and dimension).
-    pub const SOBOL: u64 = 0xa54f_f53a_5f1d_36f1;
 }

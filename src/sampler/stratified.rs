@@ -1,31 +1,17 @@
 //! Jittered stratified samples, shuffled per pixel and dimension.
 
-use super::{SampleKey, SamplePattern, check_samples_per_pixel, hash_key, salt};
+use super::hash::{dimension_hash, fold_seed, salt};
+use super::strata::{Strata, strata_key};
+use super::{SamplePattern, Stream, check_samples_per_pixel};
 use crate::Error;
-use crate::qmc::permute;
-use crate::stratify::{CENTRE_JITTER, jittered};
-use glam::UVec2;
+use crate::stratify::CENTRE_JITTER;
+use glam::{UVec2, UVec3};
 
-/// Stratified samples: for `n = samples_per_pixel`, each 1D dimension splits [0, 1) into `n`
-/// strata and each 2D dimension pair splits [0, 1)² into an `nx × ny = n` grid (`nx` the
-/// largest divisor of `n` not above `√n`); sample `index` of a pixel takes stratum
-/// `π(index)` with one jittered point in it.
-///
-/// The permutation `π` (Kensler's hash-based permutation, [`crate::qmc::permute`]) is drawn
-/// per (pixel, dimension), so dimensions decorrelate: without it, sample `i` would sit in
-/// stratum `i` of every dimension and the dimensions would be perfectly correlated. The
-/// jitter is a hash of (seed, pixel, index, dimension), the point is computed in fixed point
-/// with [`jittered`], and so it can never be 1.0 (PBRT-v4's and Mitsuba 3's
-/// `(stratum + jitter) / n` in `f32` can).
-///
-/// Past `samples_per_pixel`, indices `k·n .. (k+1)·n` form round `k`: another stratified set
-/// with its own permutations and jitter.
-///
-/// A prime `n` has the grid `1 × n`: stratified in y only. Prefer a `samples_per_pixel` with
-/// close factors (a square, or a power of two) for 2D stratification.
+/// Jittered stratified samples: [`Stream`] over [`StratifiedPattern`].
 ///
 /// ```
 /// use vzorek::sampler::{Sampler, Stratified};
+/// assert!(Stratified::new(0, 1).is_err());
 /// let mut s = Stratified::new(16, 3).unwrap();
 /// assert_eq!(s.grid(), glam::UVec2::new(4, 4));
 /// let mut cells = [0u32; 16];
@@ -36,78 +22,63 @@ use glam::UVec2;
 /// }
 /// assert!(cells.iter().all(|&c| c == 1)); // one sample in each cell
 /// ```
-#[derive(Debug, Clone)]
-pub struct Stratified {
-    samples_per_pixel: u32,
-    seed: u64,
-    grid: UVec2,
+pub type Stratified = Stream<StratifiedPattern>;
+
+/// Stratified samples: for `n = samples_per_pixel`, each 1D request splits [0, 1) into `n`
+/// strata and each 2D request splits [0, 1)² into an `nx × ny = n` grid (`nx` the largest
+/// divisor of `n` not above `√n`, cell `c` at column `c mod nx`, row `c / nx`); sample
+/// `index` of a pixel takes stratum `π(index mod n)` with one jittered point in it.
+///
+/// Exactly, with the key `(p, j, w)` of `strata.rs` (`w = index mod n`): the request at
+/// dimension `d` takes stratum `permute_below(w, n, dimension_hash(p, d))` (a keyed
+/// permutation drawn per pixel, dimension and round `index / n`, so dimensions decorrelate)
+/// and jitters coordinate `e` (`e = d`, and `d + 1` for y) by `dimension_hash(j, e)`, placed in
+/// fixed point by [`crate::stratify::jittered`]'s formula, so it can never be 1.0 (PBRT-v4's
+/// and Mitsuba 3's `(stratum + jitter) / n` in `f32` can). A 4D request is two 2D requests,
+/// at `d` and `d + 2`.
+///
+/// Past `samples_per_pixel`, indices `r·n .. (r+1)·n` form round `r`: another stratified set
+/// with its own permutations and jitter. A prime `n` has the grid `1 × n`: stratified in y
+/// only; prefer a square or a power of two.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StratifiedPattern {
+    strata: Strata,
+    columns: Strata,
+    rows: Strata,
+    seed: u32,
     jitter: bool,
-    key: SampleKey,
 }
 
 impl Stratified {
-    /// A jittered stratified sampler of `samples_per_pixel = n` strata per dimension (`nx ×
-    /// ny = n` cells per 2D pair, see [`Stratified::grid`]).
-    ///
-    /// # Errors
-    /// [`Error::Invalid`] if `samples_per_pixel` is 0.
-    ///
-    /// ```
-    /// use vzorek::sampler::{Sampler, Stratified};
-    /// assert!(Stratified::new(0, 1).is_err());
-    /// let mut s = Stratified::new(8, 1).unwrap();
-    /// let mut strata: Vec<u32> = (0..8)
-    ///     .map(|i| { s.start_pixel_sample(glam::UVec2::ZERO, i); (s.next_1d() * 8.0) as u32 })
-    ///     .collect();
-    /// strata.sort();
-    /// assert_eq!(strata, [0, 1, 2, 3, 4, 5, 6, 7]); // one sample per stratum
-    /// ```
-    pub fn new(samples_per_pixel: u32, seed: u64) -> Result<Stratified, Error> {
-        check_samples_per_pixel(samples_per_pixel)?;
-        let nx = closest_factor_below_root(samples_per_pixel);
-        Ok(Stratified {
-            samples_per_pixel,
-            seed,
-            grid: UVec2::new(nx, samples_per_pixel / nx),
-            jitter: true,
-            key: SampleKey::default(),
-        })
-    }
-
     /// The same sampler with jitter on (the default) or off (stratum centres).
     pub fn with_jitter(self, jitter: bool) -> Stratified {
-        Stratified { jitter, ..self }
+        Stream::from_pattern(StratifiedPattern {
+            jitter,
+            ..*self.pattern()
+        })
     }
 
     /// The 2D grid `(nx, ny)`, `nx · ny = samples_per_pixel`.
     pub fn grid(&self) -> UVec2 {
-        self.grid
+        let p = self.pattern();
+        UVec2::new(p.columns.count(), p.rows.count())
     }
+}
 
-    fn stratum(&self, key: SampleKey) -> u32 {
-        stratum_of(self.seed, self.samples_per_pixel, key)
-    }
-
-    fn jitter_bits(&self, key: SampleKey) -> u64 {
+impl StratifiedPattern {
+    #[inline(always)]
+    fn jitter_bits(&self, key: &UVec3, dimension: u32) -> u32 {
         if self.jitter {
-            jitter_of(self.seed, key)
+            dimension_hash(key.y, dimension)
         } else {
-            (CENTRE_JITTER as u64) << 32 | CENTRE_JITTER as u64
+            CENTRE_JITTER
         }
     }
-}
 
-/// The stratum of `key` among `count`: `π(index mod count)` with a permutation drawn from
-/// (seed, pixel, dimension, round = index / count).
-pub(crate) fn stratum_of(seed: u64, count: u32, key: SampleKey) -> u32 {
-    let (round, within) = (key.index / count, key.index % count);
-    let permutation_seed = hash_key(seed, salt::PERMUTATION, key.pixel, key.dimension, round);
-    permute(within, count, (permutation_seed >> 32) as u32)
-}
-
-/// 64 random bits for the jitter of `key` (low word for x / 1D, high word for y).
-pub(crate) fn jitter_of(seed: u64, key: SampleKey) -> u64 {
-    hash_key(seed, salt::JITTER, key.pixel, key.index, key.dimension)
+    #[inline(always)]
+    fn stratum(&self, key: &UVec3, dimension: u32) -> u32 {
+        self.strata.permute(key.z, dimension_hash(key.x, dimension))
+    }
 }
 
 /// The largest divisor of `n` that is at most `√n`.
@@ -122,31 +93,50 @@ fn closest_factor_below_root(n: u32) -> u32 {
         .unwrap_or(1)
 }
 
-impl SamplePattern for Stratified {
+impl SamplePattern for StratifiedPattern {
+    /// `(p, j, w)` of `strata.rs`.
+    type Key = UVec3;
+
+    fn new(samples_per_pixel: u32, seed: u64) -> Result<StratifiedPattern, Error> {
+        check_samples_per_pixel(samples_per_pixel)?;
+        let nx = closest_factor_below_root(samples_per_pixel);
+        Ok(StratifiedPattern {
+            strata: Strata::new(samples_per_pixel),
+            columns: Strata::new(nx),
+            rows: Strata::new(samples_per_pixel / nx),
+            seed: fold_seed(seed, salt::PERMUTATION),
+            jitter: true,
+        })
+    }
+
+    #[inline]
     fn samples_per_pixel(&self) -> u32 {
-        self.samples_per_pixel
+        self.strata.count()
     }
 
-    fn sample_1d_bits(&self, key: SampleKey) -> u32 {
-        jittered(
-            self.stratum(key),
-            self.samples_per_pixel,
-            self.jitter_bits(key) as u32,
-        )
+    #[inline]
+    fn key(&self, pixel: UVec2, index: u32) -> UVec3 {
+        strata_key(self.seed, &self.strata, pixel, index)
     }
 
-    fn sample_2d_bits(&self, key: SampleKey) -> UVec2 {
-        let stratum = self.stratum(key);
-        let jitter = self.jitter_bits(key);
-        let cell = UVec2::new(stratum % self.grid.x, stratum / self.grid.x);
+    #[inline]
+    fn bits_1d(&self, key: &UVec3, dimension: u32) -> u32 {
+        let stratum = self.stratum(key, dimension);
+        self.strata
+            .jittered(stratum, self.jitter_bits(key, dimension))
+    }
+
+    #[inline]
+    fn bits_2d(&self, key: &UVec3, dimension: u32) -> UVec2 {
+        let (row, column) = self.columns.split(self.stratum(key, dimension));
         UVec2::new(
-            jittered(cell.x, self.grid.x, jitter as u32),
-            jittered(cell.y, self.grid.y, (jitter >> 32) as u32),
+            self.columns
+                .jittered(column, self.jitter_bits(key, dimension)),
+            self.rows
+                .jittered(row, self.jitter_bits(key, dimension.wrapping_add(1))),
         )
     }
 }
-
-super::sampler_over_pattern!(Stratified);
 
 #[cfg(test)]
 mod tests {

@@ -47,6 +47,10 @@ pub(crate) fn emit(out: &mut Out<'_>) {
                     "qmc.radical_inverse_owen",
                     qmc::radical_inverse_owen(base, index, seed),
                 );
+                out.u32(
+                    "qmc.radical_inverse_affine",
+                    qmc::radical_inverse_affine(base, index, seed),
+                );
             }
         }
     }
@@ -76,6 +80,10 @@ fn emit_scrambles(out: &mut Out<'_>) {
     for &x in &UNIT_BITS {
         for seed in SEEDS {
             out.u32("qmc.owen_scramble_base2", qmc::owen_scramble_base2(x, seed));
+            out.u32(
+                "qmc.owen_scramble_reversed",
+                qmc::owen_scramble_reversed(x, seed),
+            );
             out.u32("qmc.cranley_patterson", qmc::cranley_patterson(x, seed));
         }
     }
@@ -101,6 +109,7 @@ fn emit_scrambled_halton(out: &mut Out<'_>) {
                 qmc::radical_inverse_permuted(base, index, 7),
             );
             out.u32("halton.owen", qmc::radical_inverse_owen(base, index, 7));
+            out.u32("halton.affine", qmc::radical_inverse_affine(base, index, 7));
         }
     }
 }

@@ -5,7 +5,7 @@ use glam::UVec2;
 use vzorek::qmc;
 use vzorek::sampler::{
     Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
-    sobol_2d,
+    sobol_2d, sobol_4d,
 };
 
 const SAMPLES_PER_PIXEL: u32 = 16;
@@ -46,10 +46,12 @@ pub(crate) fn emit(out: &mut Out<'_>) {
     match Halton::new(spp, SEED) {
         Ok(s) => {
             emit_stream(out, "sampler.halton", &mut s.clone());
-            let mut plain = s.clone().with_scramble(HaltonScramble::None);
+            let mut plain = s.with_scramble(HaltonScramble::None);
             emit_stream(out, "sampler.halton.unscrambled", &mut plain);
             let mut permuted = s.with_scramble(HaltonScramble::DigitPermutation);
             emit_stream(out, "sampler.halton.digit_permutation", &mut permuted);
+            let mut owen = s.with_scramble(HaltonScramble::Owen);
+            emit_stream(out, "sampler.halton.owen", &mut owen);
         }
         Err(_) => out.u32("sampler.halton.new_failed", u32::MAX),
     }
@@ -63,8 +65,8 @@ pub(crate) fn emit(out: &mut Out<'_>) {
     }
 }
 
-/// Per pixel and sample index: two 1D values, two 2D values and a raw 1D word — eight
-/// dimensions, as a path tracer's first bounce would draw them.
+/// Per pixel and sample index: two 1D values, two 2D values, a raw 1D word, a 4D value and
+/// its raw bits — sixteen dimensions, as a path tracer's first bounces would draw them.
 fn emit_stream(out: &mut Out<'_>, name: &'static str, sampler: &mut dyn Sampler) {
     out.u32(name, sampler.samples_per_pixel());
     for pixel in PIXELS {
@@ -75,6 +77,13 @@ fn emit_stream(out: &mut Out<'_>, name: &'static str, sampler: &mut dyn Sampler)
             out.f32(name, sampler.next_1d());
             out.vec2(name, sampler.next_2d());
             out.u32(name, sampler.next_bits());
+            let v = sampler.next_4d();
+            out.vec2(name, v.truncate().truncate());
+            out.vec2(name, glam::Vec2::new(v.z, v.w));
+            let bits = sampler.next_4d_bits();
+            for word in bits.to_array() {
+                out.u32(name, word);
+            }
         }
     }
 }
@@ -107,5 +116,8 @@ fn emit_points(out: &mut Out<'_>) {
         let p = sobol_2d(index);
         out.u32("sampler.sobol_2d", p.x);
         out.u32("sampler.sobol_2d", p.y);
+        for word in sobol_4d(index).to_array() {
+            out.u32("sampler.sobol_4d", word);
+        }
     }
 }

@@ -55,9 +55,22 @@ fn cornell_rmse_falls_with_spp_for_every_sampler_and_qmc_beats_independent() {
     let spps = [4u32, 16, 64];
     let mut at_64 = Vec::new();
     for sampler in SamplerKind::ALL {
+        // Root mean square over three seeds: one firefly in one render can otherwise hold an
+        // independent render's RMSE flat from 16 to 64 spp (seen: 0.083 → 0.075 for seed 5).
         let rmse: Vec<f64> = spps
             .iter()
-            .map(|&spp| render_job(&job, spp, sampler, 5).image.rmse(&reference))
+            .map(|&spp| {
+                let mse: f64 = [5u64, 6, 7]
+                    .iter()
+                    .map(|&seed| {
+                        render_job(&job, spp, sampler, seed)
+                            .image
+                            .rmse(&reference)
+                            .powi(2)
+                    })
+                    .sum();
+                (mse / 3.0).sqrt()
+            })
             .collect();
         for pair in rmse.windows(2) {
             assert!(
