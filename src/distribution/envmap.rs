@@ -37,6 +37,14 @@ pub struct EnvMapSample {
 /// * **Up is +z.** `θ ∈ [0, π]` is the polar angle from +z, `z = cos θ`.
 /// * **φ** `= atan2(y, x)` wrapped into `[0, 2π)`: φ = 0 on +x, increasing towards +y
 ///   (counter-clockwise seen from above).
+/// * **Handedness.** Seen from inside the sphere (from the origin), with +z up, φ grows to
+///   the viewer's *left* (this is pbrt-v3's frame). Mitsuba 3's `envmap` (and Blender's
+///   equirectangular lookup) grow u to the right: its frame is this one mirrored, with its
+///   direction `(x, y, z)` (y up, u = 0 toward −z, u = ¼ toward +x) at this map's
+///   `(−z, x, y)`. Any orthogonal world ↔ map transform, proper or not, keeps densities per
+///   steradian, so a renderer composes one with
+///   [`texel_direction`](Self::texel_direction) / [`texel_position`](Self::texel_position)
+///   (or [`latlong_texel_direction`] before a map exists) rather than restating the angles.
 /// * **Pixel `(column, row)`** of a `width × height` map, row-major with row 0 at the top,
 ///   covers `φ ∈ [2π·column/W, 2π·(column+1)/W)` and `θ ∈ [π·row/H, π·(row+1)/H]`. Its centre
 ///   is at `((column + ½)/W, (row + ½)/H)` in `(φ/2π, θ/π)`: texel *centres* sit half a texel
@@ -92,6 +100,56 @@ fn boundary_cos(k: usize, height: usize) -> f64 {
     } else {
         libm::cos(PI * k as f64 / height as f64)
     }
+}
+
+/// `(φ / 2π · W, cos θ)` of a direction, or `None` if it is zero or not finite.
+fn spherical(direction: Vec3, width: usize) -> Option<(f64, f64)> {
+    let (x, y, z) = (direction.x as f64, direction.y as f64, direction.z as f64);
+    let length = libm::sqrt(x * x + y * y + z * z);
+    if !(length > 0.0 && length.is_finite()) {
+        return None;
+    }
+    // `+ 0.0` turns -0 into +0, so the poles (x = y = ±0) get φ = 0, column 0.
+    let mut phi = libm::atan2(y + 0.0, x + 0.0);
+    if phi < 0.0 {
+        phi += 2.0 * PI;
+    }
+    let column = phi / (2.0 * PI) * width as f64;
+    Some((column, (z / length).clamp(-1.0, 1.0)))
+}
+
+/// The unit direction through continuous texel coordinates `texel` of a `width × height`
+/// lat-long map in [`EnvMap`]'s frame, before any map exists (to generate one, say);
+/// [`EnvMapInner::texel_direction`] documents it. `(0, 0)` is the top-left corner:
+/// `φ = 2π·texel.x/W`, `θ = π·texel.y/H` (clamped to `[0, π]`), direction
+/// `(sin θ cos φ, sin θ sin φ, cos θ)`; a non-finite coordinate counts as 0, a zero width or
+/// height as 1.
+pub fn latlong_texel_direction(texel: Vec2, width: usize, height: usize) -> Vec3 {
+    let finite = |v: f32| if v.is_finite() { v as f64 } else { 0.0 };
+    let (width, height) = (width.max(1) as f64, height.max(1) as f64);
+    let phi = 2.0 * PI * finite(texel.x) / width;
+    let theta = (PI * finite(texel.y) / height).clamp(0.0, PI);
+    let (sin_theta, cos_theta) = libm::sincos(theta);
+    let (sin_phi, cos_phi) = libm::sincos(phi);
+    Vec3::new(
+        (sin_theta * cos_phi) as f32,
+        (sin_theta * sin_phi) as f32,
+        cos_theta as f32,
+    )
+}
+
+/// The inverse of [`latlong_texel_direction`]: `(φ/2π · W, θ/π · H)` of `direction` (any
+/// length), `x ∈ [0, W)`, `y ∈ [0, H]`; `None` for a zero or non-finite direction (or a
+/// zero width or height).
+pub fn latlong_texel_position(direction: Vec3, width: usize, height: usize) -> Option<Vec2> {
+    if width == 0 || height == 0 {
+        return None;
+    }
+    let (column, cos_theta) = spherical(direction, width)?;
+    let row = libm::acos(cos_theta) / PI * height as f64;
+    // φ just below 2π can round up to W in f32; keep x inside [0, W).
+    let below_width = f32::from_bits((width as f32).to_bits() - 1);
+    Some(Vec2::new((column as f32).min(below_width), row as f32))
 }
 
 /// Checks the shape and that every value passes [`check_weight`] and one is positive.
@@ -282,18 +340,7 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
 
     /// `(φ / 2π · W, cos θ)` of a direction, or `None` if it is zero or not finite.
     fn spherical(&self, direction: Vec3) -> Option<(f64, f64)> {
-        let (x, y, z) = (direction.x as f64, direction.y as f64, direction.z as f64);
-        let length = libm::sqrt(x * x + y * y + z * z);
-        if !(length > 0.0 && length.is_finite()) {
-            return None;
-        }
-        // `+ 0.0` turns -0 into +0, so the poles (x = y = ±0) get φ = 0, column 0.
-        let mut phi = libm::atan2(y + 0.0, x + 0.0);
-        if phi < 0.0 {
-            phi += 2.0 * PI;
-        }
-        let column = phi / (2.0 * PI) * self.width() as f64;
-        Some((column, (z / length).clamp(-1.0, 1.0)))
+        spherical(direction, self.width())
     }
 
     fn pixel_of(&self, column: f64, cos_theta: f64) -> UVec2 {
@@ -303,6 +350,53 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
             (column as usize).min(width - 1) as u32,
             (row as usize).min(height - 1) as u32,
         )
+    }
+
+    /// The unit direction, in the map's frame, through the point `texel` of the map in
+    /// continuous texel coordinates: `(0, 0)` is the top-left corner of pixel (0, 0),
+    /// `(W, H)` the bottom-right corner of the last one, so pixel `(c, r)`'s centre is
+    /// `(c + ½, r + ½)`. `φ = 2π·texel.x/W`, `θ = π·texel.y/H` (clamped to `[0, π]`):
+    /// `(sin θ cos φ, sin θ sin φ, cos θ)`. A non-finite coordinate counts as 0.
+    ///
+    /// This is the map's convention in one place: a renderer whose world is not this frame
+    /// (y up, say, or Mitsuba's `envmap`, which is this frame mirrored) composes it with an
+    /// orthogonal world ↔ map transform instead of writing the angles out again.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use glam::{Vec2, Vec3};
+    /// use vzorek::distribution::EnvMap;
+    /// let env = EnvMap::from_luminance(8, 4, &[1.0; 32]).unwrap();
+    /// // The top edge is the +z pole; the left edge of the middle row's centre is +x.
+    /// assert!((env.texel_direction(Vec2::new(3.0, 0.0)) - Vec3::Z).length() < 1e-6);
+    /// assert!((env.texel_direction(Vec2::new(0.0, 2.0)) - Vec3::X).length() < 1e-6);
+    /// assert!((env.texel_direction(Vec2::new(2.0, 2.0)) - Vec3::Y).length() < 1e-6);
+    /// let d = env.texel_direction(Vec2::new(5.5, 1.5)); // pixel (5, 1)'s centre
+    /// assert_eq!(env.pixel(d), Some(glam::UVec2::new(5, 1)));
+    /// # }
+    /// ```
+    pub fn texel_direction(&self, texel: Vec2) -> Vec3 {
+        latlong_texel_direction(texel, self.width(), self.height())
+    }
+
+    /// The inverse of [`texel_direction`](Self::texel_direction): the continuous texel
+    /// coordinates `(φ/2π · W, θ/π · H)` of `direction` (any length), with `x ∈ [0, W)`
+    /// and `y ∈ [0, H]`; `None` for a zero or non-finite direction. Its floor is
+    /// [`pixel`](Self::pixel) (up to the last row and column, which include their far edge).
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use glam::{Vec2, Vec3};
+    /// use vzorek::distribution::EnvMap;
+    /// let env = EnvMap::from_luminance(8, 4, &[1.0; 32]).unwrap();
+    /// let t = Vec2::new(6.25, 2.75);
+    /// let back = env.texel_position(env.texel_direction(t)).unwrap();
+    /// assert!((back - t).length() < 1e-5);
+    /// assert_eq!(env.texel_position(Vec3::ZERO), None);
+    /// # }
+    /// ```
+    pub fn texel_position(&self, direction: Vec3) -> Option<Vec2> {
+        latlong_texel_position(direction, self.width(), self.height())
     }
 
     /// The pixel `(column, row)` a direction looks up (any length; `None` for zero or

@@ -41,7 +41,9 @@ pub use discrete2d::{
     Discrete2D, Discrete2DInner, Discrete2DOwned, Discrete2DSample, Discrete2DView,
     storage_words_2d,
 };
-pub use envmap::{EnvMap, EnvMapInner, EnvMapSample, EnvMapView};
+pub use envmap::{
+    EnvMap, EnvMapInner, EnvMapSample, EnvMapView, latlong_texel_direction, latlong_texel_position,
+};
 pub use piecewise::{
     PiecewiseConstant1D, PiecewiseConstant1DInner, PiecewiseConstant2D, PiecewiseConstant2DInner,
 };

@@ -5,35 +5,31 @@
 
 use crate::image_io::RgbImage;
 use glam::{UVec2, Vec2, Vec3};
-use vzorek::distribution::EnvMap;
+use vzorek::distribution::{EnvMap, latlong_texel_direction};
 
-/// World direction → the map's frame: vzorek's `EnvMap` has +z up, the scenes have +y up,
-/// so the map's (x, y, z) is the world's (x, −z, y) (a rotation about x by +90°).
+/// World direction → the map's frame. The scenes' `latlong` environment shows a map as
+/// Mitsuba 3's `envmap` emitter does (y up; u = 0 looks along −z and u grows toward +x, so
+/// u = ¼ is +x, ½ is +z, ¾ is −x; v = 0 is +y): seen from inside, the image reads as it
+/// does in a viewer. `vzorek::distribution::EnvMap`'s frame is +z up with φ from its +x
+/// toward its +y (pbrt-v3's), which is Mitsuba's mirrored, so the map's (x, y, z) is the
+/// world's (−z, x, y): an orthogonal map of determinant −1 (a pdf per steradian carries over
+/// unchanged).
 #[inline]
 pub fn world_to_map(d: Vec3) -> Vec3 {
-    Vec3::new(d.x, -d.z, d.y)
+    Vec3::new(-d.z, d.x, d.y)
 }
 
 /// The map's frame → world direction (inverse of [`world_to_map`]).
 #[inline]
 pub fn map_to_world(d: Vec3) -> Vec3 {
-    Vec3::new(d.x, d.z, -d.y)
+    Vec3::new(d.y, d.z, -d.x)
 }
 
 /// The world direction through map position `p` in texels ((0, 0) = the top-left corner) of
-/// a `width × height` map, by the conventions of `vzorek::distribution::EnvMap`:
-/// φ = 2π·x/W from the map's +x toward its +y, θ = π·y/H from its +z (the world's +y, up).
-/// (`EnvMap` maps directions to texels, [`EnvMap::pixel`]; it has no public texel →
-/// direction function, so this is the documented convention written out.)
+/// a `width × height` map: the library's [`latlong_texel_direction`] (the convention of
+/// [`EnvMap::texel_direction`]) in the map's frame, then [`map_to_world`].
 pub fn texel_direction(p: Vec2, width: u32, height: u32) -> Vec3 {
-    let phi = 2.0 * std::f32::consts::PI * p.x / width as f32;
-    let theta = std::f32::consts::PI * p.y / height as f32;
-    let (sin_theta, cos_theta) = theta.sin_cos();
-    map_to_world(Vec3::new(
-        sin_theta * phi.cos(),
-        sin_theta * phi.sin(),
-        cos_theta,
-    ))
+    map_to_world(latlong_texel_direction(p, width as usize, height as usize))
 }
 
 /// A constant environment as a small map (every texel equal), so it goes through `EnvMap` too.
@@ -116,5 +112,42 @@ impl EnvLight {
     #[inline]
     fn texel(&self, p: UVec2) -> Vec3 {
         self.image.pixels[(p.y * self.image.width + p.x) as usize]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Mitsuba 3's `envmap` convention (scene.rs): u = 0 looks along −z, u = ¼ along +x,
+    /// u = ½ along +z, u = ¾ along −x, v = 0 up (+y). (The per-pixel comparison with Mitsuba
+    /// itself is `.ci/mitsuba.sh`'s `envmap-orientation` check.)
+    #[test]
+    fn latlong_directions_follow_mitsubas_envmap() {
+        let (w, h) = (8, 4);
+        let at = |u: f32, v: f32| texel_direction(Vec2::new(u * w as f32, v * h as f32), w, h);
+        for (u, expected) in [
+            (0.0, -Vec3::Z),
+            (0.25, Vec3::X),
+            (0.5, Vec3::Z),
+            (0.75, -Vec3::X),
+        ] {
+            assert!(
+                (at(u, 0.5) - expected).length() < 1e-6,
+                "u = {u}: {}",
+                at(u, 0.5)
+            );
+        }
+        assert!((at(0.3, 0.0) - Vec3::Y).length() < 1e-6);
+        assert!((at(0.3, 1.0) + Vec3::Y).length() < 1e-6);
+        // The lookup agrees: the direction of texel (5, 1)'s centre reads texel (5, 1).
+        let image = RgbImage {
+            width: w,
+            height: h,
+            pixels: (0..w * h).map(|i| Vec3::splat(i as f32 + 1.0)).collect(),
+        };
+        let light = EnvLight::new(image).unwrap();
+        let d = texel_direction(Vec2::new(5.5, 1.5), w, h);
+        assert_eq!(light.radiance(d), Vec3::splat((w + 5 + 1) as f32));
     }
 }

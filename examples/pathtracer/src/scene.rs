@@ -27,7 +27,15 @@
 //! * `environment` (optional), the radiance arriving from infinitely far away:
 //!   * `{"type": "constant", "radiance": [r, g, b]}`;
 //!   * `{"type": "latlong", "filename": "sky.exr", "scale": 1.0}`: a latitude–longitude
-//!     `.exr` or `.hdr` image in linear RGB (the conventions of `vzorek::distribution::EnvMap`);
+//!     `.exr` or `.hdr` image in linear RGB, shown exactly as Mitsuba 3's `envmap` emitter
+//!     (with no `to_world`) shows it, checked against Mitsuba in CI (`.ci/mitsuba.sh`,
+//!     check `envmap-orientation`). With u = x/W across the image (left to right) and
+//!     v = y/H down it: **v = 0 is up (+y)**, v = 1 down (−y); **u = 0 looks along −z** and
+//!     **u grows toward +x**: u = ¼ is +x, u = ½ is +z, u = ¾ is −x. So the direction of (u, v)
+//!     is (sin θ sin φ, cos θ, −sin θ cos φ) with φ = 2πu, θ = πv, and seen from inside the
+//!     sphere the image reads left to right as in a viewer. Each texel is constant over its
+//!     cell (nearest lookup; Mitsuba filters bilinearly, which differs only on a texel's
+//!     edge). `env.rs` maps this onto `vzorek::distribution::EnvMap`'s own frame;
 //!   * `{"type": "sky", "width": 512, "height": 256, "sun_direction": [x, y, z],
 //!     "sun_angular_radius_degrees": 1.5, "sun_radiance": [r, g, b], "zenith": [r, g, b],
 //!     "horizon": [r, g, b], "ground": [r, g, b]}`: the procedural HDR sky with a small bright

@@ -25,22 +25,22 @@ const SCENE: &str = r#"{
                    "zenith": [0.2, 0.3, 0.7], "horizon": [0.8, 0.8, 0.9], "ground": [0.3, 0.25, 0.2] }
 }"#;
 
-/// World direction of map angles (φ, θ): the map's +z is the world's +y (see env.rs).
+/// World direction of map angles (φ = 2πu, θ = πv), Mitsuba's `envmap` convention as
+/// scene.rs states it: (sin θ sin φ, cos θ, −sin θ cos φ) (u = 0 along −z, u = ¼ along +x).
 fn direction(phi: f64, theta: f64) -> [f64; 3] {
-    let (mx, my, mz) = (
-        theta.sin() * phi.cos(),
+    [
         theta.sin() * phi.sin(),
         theta.cos(),
-    );
-    [mx, mz, -my]
+        -theta.sin() * phi.cos(),
+    ]
 }
 
-/// The texel a world direction falls in: ⌊φ/2π·W⌋, ⌊θ/π·H⌋.
+/// The texel a world direction falls in: ⌊φ/2π·W⌋, ⌊θ/π·H⌋ with φ = atan2(x, −z), θ = acos y.
 fn texel_of(d: Vec3, w: u32, h: u32) -> usize {
-    let (mx, my, mz) = (d.x as f64, -d.z as f64, d.y as f64);
-    let length = (mx * mx + my * my + mz * mz).sqrt();
-    let phi = my.atan2(mx).rem_euclid(2.0 * PI);
-    let theta = (mz / length).clamp(-1.0, 1.0).acos();
+    let (x, y, z) = (d.x as f64, d.y as f64, d.z as f64);
+    let length = (x * x + y * y + z * z).sqrt();
+    let phi = x.atan2(-z).rem_euclid(2.0 * PI);
+    let theta = (y / length).clamp(-1.0, 1.0).acos();
     let column = ((phi / (2.0 * PI) * w as f64) as u32).min(w - 1);
     let row = ((theta / PI * h as f64) as u32).min(h - 1);
     (row * w + column) as usize
