@@ -141,7 +141,7 @@ fn with_digit_base(base: u32, index: u64, seed: u32) -> u32 {
         ($($b:literal)*) => {
             match base {
                 $($b => affine_in_base($b, const { scrambled_digits($b) }, 1, &[], index, seed),)*
-                other => affine_in_base(other, scrambled_digits(other), 1, &[], index, seed),
+                other => affine_in_runtime_base(other, index, seed),
             }
         };
     }
@@ -190,6 +190,47 @@ fn affine_in_base(base: u32, digits: u32, block: u32, table: &[u8], index: u64, 
     (((2 * numerator as u64 + 1) << 31) / cell_count) as u32
 }
 
+/// [`affine_in_base`] with blocks of one digit for a base only known at run time: the same
+/// values, with the divisions by `b` done by D. Lemire's direct remainder (*Faster remainder
+/// by direct computation*, 2019): with `c = ⌊(2⁶⁴ − 1)/b⌋ + 1`, `n / b = ⌊c·n / 2⁶⁴⌋` and
+/// `n mod b = ⌊((c·n) mod 2⁶⁴)·b / 2⁶⁴⌋` for every 32-bit `n`. So a value costs two 64-bit
+/// divisions (the constant and the final placement), not two per digit.
+#[inline(never)]
+fn affine_in_runtime_base(base: u32, index: u64, seed: u32) -> u32 {
+    let digits = scrambled_digits(base);
+    let cell_count = (base as u64).pow(digits);
+    let magic = u64::MAX / base as u64 + 1;
+    let divide = |n: u32| ((magic as u128 * n as u128) >> 64) as u32;
+    let remainder = |n: u32| {
+        let low = magic.wrapping_mul(n as u64);
+        ((low as u128 * base as u128) >> 64) as u32
+    };
+    let mut low = if index < cell_count {
+        index as u32
+    } else {
+        (index % cell_count) as u32
+    };
+    let multiplier = block_multiplier(base, base, seed) as u64;
+    let (mut state, mut numerator) = (seed, 0u64);
+    for _ in 0..digits {
+        let value = remainder(low);
+        low = divide(low);
+        state = state
+            .wrapping_mul(LCG_MULTIPLIER)
+            .wrapping_add(LCG_INCREMENT);
+        let shift = scale(state ^ (state >> 16), base);
+        let affine = multiplier * value as u64 + shift as u64;
+        // M < b and v < b, so the sum is below 2⁶⁴ but may exceed 2³²: reduce it in two steps.
+        let scrambled = if affine <= u32::MAX as u64 {
+            remainder(affine as u32)
+        } else {
+            (affine % base as u64) as u32
+        };
+        numerator = numerator * base as u64 + scrambled as u64;
+    }
+    (((2 * numerator + 1) << 31) / cell_count) as u32
+}
+
 /// `M = m₀ + b·⌊rotl(seed, 16)·(B/b)/2³²⌋` with `m₀ = 1 + ⌊seed·(b−1)/2³²⌋`; for a composite
 /// base whose `m₀` shares a factor with it, `m₀ = 1`, so `M` is always a unit modulo `B`.
 #[inline(always)]
@@ -232,6 +273,21 @@ const fn greatest_common_divisor(mut a: u32, mut b: u32) -> u32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_runtime_base_path_equals_the_literal_one() {
+        for base in [17u32, 19, 53, 59, 8161, 65_521, 65_537, 1 << 20, u32::MAX] {
+            for index in [0u64, 1, 12_345, u32::MAX as u64, u64::MAX] {
+                for seed in [0u32, 7, u32::MAX] {
+                    assert_eq!(
+                        affine_in_runtime_base(base, index, seed),
+                        affine_in_base(base, scrambled_digits(base), 1, &[], index, seed),
+                        "base {base} index {index} seed {seed}"
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn reversal_tables_reverse_their_digits() {

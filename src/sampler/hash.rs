@@ -58,6 +58,6 @@ pub(crate) mod salt {
     pub const HALTON: u32 = 0xa54f_f53a;
     /// [`super::super::Sobol`]'s per-pixel, per-dimension shuffles and scrambles.
     pub const SOBOL: u32 = 0x510e_527f;
-    /// The coordinate scrambles of a Sobol request, derived from its shuffle hash.
+    /// The coordinate scrambles of a Sobol request: XORed into its shuffle hash.
     pub const SOBOL_COORDINATES: u32 = 0x9b05_688c;
 }

@@ -3,7 +3,7 @@
 use super::hash::{dimension_hash, fold_seed, pixel_key, salt};
 use super::{SamplePattern, Stream, check_samples_per_pixel};
 use crate::Error;
-use crate::qmc::{mix32, owen_scramble_reversed};
+use crate::qmc::owen_scramble_reversed;
 use glam::{UVec2, UVec4};
 
 /// The `index`-th point of the first two Sobol dimensions, unscrambled, as 0.32 fractions:
@@ -103,15 +103,17 @@ const REVERSED: [[u32; 32]; 4] = {
     out
 };
 
-/// Byte tables of the reversed-domain generator matrices of dimensions 2 and 3, both in one
-/// `u64` entry: `TABLES[0][c][b]` is the XOR over the set bits `t` of `b` of
-/// `REVERSED[2][31 − (8c + t)] | REVERSED[3][31 − (8c + t)] << 32`, so the reversed Sobol
-/// coordinates of the index `reverse(r)` are four loads (one per byte `c` of `r`) and three
-/// XORs. (Bit `t` of `r` is index bit `31 − t`.) 8 KiB; dimensions 0 and 1 need no table.
-static TABLES: [[[u64; 256]; 4]; 1] = {
-    let mut tables = [[[0u64; 256]; 4]; 1];
+/// Byte tables of the reversed-domain generator matrices, two dimensions per `u64` entry:
+/// `TABLES[p][c][b]` is the XOR over the set bits `t` of `b` of
+/// `REVERSED[2p][31 − (8c + t)] | REVERSED[2p + 1][31 − (8c + t)] << 32`, so the reversed
+/// Sobol coordinates of the index `reverse(r)` are four loads (one per byte `c` of `r`) and
+/// three XORs per pair of dimensions. (Bit `t` of `r` is index bit `31 − t`.) 16 KiB; for
+/// dimensions 0–1 they cost fewer instructions than the bit reversal and superset transform
+/// (callgrind: 54.5 against 64.5 per dimension for two 2D requests).
+static TABLES: [[[u64; 256]; 4]; 2] = {
+    let mut tables = [[[0u64; 256]; 4]; 2];
     let mut p = 0;
-    while p < 1 {
+    while p < 2 {
         let mut c = 0;
         while c < 4 {
             let mut b = 0;
@@ -121,8 +123,7 @@ static TABLES: [[[u64; 256]; 4]; 1] = {
                 while t < 8 {
                     if b >> t & 1 == 1 {
                         let k = 31 - (8 * c + t);
-                        entry ^=
-                            REVERSED[2 * p + 2][k] as u64 | (REVERSED[2 * p + 3][k] as u64) << 32;
+                        entry ^= REVERSED[2 * p][k] as u64 | (REVERSED[2 * p + 1][k] as u64) << 32;
                     }
                     t += 1;
                 }
@@ -136,20 +137,11 @@ static TABLES: [[[u64; 256]; 4]; 1] = {
     tables
 };
 
-/// The reversed Sobol coordinates `reverse(x₀)`, `reverse(x₁)` (low, high word) of the index
-/// `i = reverse(r)`: `reverse(x₀) = i` and `reverse(x₁)` is the superset-XOR transform of `i`
-/// (see [`sobol_2d`]), no table.
+/// The reversed Sobol coordinates `reverse(x_{2p})`, `reverse(x_{2p+1})` (low, high word) of
+/// the index whose bit reversal is `r`.
 #[inline(always)]
-fn reversed_first_pair(r: u32) -> u64 {
-    let index = r.reverse_bits();
-    index as u64 | (superset_xor(index) as u64) << 32
-}
-
-/// The reversed Sobol coordinates `reverse(x₂)`, `reverse(x₃)` (low, high word) of the index
-/// whose bit reversal is `r`.
-#[inline(always)]
-fn reversed_second_pair(r: u32) -> u64 {
-    let t = &TABLES[0];
+fn reversed_pair(pair: usize, r: u32) -> u64 {
+    let t = &TABLES[pair];
     t[0][(r & 0xff) as usize]
         ^ t[1][(r >> 8 & 0xff) as usize]
         ^ t[2][(r >> 16 & 0xff) as usize]
@@ -168,7 +160,7 @@ fn reversed_second_pair(r: u32) -> u64 {
 #[inline]
 pub fn sobol_4d(index: u32) -> UVec4 {
     let r = index.reverse_bits();
-    let (a, b) = (reversed_first_pair(r), reversed_second_pair(r));
+    let (a, b) = (reversed_pair(0, r), reversed_pair(1, r));
     UVec4::new(
         (a as u32).reverse_bits(),
         ((a >> 32) as u32).reverse_bits(),
@@ -204,11 +196,11 @@ pub type Sobol = Stream<SobolPattern>;
 ///
 /// 1. at construction, `s = mix32(mix32(seed_hi ⊕ 0x510e527f) ⊕ seed_lo)`;
 /// 2. per pixel sample, `k = mix32(s ⊕ pixel.x ⊕ rotl(pixel.y, 16))` and `ρ = rev(index)`;
-/// 3. per request, `h = mix32(k + d·0x9e3779b9)`, `g = mix32(h ⊕ 0x9b05688c)`;
+/// 3. per request, `h = mix32(k + d·0x9e3779b9)` (the one hash), `g = h ⊕ 0x9b05688c`;
 /// 4. the shuffled index `i' = rev(r)`, `r = LK(ρ, h)`: an Owen scramble of the index bits,
 ///    so the first `2^m` indices of a pixel map onto one aligned block of `2^m` Sobol points;
 /// 5. coordinate `j`: `x_j = rev(LK(rev(sobol_j(i')), rotr(g, 8j)))`, an Owen scramble of
-///    [`sobol_4d`]`(i')` (coordinates 2 and 3 come from byte tables indexed by `r`).
+///    [`sobol_4d`]`(i')` (the reversed coordinates come from byte tables indexed by `r`).
 ///
 /// So every power-of-two prefix of a pixel's samples is a fully Owen-scrambled (0, m, 2)-net
 /// in each coordinate pair of (0, 1) (Sobol dimensions 0–1 form a (0, 2)-sequence; pairs with
@@ -229,7 +221,10 @@ impl SobolPattern {
     fn request(key: &UVec2, dimension: u32) -> (u32, u32) {
         let h = dimension_hash(key.x, dimension);
         let r = owen_scramble_reversed(key.y, h);
-        (r, mix32(h ^ salt::SOBOL_COORDINATES))
+        // The coordinate seeds are byte rotations of one word, as OpenQMC derives its four
+        // dimension seeds (`rotate_bytes`); the salt keeps coordinate 0's apart from the
+        // shuffle's.
+        (r, h ^ salt::SOBOL_COORDINATES)
     }
 
     /// Owen-scrambles two reversed coordinates (low, high word of `pair`) with seeds `a`, `b`
@@ -276,18 +271,14 @@ impl SamplePattern for SobolPattern {
     #[inline]
     fn bits_2d(&self, key: &UVec2, dimension: u32) -> UVec2 {
         let (r, g) = Self::request(key, dimension);
-        Self::scramble_pair(reversed_first_pair(r), g, g.rotate_right(8))
+        Self::scramble_pair(reversed_pair(0, r), g, g.rotate_right(8))
     }
 
     #[inline]
     fn bits_4d(&self, key: &UVec2, dimension: u32) -> UVec4 {
         let (r, g) = Self::request(key, dimension);
-        let a = Self::scramble_pair(reversed_first_pair(r), g, g.rotate_right(8));
-        let b = Self::scramble_pair(
-            reversed_second_pair(r),
-            g.rotate_right(16),
-            g.rotate_right(24),
-        );
+        let a = Self::scramble_pair(reversed_pair(0, r), g, g.rotate_right(8));
+        let b = Self::scramble_pair(reversed_pair(1, r), g.rotate_right(16), g.rotate_right(24));
         UVec4::new(a.x, a.y, b.x, b.y)
     }
 }

@@ -17,9 +17,10 @@
 //! estimation and MIS, where the environment's importance sampling finds small bright suns.
 //!
 //! Every camera sample draws the same dimensions in the same order, so the QMC samplers' d-th
-//! dimension always means the same thing: 2 for the film position, then per vertex 1 (light
-//! choice), 2 (point on the light / env direction), 1 (BRDF component), 2 (BRDF direction) and
-//! 1 (Russian roulette).
+//! dimension always means the same thing: 2 for the film position, then per vertex one 4D
+//! request (point on the light / env direction, BRDF direction: the four numbers of a bounce,
+//! which `Sobol` draws as Sobol dimensions 0–3 of one shuffled index), one 2D request (light
+//! choice, BRDF component) and 1 (Russian roulette): 7 dimensions in three requests.
 
 use crate::geometry::Ray;
 use crate::material::Material;
@@ -92,13 +93,15 @@ pub fn trace_path<S: Sampler>(
             selection: settings.selection,
         };
 
-        let u_light = sampler.next_1d();
-        let u_point = sampler.next_2d();
+        // The four numbers of a bounce in one 4D request (for Sobol: Sobol dimensions 0–3 of
+        // one shuffled index), then the three 1D decisions.
+        let bounce = sampler.next_4d();
+        let (u_point, u_direction) = (Vec2::new(bounce.x, bounce.y), Vec2::new(bounce.z, bounce.w));
+        let decisions = sampler.next_2d();
+        let (u_light, u_select) = (decisions.x, decisions.y);
+        let u_roulette = sampler.next_1d();
         radiance += throughput * direct_light(world, &shading, u_light, u_point);
 
-        let u_select = sampler.next_1d();
-        let u_direction = sampler.next_2d();
-        let u_roulette = sampler.next_1d();
         let Some(scattered) = material.sample(wo, n, u_select, u_direction, settings.selection)
         else {
             break;
