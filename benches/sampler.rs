@@ -17,7 +17,8 @@ use glam::{UVec2, Vec4};
 use openqmc::{LatticeSampler, PmjSampler, SobolSampler};
 use std::hint::black_box;
 use vzorek::sampler::{
-    Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
+    Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Lattice, Sampler, Sobol,
+    Stratified, ZSobol,
 };
 
 const DIMENSIONS_PER_ITERATION: u64 = 4;
@@ -79,6 +80,9 @@ named_draws! {
     draw_hammersley: Hammersley => draw_4d;
     draw_sobol_4d: Sobol => draw_4d;
     draw_sobol_2d_pairs: Sobol => draw_2d_pairs;
+    draw_zsobol_4d: ZSobol => draw_4d;
+    draw_zsobol_2d_pairs: ZSobol => draw_2d_pairs;
+    draw_lattice_4d: Lattice => draw_4d;
 }
 
 /// The openqmc-rs peers: root per (pixel, index), one domain, a draw of four.
@@ -161,6 +165,24 @@ fn variants(first: u32) -> Vec<Variant> {
         peer_variant("sobol_burley sample_4d", peer_sobol_burley, first),
         sampler_variant("vzorek Sobol next_4d", sobol, draw_sobol_4d, first),
         sampler_variant("vzorek Sobol 2x next_2d", sobol, draw_sobol_2d_pairs, first),
+        sampler_variant(
+            "vzorek ZSobol next_4d",
+            ZSobol::new(spp, 1).unwrap(),
+            draw_zsobol_4d,
+            first,
+        ),
+        sampler_variant(
+            "vzorek ZSobol 2x next_2d",
+            ZSobol::new(spp, 1).unwrap(),
+            draw_zsobol_2d_pairs,
+            first,
+        ),
+        sampler_variant(
+            "vzorek Lattice next_4d",
+            Lattice::new(spp, 1).unwrap(),
+            draw_lattice_4d,
+            first,
+        ),
         sampler_variant(
             "vzorek Independent",
             Independent::new(spp, 1).unwrap(),

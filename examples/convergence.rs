@@ -16,7 +16,7 @@
 use glam::{UVec2, Vec2};
 use plotters::prelude::*;
 use vzorek::sampler::{
-    Halton, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
+    Halton, Hammersley, Independent, LatinHypercube, Lattice, Sampler, Sobol, Stratified, ZSobol,
 };
 use vzorek::warp::sample_cosine_hemisphere;
 
@@ -71,6 +71,14 @@ fn samplers() -> Vec<(&'static str, RGBColor, MakeSampler)> {
         ("Sobol (Owen, padded)", RGBColor(0, 170, 190), |n, s| {
             Box::new(Sobol::new(n, s).unwrap())
         }),
+        ("ZSobol (Z-order, blue noise)", RGBColor(0, 0, 0), |n, s| {
+            Box::new(ZSobol::new(n, s).unwrap())
+        }),
+        (
+            "Lattice (rank-1, shifted)",
+            RGBColor(120, 120, 120),
+            |n, s| Box::new(Lattice::new(n, s).unwrap()),
+        ),
         ("sobol_burley (reference)", RGBColor(200, 30, 60), |_, s| {
             Box::new(SobolReference {
                 seed: s as u32,

@@ -15,7 +15,8 @@ use vzorek::brdf::{Phong, Selection};
 use vzorek::continuous::{CdfInversion, RejectionSampler};
 use vzorek::rng::Pcg32;
 use vzorek::sampler::{
-    Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
+    Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Lattice, Sampler, Sobol,
+    Stratified, ZSobol,
 };
 
 const SEEDS: [u64; 4] = [0, 1, u64::MAX, 0x8000_0000_0000_0000];
@@ -40,6 +41,12 @@ fn samplers(spp: u32, seed: u64) -> Vec<Box<dyn Sampler>> {
         all.push(Box::new(s));
     }
     if let Ok(s) = Sobol::new(spp, seed) {
+        all.push(Box::new(s));
+    }
+    if let Ok(s) = ZSobol::new(spp, seed) {
+        all.push(Box::new(s));
+    }
+    if let Ok(s) = Lattice::new(spp, seed) {
         all.push(Box::new(s));
     }
     all
@@ -93,6 +100,8 @@ fn samplers_reject_zero_samples_per_pixel() {
         assert!(Halton::new(0, seed).is_err());
         assert!(Hammersley::new(0, seed).is_err());
         assert!(Sobol::new(0, seed).is_err());
+        assert!(ZSobol::new(0, seed).is_err());
+        assert!(Lattice::new(0, seed).is_err());
     }
 }
 

@@ -7,8 +7,8 @@ use vzorek::fixed::{scale_to_range, to_f32};
 use vzorek::qmc::radical_inverse;
 use vzorek::rng::Pcg32;
 use vzorek::sampler::{
-    Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, SampleKey, SamplePattern,
-    Sampler, Sobol, Stratified, Stream, sobol_2d, sobol_4d,
+    Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Lattice, SampleKey,
+    SamplePattern, Sampler, Sobol, Stratified, Stream, ZSobol, sobol_2d, sobol_4d,
 };
 use vzorek::stratify::shuffle;
 
@@ -79,6 +79,14 @@ fn all_samplers(samples_per_pixel: u32, seed: u64) -> Vec<(&'static str, Box<dyn
         (
             "Sobol",
             Box::new(Sobol::new(samples_per_pixel, seed).unwrap()),
+        ),
+        (
+            "ZSobol",
+            Box::new(ZSobol::new(samples_per_pixel, seed).unwrap()),
+        ),
+        (
+            "Lattice",
+            Box::new(Lattice::new(samples_per_pixel, seed).unwrap()),
         ),
     ]
 }

@@ -1,14 +1,15 @@
 //! Every sampler at any (samples per pixel, seed, pixel, index, dimension): the stream and the
 //! pure pattern agree, 1D/2D/4D requests stay in [0, 1) as `f32`, `next_4d` advances four
-//! dimensions, and Sobol's 2D and 1D requests are the leading coordinates of its 4D request.
+//! dimensions, and the 2D and 1D requests of Sobol, ZSobol and Lattice are the leading
+//! coordinates of their 4D request; every ZSobol tile size is validated.
 #![no_main]
 
 use arbitrary::Unstructured;
 use glam::UVec2;
 use libfuzzer_sys::fuzz_target;
 use vzorek::sampler::{
-    Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, SampleKey, SamplePattern,
-    Sampler, Sobol, Stratified, Stream,
+    Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Lattice, SampleKey,
+    SamplePattern, Sampler, Sobol, Stratified, Stream, ZSobol, ZSobolPattern,
 };
 use vzorek_fuzz::{any_u32, assert_unit_interval};
 
@@ -65,4 +66,24 @@ fuzz_target!(|data: &[u8]| {
     check(halton, key);
     check(halton.with_scramble(HaltonScramble::Owen), key);
     check(halton.with_scramble(HaltonScramble::DigitPermutation), key);
+    let zsobol = ZSobol::new(spp, seed).unwrap();
+    let four = zsobol.sample_4d_bits(key);
+    assert_eq!(zsobol.sample_2d_bits(key), UVec2::new(four.x, four.y));
+    assert_eq!(zsobol.sample_1d_bits(key), four.x);
+    check(zsobol, key);
+    // Any tile size: above 16 is an error, at most 16 a pattern whose tile fits the index.
+    let log2_tile = dimension >> 27;
+    match ZSobolPattern::with_log2_tile(spp, seed, log2_tile) {
+        Ok(p) => {
+            let m = 32 - (spp - 1).leading_zeros();
+            assert!(2 * p.log2_tile() + m <= 32 && p.log2_tile() <= log2_tile);
+            check(Stream::from_pattern(p), key);
+        }
+        Err(_) => assert!(log2_tile > 16),
+    }
+    let lattice = Lattice::new(spp, seed).unwrap();
+    let four = lattice.sample_4d_bits(key);
+    assert_eq!(lattice.sample_2d_bits(key), UVec2::new(four.x, four.y));
+    assert_eq!(lattice.sample_1d_bits(key), four.x);
+    check(lattice, key);
 });

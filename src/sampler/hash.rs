@@ -60,4 +60,8 @@ pub(crate) mod salt {
     pub const SOBOL: u32 = 0x510e_527f;
     /// The coordinate scrambles of a Sobol request: XORed into its shuffle hash.
     pub const SOBOL_COORDINATES: u32 = 0x9b05_688c;
+    /// [`super::super::ZSobol`]'s per-tile, per-round keys.
+    pub const ZSOBOL: u32 = 0x8a91_f2c3;
+    /// [`super::super::Lattice`]'s per-pixel shuffles and shifts.
+    pub const LATTICE: u32 = 0x2f7d_5c19;
 }

@@ -35,6 +35,8 @@
 //! | [`Halton`] | pixel-indexed global Halton, block-affine scrambled per tile and dimension | four dimensions | the global sequence continues |
 //! | [`Hammersley`] | padded 2D Hammersley, shuffled and Owen-scrambled per pixel and `d` | two 2D sets | a new shuffle and scramble per round |
 //! | [`Sobol`] | Sobol dimensions 0–1 (0 for 1D), index shuffled and Owen-scrambled per pixel and `d` | Sobol dimensions 0–3, one shuffle | the sequence continues (2³² points) |
+//! | [`ZSobol`] | one global Sobol sequence indexed by the pixel's digit-permuted Morton code and the sample, Owen-scrambled per tile and `d`: blue-noise error across pixels | Sobol dimensions 0–3 | a fresh randomisation per round of `2^⌈log₂ spp⌉` |
+//! | [`Lattice`] | rank-1 lattice in radical-inverse order, index shuffled and Cranley–Patterson shifted per pixel and `d` | generator components 0–3 | the sequence continues (2³² points) |
 //!
 //! On smooth 2D integrands the RMSE over scrambles falls as about `N^-1.5` for [`Sobol`] and
 //! [`Hammersley`] (fully scrambled (0, m, 2)-nets), `N^-1` for [`Stratified`] and [`Halton`],
@@ -62,7 +64,8 @@
 //! `hash::fold_seed` and a salt of its own added to `hash::salt`; `key` does the
 //! per-(pixel, index) work; `bits_1d` / `bits_2d` / `bits_4d` the per-dimension step), and
 //! `pub type Name = Stream<NamePattern>;` re-exported below. Random bits come from `hash.rs`,
-//! strata and jitter from `strata.rs`; no sampler file borrows from another. It gets a row in
+//! strata and jitter from `strata.rs`; no sampler file borrows from another, except that
+//! [`ZSobol`] draws its points through `sobol.rs`'s byte tables. It gets a row in
 //! the table above, a golden-vector entry (`examples/golden/src/sampler.rs`) and its
 //! properties (range, order independence, stratification) in `tests/sampler.rs`.
 
@@ -74,18 +77,22 @@ mod hammersley;
 pub(crate) mod hash;
 mod independent;
 mod latin_hypercube;
+mod lattice;
 mod sobol;
 pub(crate) mod strata;
 mod stratified;
 mod stream;
+mod zsobol;
 
 pub use halton::{Halton, HaltonKey, HaltonPattern, HaltonScramble};
 pub use hammersley::{Hammersley, HammersleyPattern};
 pub use independent::{Independent, IndependentPattern};
 pub use latin_hypercube::{LatinHypercube, LatinHypercubePattern};
+pub use lattice::{LATTICE_GENERATOR, Lattice, LatticePattern};
 pub use sobol::{Sobol, SobolPattern, sobol_2d, sobol_4d};
 pub use stratified::{Stratified, StratifiedPattern};
 pub use stream::Stream;
+pub use zsobol::{ZSOBOL_DEFAULT_LOG2_TILE, ZSobol, ZSobolKey, ZSobolPattern};
 
 /// Which sample value: pixel, sample index within the pixel, and dimension.
 ///

@@ -138,9 +138,9 @@ static TABLES: [[[u64; 256]; 4]; 2] = {
 };
 
 /// The reversed Sobol coordinates `reverse(x_{2p})`, `reverse(x_{2p+1})` (low, high word) of
-/// the index whose bit reversal is `r`.
+/// the index whose bit reversal is `r`. [`super::ZSobol`] draws its points through it too.
 #[inline(always)]
-fn reversed_pair(pair: usize, r: u32) -> u64 {
+pub(crate) fn reversed_pair(pair: usize, r: u32) -> u64 {
     let t = &TABLES[pair];
     t[0][(r & 0xff) as usize]
         ^ t[1][(r >> 8 & 0xff) as usize]

@@ -4,8 +4,8 @@ use crate::Out;
 use glam::UVec2;
 use vzorek::qmc;
 use vzorek::sampler::{
-    Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
-    sobol_2d, sobol_4d,
+    Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Lattice, Sampler, Sobol,
+    Stratified, ZSobol, sobol_2d, sobol_4d,
 };
 
 const SAMPLES_PER_PIXEL: u32 = 16;
@@ -62,6 +62,19 @@ pub(crate) fn emit(out: &mut Out<'_>) {
     match Sobol::new(spp, SEED) {
         Ok(mut s) => emit_stream(out, "sampler.sobol", &mut s),
         Err(_) => out.u32("sampler.sobol.new_failed", u32::MAX),
+    }
+    match ZSobol::new(spp, SEED) {
+        Ok(mut s) => emit_stream(out, "sampler.zsobol", &mut s),
+        Err(_) => out.u32("sampler.zsobol.new_failed", u32::MAX),
+    }
+    // 5 samples per pixel: a non-power of two (blocks of 8, 3 rounds in INDICES).
+    match ZSobol::new(5, SEED) {
+        Ok(mut s) => emit_stream(out, "sampler.zsobol.spp5", &mut s),
+        Err(_) => out.u32("sampler.zsobol.spp5.new_failed", u32::MAX),
+    }
+    match Lattice::new(spp, SEED) {
+        Ok(mut s) => emit_stream(out, "sampler.lattice", &mut s),
+        Err(_) => out.u32("sampler.lattice.new_failed", u32::MAX),
     }
 }
 

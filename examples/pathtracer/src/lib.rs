@@ -11,6 +11,7 @@
 pub mod bvh;
 pub mod camera;
 pub mod env;
+pub mod error_spectrum;
 pub mod font;
 pub mod geometry;
 pub mod image_io;

@@ -77,6 +77,10 @@ struct Cli {
     /// Write docs/cornell.png, docs/envmap.png and docs/pt-convergence.png (and print the figures).
     #[arg(long, conflicts_with_all = ["output", "generate_sky"])]
     report: bool,
+    /// Write only the report's docs/pt-error-spectra.png (error images at 1 and 4 spp of
+    /// independent, sobol, zsobol and their radially averaged power spectra).
+    #[arg(long, conflicts_with_all = ["output", "generate_sky", "report"])]
+    error_spectra: bool,
     /// Write the procedural HDR sky (the envmap scene's) to this .exr file and exit.
     #[arg(long, value_name = "PATH")]
     generate_sky: Option<PathBuf>,
@@ -107,6 +111,11 @@ fn run(cli: Cli) -> Result<(), String> {
     }
     if cli.report {
         return pathtracer::report::write_report(&pathtracer::report::ReportConfig::full());
+    }
+    if cli.error_spectra {
+        return pathtracer::report::write_error_spectra_report(
+            &pathtracer::report::ReportConfig::full(),
+        );
     }
     if let Some(budget) = cli.time_budget
         && !(budget.is_finite() && budget > 0.0)

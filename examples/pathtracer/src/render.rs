@@ -14,7 +14,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::time::Instant;
 use vzorek::sampler::{
-    Halton, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
+    Halton, Hammersley, Independent, LatinHypercube, Lattice, Sampler, Sobol, Stratified, ZSobol,
 };
 
 /// The samplers of `vzorek::sampler`, by command-line name.
@@ -32,17 +32,23 @@ pub enum SamplerKind {
     Hammersley,
     /// Owen-scrambled Sobol.
     Sobol,
+    /// Z-order Sobol: blue-noise error across pixels.
+    Zsobol,
+    /// Randomised rank-1 lattice.
+    Lattice,
 }
 
 impl SamplerKind {
     /// Every sampler, for reports and tests.
-    pub const ALL: [SamplerKind; 6] = [
+    pub const ALL: [SamplerKind; 8] = [
         SamplerKind::Independent,
         SamplerKind::Stratified,
         SamplerKind::Lhs,
         SamplerKind::Halton,
         SamplerKind::Hammersley,
         SamplerKind::Sobol,
+        SamplerKind::Zsobol,
+        SamplerKind::Lattice,
     ];
 
     /// Its command-line name.
@@ -54,6 +60,8 @@ impl SamplerKind {
             SamplerKind::Halton => "halton",
             SamplerKind::Hammersley => "hammersley",
             SamplerKind::Sobol => "sobol",
+            SamplerKind::Zsobol => "zsobol",
+            SamplerKind::Lattice => "lattice",
         }
     }
 }
@@ -136,6 +144,15 @@ pub fn render(
         SamplerKind::Sobol => {
             render_with(world, camera, options, Sobol::new(spp, seed).map_err(why)?)
         }
+        SamplerKind::Zsobol => {
+            render_with(world, camera, options, ZSobol::new(spp, seed).map_err(why)?)
+        }
+        SamplerKind::Lattice => render_with(
+            world,
+            camera,
+            options,
+            Lattice::new(spp, seed).map_err(why)?,
+        ),
     })
 }
 

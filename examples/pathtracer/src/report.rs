@@ -1,7 +1,8 @@
 //! Report mode (`pathtracer --report`): renders the Cornell box and the env-map scene into
 //! `docs/`, and measures RMSE against a high-spp reference for every sampler at 1, 2, 4, …
 //! spp, plotted log-log in `docs/pt-convergence.png` (with the ideal N^-1/2 slope drawn) and
-//! printed as a table.
+//! printed as a table; and the error images at 1 and 4 spp of independent, Sobol and ZSobol
+//! with their radially averaged power spectra, `docs/pt-error-spectra.png`.
 
 use crate::image_io::{RgbImage, write_image, write_png_bytes};
 use crate::integrator::PathSettings;
@@ -147,6 +148,8 @@ pub fn write_report(config: &ReportConfig) -> Result<(), String> {
         [31, 119, 180],
         [255, 127, 14],
         [148, 103, 189],
+        [23, 190, 207],
+        [140, 86, 75],
     ];
     let mut series: Vec<Series> = table
         .iter()
@@ -191,7 +194,39 @@ pub fn write_report(config: &ReportConfig) -> Result<(), String> {
         }
         println!(" {:.2} |", slope(row));
     }
-    Ok(())
+    crate::error_spectrum::write_error_spectra(
+        &job,
+        &reference.image,
+        &config.out_dir.join("pt-error-spectra.png"),
+    )
+}
+
+/// Only the error-spectra picture of the report (`pathtracer --error-spectra`): the
+/// reference and the six low-spp renders at the study's resolution.
+pub fn write_error_spectra_report(config: &ReportConfig) -> Result<(), String> {
+    let size = config.convergence_size;
+    let job = load_job(
+        &scenes_dir().join("cornell-box.json"),
+        Some(size),
+        Some(size),
+    )
+    .map_err(|e| e.to_string())?;
+    let reference = render(
+        &job.world,
+        &job.camera,
+        &options(
+            &job,
+            config.reference_spp,
+            SamplerKind::Independent,
+            9999,
+            true,
+        ),
+    )?;
+    crate::error_spectrum::write_error_spectra(
+        &job,
+        &reference.image,
+        &config.out_dir.join("pt-error-spectra.png"),
+    )
 }
 
 /// Least-squares slope of log RMSE against log spp.
