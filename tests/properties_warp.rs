@@ -256,3 +256,79 @@ proptest! {
         prop_assert!((back - u).abs().max_element() <= 1e-5, "{u} -> {back}");
     }
 }
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// The analytic 1D/2D family: for any parameters and any `u`, a sample is finite and has
+    /// a positive, finite pdf (pdfs are 0 outside their domains, so it is inside), pdfs of
+    /// any point are finite densities, and inverses land in [0, 1).
+    #[test]
+    fn analytic_family_warps_are_total_for_any_input(
+        a in support::any_f32(),
+        b in support::any_f32(),
+        c in support::any_f32(),
+        u in any_vec2(),
+    ) {
+        let x = u.x;
+        for (name, sample, pdf, invert) in [
+            ("linear", sample_linear(a, b, x), pdf_linear(a, b, sample_linear(a, b, x)), invert_linear(a, b, x)),
+            ("tent", sample_tent(a, x), pdf_tent(a, sample_tent(a, x)), invert_tent(a, x)),
+            ("exponential", sample_exponential(a, x), pdf_exponential(a, sample_exponential(a, x)), invert_exponential(a, x)),
+            ("trimmed exponential", sample_trimmed_exponential(a, b, x), pdf_trimmed_exponential(a, b, sample_trimmed_exponential(a, b, x)), invert_trimmed_exponential(a, b, x)),
+            ("normal", sample_normal(a, b, x), pdf_normal(a, b, sample_normal(a, b, x)), invert_normal(a, b, x)),
+            ("logistic", sample_logistic(a, x), pdf_logistic(a, sample_logistic(a, x)), invert_logistic(a, x)),
+            ("trimmed logistic", sample_trimmed_logistic(a, b, c, x), pdf_trimmed_logistic(a, b, c, sample_trimmed_logistic(a, b, c, x)), invert_trimmed_logistic(a, b, c, x)),
+            ("smoothstep", sample_smoothstep(a, b, x), pdf_smoothstep(a, b, sample_smoothstep(a, b, x)), invert_smoothstep(a, b, x)),
+            ("wavelength", sample_visible_wavelength(x), pdf_visible_wavelength(sample_visible_wavelength(x)), invert_visible_wavelength(x)),
+        ] {
+            prop_assert!(sample.is_finite(), "{name}: {sample}");
+            assert_positive_density(pdf, name);
+            assert_unit_interval(invert, name);
+        }
+        for pdf in [pdf_linear(a, b, c), pdf_tent(a, c), pdf_exponential(a, c), pdf_normal(a, b, c),
+                    pdf_logistic(a, c), pdf_trimmed_logistic(a, b, c, u.y), pdf_smoothstep(a, b, c),
+                    pdf_visible_wavelength(c), pdf_henyey_greenstein(a, c)] {
+            assert_density(pdf, "analytic family pdf");
+        }
+        let w = [a, b, c, u.y];
+        let p = sample_bilinear(w, u);
+        prop_assert!((0.0..1.0).contains(&p.x) && (0.0..1.0).contains(&p.y), "bilinear {w:?} {u} -> {p}");
+        assert_positive_density(pdf_bilinear(w, p), "bilinear");
+        let back = invert_bilinear(w, Vec2::new(b, c));
+        assert_unit_interval(back.x, "invert bilinear");
+        assert_unit_interval(back.y, "invert bilinear");
+        let d = sample_henyey_greenstein(a, u);
+        assert_unit_length(d, 2e-6, "Henyey–Greenstein");
+        assert_positive_density(pdf_henyey_greenstein(a, d.z), "Henyey–Greenstein");
+        let d = sample_von_mises_fisher(a, u);
+        assert_unit_length(d, 2e-6, "von Mises–Fisher");
+        assert_positive_density(pdf_von_mises_fisher(a, d), "von Mises–Fisher");
+    }
+
+    #[test]
+    fn analytic_family_warps_invert_within_1e5(
+        u in unit_vec2(),
+        a in 0.0f32..10.0,
+        b in 0.0f32..10.0,
+        g in -0.99f32..0.99,
+        kappa in prop_oneof![Just(0.0f32), Just(1e-6), Just(1e6), 0.0f32..1000.0],
+    ) {
+        prop_assume!((1e-4..=1.0 - 1e-4).contains(&u.x) && (1e-4..=1.0 - 1e-4).contains(&u.y));
+        let x = u.x;
+        for (name, back) in [
+            ("linear", invert_linear(a, b, sample_linear(a, b, x))),
+            ("tent", invert_tent(a + 0.1, sample_tent(a + 0.1, x))),
+            ("exponential", invert_exponential(a, sample_exponential(a, x))),
+            ("normal", invert_normal(0.0, a + 0.1, sample_normal(0.0, a + 0.1, x))),
+            ("logistic", invert_logistic(a + 0.1, sample_logistic(a + 0.1, x))),
+            ("smoothstep", invert_smoothstep(-a, b + 0.1, sample_smoothstep(-a, b + 0.1, x))),
+        ] {
+            prop_assert!((back - x).abs() <= 1e-5, "{name}: {x} -> {back}");
+        }
+        let back = invert_henyey_greenstein(g, sample_henyey_greenstein(g, u));
+        prop_assert!((back.x - u.x).abs() <= 1e-5 && periodic_distance(back.y, u.y) <= 1e-5, "HG {g}: {u} -> {back}");
+        let back = invert_von_mises_fisher(kappa, sample_von_mises_fisher(kappa, u));
+        prop_assert!((back.x - u.x).abs() <= 1e-5 && periodic_distance(back.y, u.y) <= 1e-5, "vMF {kappa}: {u} -> {back}");
+    }
+}

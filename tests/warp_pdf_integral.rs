@@ -82,3 +82,88 @@ fn direction_pdfs_integrate_to_one_over_the_sphere() {
         assert_unit_integral(&format!("cone {c}"), sphere(&|w| pdf_uniform_cone(w, c)));
     }
 }
+
+/// ∫ pdf over `[lo, hi]` by the midpoint rule with `n` steps (in f64).
+fn integrate_line(pdf: impl Fn(f32) -> f32, lo: f64, hi: f64, n: usize) -> f64 {
+    let h = (hi - lo) / n as f64;
+    (0..n)
+        .map(|i| pdf((lo + (i as f64 + 0.5) * h) as f32) as f64)
+        .sum::<f64>()
+        * h
+}
+
+#[test]
+fn one_dimensional_family_pdfs_integrate_to_one_over_a_line_around_their_support() {
+    let n = 1_000_000;
+    let line = |pdf: &dyn Fn(f32) -> f32, lo: f64, hi: f64| integrate_line(pdf, lo, hi, n);
+    for (a, b) in [(1.0f32, 3.0f32), (0.0, 1.0), (7.0, 0.0), (f32::NAN, -1.0)] {
+        let name = format!("linear({a}, {b})");
+        assert_unit_integral(&name, line(&|x| pdf_linear(a, b, x), -1.0, 2.0));
+    }
+    for r in [1.0f32, 1.0e-3, 300.0] {
+        let r64 = r as f64;
+        let name = format!("tent {r}");
+        assert_unit_integral(&name, line(&|x| pdf_tent(r, x), -2.0 * r64, 2.0 * r64));
+    }
+    for rate in [1.0f32, 0.02, 40.0] {
+        let span = 40.0 / rate as f64;
+        let name = format!("exponential {rate}");
+        assert_unit_integral(&name, line(&|x| pdf_exponential(rate, x), -1.0, span));
+        let x_max = 1.5 / rate;
+        let name = format!("trimmed exponential {rate}");
+        let pdf = |x| pdf_trimmed_exponential(rate, x_max, x);
+        assert_unit_integral(&name, line(&pdf, -1.0, 2.0 * x_max as f64));
+    }
+    for (mean, sigma) in [(0.0f32, 1.0f32), (5.0, 0.1), (-2.0, 30.0)] {
+        let (m, s) = (mean as f64, sigma as f64);
+        let name = format!("normal({mean}, {sigma})");
+        let pdf = |x| pdf_normal(mean, sigma, x);
+        assert_unit_integral(&name, line(&pdf, m - 12.0 * s, m + 12.0 * s));
+    }
+    for s in [1.0f32, 0.01] {
+        let s64 = s as f64;
+        let name = format!("logistic {s}");
+        assert_unit_integral(
+            &name,
+            line(&|x| pdf_logistic(s, x), -60.0 * s64, 60.0 * s64),
+        );
+    }
+    for (s, a, b) in [
+        (0.5f32, -1.0f32, 2.0f32),
+        (1.0, 0.1, 0.2),
+        (1.0, 60.0, 62.0),
+    ] {
+        let name = format!("trimmed logistic {s} [{a}, {b}]");
+        let pdf = |x| pdf_trimmed_logistic(s, a, b, x);
+        assert_unit_integral(&name, line(&pdf, a as f64 - 1.0, b as f64 + 1.0));
+    }
+    for (a, b) in [(0.0f32, 1.0f32), (-10.0, 10.0), (3.0, 2.0)] {
+        let name = format!("smoothstep [{a}, {b}]");
+        let pdf = |x| pdf_smoothstep(a, b, x);
+        assert_unit_integral(&name, line(&pdf, -11.0, 11.0));
+    }
+    let name = "visible wavelengths";
+    assert_unit_integral(name, line(&pdf_visible_wavelength, 300.0, 900.0));
+}
+
+#[test]
+fn bilinear_pdf_integrates_to_one_over_the_plane() {
+    for w in [[1.0f32, 2.0, 3.0, 4.0], [0.0, 0.0, 0.0, 1.0], [0.0; 4]] {
+        // The plane square [−1, 1]² holds the unit square; the pdf is 0 outside it.
+        let pdf = |p: Vec2| pdf_bilinear(w, p);
+        assert_unit_integral(&format!("bilinear {w:?}"), integrate_plane(pdf, 4000));
+    }
+}
+
+#[test]
+fn phase_and_lobe_pdfs_integrate_to_one_over_the_sphere() {
+    let sphere = |pdf: &dyn Fn(Vec3) -> f32| integrate_sphere(pdf, 200_000, 8);
+    for g in [0.0f32, 0.5, -0.5, 0.9, -0.9, 0.99, 0.999, 1.0e-4] {
+        let name = format!("Henyey–Greenstein {g}");
+        assert_unit_integral(&name, sphere(&|w| pdf_henyey_greenstein(g, w.z)));
+    }
+    for kappa in [0.0f32, 1.0e-10, 1.0, 10.0, 1.0e3, 1.0e5, 1.0e6] {
+        let name = format!("von Mises–Fisher {kappa}");
+        assert_unit_integral(&name, sphere(&|w| pdf_von_mises_fisher(kappa, w)));
+    }
+}

@@ -1,7 +1,8 @@
-//! Warps from the unit square to disks, hemispheres, spheres, cones, triangles and lobes.
+//! Warps from the unit interval and square to disks, hemispheres, spheres, cones, triangles
+//! and lobes, and the analytic 1D/2D densities a renderer meets next.
 //!
 //! Every warp is a trio, side by side in one file: `sample_X(u)` maps a point of the unit
-//! square to the domain, `pdf_X(x)` is the density of the result in the measure the caller
+//! interval or square to the domain, `pdf_X(x)` is the density of the result in the measure the caller
 //! integrates against (area for disks and triangles, solid angle for directions), and
 //! `invert_X(x)` maps a point of the domain back to the `u` that produces it.
 //!
@@ -13,6 +14,24 @@
 //! | [`cone`] | [`sample_uniform_cone`] | solid angle |
 //! | [`phong_lobe`] | [`sample_phong_lobe`] | solid angle |
 //! | [`triangle`] | [`sample_uniform_triangle`] | area of the reference triangle |
+//! | [`henyey_greenstein`] | [`sample_henyey_greenstein`] (phase function about `+z`) | solid angle |
+//! | [`von_mises_fisher`] | [`sample_von_mises_fisher`] (spherical Gaussian about `+z`) | solid angle |
+//! | [`linear`] | [`sample_linear`] on `[0, 1]`, [`sample_bilinear`] on `[0, 1]²` | length, area |
+//! | [`tent`] | [`sample_tent`] on `[−r, r]` | length |
+//! | [`exponential`] | [`sample_exponential`], [`sample_trimmed_exponential`] on `[0, x_max]` | length |
+//! | [`normal`] | [`sample_normal`] (inverse CDF: invertible, takes QMC points) | length |
+//! | [`logistic`] | [`sample_logistic`], [`sample_trimmed_logistic`] on `[a, b]` | length |
+//! | [`smoothstep`] | [`sample_smoothstep`] on `[a, b]` | length |
+//! | [`wavelength`] | [`sample_visible_wavelength`], nm on `[360, 830]` | nm |
+//!
+//! The 1D warps take their parameters first (`sample_linear(a, b, u)`, as the names of the
+//! issue that asked for them). Their parameters are free, so each clamps them as its module
+//! documents, never returning NaN: scales and rates into `[SCALE_MIN, SCALE_MAX]`
+//! (`10⁻³⁰ … 10³⁰`), interval bounds into `±2¹²⁶` (NaN → the far end, reversed bounds swapped,
+//! a zero width widened to `2⁻²⁰` of the bounds), weights NaN/negative → 0 with all-zero
+//! → uniform. Where the density is 0 at an end of the domain (linear with `a = 0`, tent,
+//! smoothstep), or the inverse CDF is infinite there (normal, logistic), `u` is first raised
+//! to `2⁻²⁴`, so a sample always has a positive, finite pdf.
 //!
 //! ## The contract at the edges
 //!
@@ -32,32 +51,74 @@
 //!
 //! ## Adding a warp
 //!
-//! A new warp goes in its own file here (or next to its family), as a `sample_`/`pdf_`/
-//! `invert_` trio whose doc comments state the formulas, with a runnable example each. It is
-//! re-exported below, gets a row in the table above, a χ² test in `tests/chi2_warps.rs`, a
-//! round trip in `tests/warp_round_trip.rs`, a pdf integral in `tests/warp_pdf_integral.rs`,
-//! special floats in `tests/warp_special_floats.rs` and golden bits in `tests/warp_golden.rs`.
+//! A new warp goes in its own file here (or next to its family: one file per family, each
+//! under ~600 lines), as a `sample_`/`pdf_`/`invert_` trio whose doc comments state the
+//! formula, its source (paper, PBRT, Mitsuba) and the clamps of its parameters, with a
+//! runnable example each. Parameter clamps shared by several families live in
+//! `parameter.rs`. The warp is re-exported below, gets a row in the table above, a χ² test
+//! and a wrong-pdf fixture that must fail (`tests/chi2_warps.rs` for directions and the
+//! plane, `tests/chi2_warp_family.rs` for the 1D family), a round trip in
+//! `tests/warp_round_trip.rs` (or `tests/warp_family_round_trip.rs`), a pdf integral in
+//! `tests/warp_pdf_integral.rs`, special floats in `tests/warp_special_floats.rs` and
+//! `tests/properties_warp.rs`, a fuzz target in `fuzz/`, golden values in
+//! `examples/golden/src/warp*.rs`, and a criterion group against its peers in `benches/`.
 
 pub mod cone;
 pub mod disk;
+pub mod exponential;
 pub mod hemisphere;
+pub mod henyey_greenstein;
+pub mod linear;
+pub mod logistic;
+pub mod normal;
+mod parameter;
 pub mod phong_lobe;
+pub mod smoothstep;
 pub mod sphere;
+pub mod tent;
 pub mod triangle;
+pub mod von_mises_fisher;
+pub mod wavelength;
 
 pub use cone::{invert_uniform_cone, pdf_uniform_cone, sample_uniform_cone};
 pub use disk::{
     invert_uniform_disk_concentric, invert_uniform_disk_polar, pdf_uniform_disk,
     sample_uniform_disk_concentric, sample_uniform_disk_polar,
 };
+pub use exponential::{
+    invert_exponential, invert_trimmed_exponential, pdf_exponential, pdf_trimmed_exponential,
+    sample_exponential, sample_trimmed_exponential,
+};
 pub use hemisphere::{
     invert_cosine_hemisphere, invert_cosine_hemisphere_polar, invert_uniform_hemisphere,
     pdf_cosine_hemisphere, pdf_uniform_hemisphere, sample_cosine_hemisphere,
     sample_cosine_hemisphere_polar, sample_uniform_hemisphere,
 };
+pub use henyey_greenstein::{
+    invert_henyey_greenstein, pdf_henyey_greenstein, sample_henyey_greenstein,
+};
+pub use linear::{
+    invert_bilinear, invert_linear, pdf_bilinear, pdf_linear, sample_bilinear, sample_linear,
+};
+pub use logistic::{
+    invert_logistic, invert_trimmed_logistic, pdf_logistic, pdf_trimmed_logistic, sample_logistic,
+    sample_trimmed_logistic,
+};
+pub use normal::{invert_normal, pdf_normal, sample_normal};
+pub use parameter::{BOUND_MAX, SCALE_MAX, SCALE_MIN};
 pub use phong_lobe::{PHONG_EXPONENT_MAX, invert_phong_lobe, pdf_phong_lobe, sample_phong_lobe};
+pub use smoothstep::{invert_smoothstep, pdf_smoothstep, sample_smoothstep};
 pub use sphere::{invert_uniform_sphere, pdf_uniform_sphere, sample_uniform_sphere};
+pub use tent::{invert_tent, pdf_tent, sample_tent};
 pub use triangle::{invert_uniform_triangle, pdf_uniform_triangle, sample_uniform_triangle};
+pub use von_mises_fisher::{
+    VON_MISES_FISHER_KAPPA_MAX, invert_von_mises_fisher, pdf_von_mises_fisher,
+    sample_von_mises_fisher,
+};
+pub use wavelength::{
+    VISIBLE_WAVELENGTH_MAX, VISIBLE_WAVELENGTH_MIN, invert_visible_wavelength,
+    pdf_visible_wavelength, sample_visible_wavelength,
+};
 
 use glam::{Vec2, Vec3};
 

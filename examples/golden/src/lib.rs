@@ -15,7 +15,9 @@
 //! special functions; the `libm` functions the library calls and glam's normalisation;
 //! radical inverses in bases 2…8161 (plain, `f32`/`f64`/`u64`, inverse), digit-permuted
 //! and Owen-scrambled radical inverses, Halton points and the scrambles; every warp trio
-//! (`sample_*`, `pdf_*`, `invert_*`) and the shading frame; Discrete1D, Discrete2D, the
+//! (`sample_*`, `pdf_*`, `invert_*`) and the shading frame; the analytic warp family
+//! (linear, bilinear, tent, exponential, normal, logistic, smoothstep, wavelengths,
+//! Henyey–Greenstein, von Mises–Fisher); Discrete1D, Discrete2D, the
 //! piecewise-constant densities and EnvMap (sample, pmf/pdf, invert); Halton, Hammersley
 //! and Sobol points and the stream of every `Sampler`; Phong (sample under each
 //! `Selection`, eval, pdf, albedo); strata, Latin hypercubes, shuffles, star
@@ -39,6 +41,7 @@ mod inputs;
 mod qmc;
 mod sampler;
 mod warp;
+mod warp_family;
 
 pub use check::{CheckError, check, check_values};
 pub use inputs::{UNIT_BITS, UNIT_F32, unit_pairs};
@@ -57,6 +60,7 @@ pub fn for_each_value(mut sink: impl FnMut(&'static str, u32)) {
     foundation::emit(&mut out);
     qmc::emit(&mut out);
     warp::emit(&mut out);
+    warp_family::emit(&mut out);
     distribution::emit(&mut out);
     sampler::emit(&mut out);
     brdf::emit(&mut out);

@@ -1,0 +1,127 @@
+//! The analytic warp family (linear, bilinear, tent, exponential and trimmed, normal,
+//! logistic and trimmed, smoothstep, visible wavelengths, Henyey–Greenstein, von
+//! Mises–Fisher), one shared target: for any parameters and any `u`, samples are finite with
+//! a positive finite pdf (pdfs are 0 outside their domains), pdfs of any point are finite
+//! and ≥ 0, inverses land in [0, 1); with sensible parameters and `u` away from the ends,
+//! `invert(sample(u)) ≈ u` within 1e-5.
+#![no_main]
+
+use arbitrary::{Result, Unstructured};
+use glam::{Vec2, Vec3};
+use libfuzzer_sys::fuzz_target;
+use vzorek::warp::*;
+use vzorek_fuzz::{
+    DirectionWarp, WARP_ROUND_TRIP_TOLERANCE, any_direction, any_f32, any_vec2,
+    assert_positive_density, assert_unit_interval, check_direction_warp, unit_vec2,
+};
+
+fuzz_target!(|data: &[u8]| {
+    let _ = run(&mut Unstructured::new(data));
+});
+
+/// A parameter: any float half the time (with `sensible = false`), otherwise one in
+/// `[0.1, 10]` (positive scales, rates, weights, bounds).
+fn parameter(u: &mut Unstructured) -> Result<(f32, bool)> {
+    if u.arbitrary()? {
+        Ok((any_f32(u)?, false))
+    } else {
+        Ok((0.1 + 9.9 * vzorek::fixed::to_f32(u.arbitrary()?), true))
+    }
+}
+
+type Warp1D<'a> = (&'static str, &'a dyn Fn(f32) -> f32, &'a dyn Fn(f32) -> f32, &'a dyn Fn(f32) -> f32);
+
+fn check_1d(warp: Warp1D, any_u: f32, unit_u: f32, any_x: f32, invertible: bool) {
+    let (name, sample, pdf, invert) = warp;
+    let x = sample(any_u);
+    assert!(x.is_finite(), "{name}({any_u}) = {x}");
+    assert_positive_density(pdf(x), name, &(any_u, x));
+    assert_unit_interval(invert(x), name, &x);
+    let density = pdf(any_x);
+    assert!(density.is_finite() && density >= 0.0, "{name} pdf({any_x}) = {density}");
+    assert_unit_interval(invert(any_x), name, &any_x);
+    if invertible && (1.0e-4..=1.0 - 1.0e-4).contains(&unit_u) {
+        let back = invert(sample(unit_u));
+        assert!(
+            (back - unit_u).abs() <= WARP_ROUND_TRIP_TOLERANCE,
+            "{name}: invert(sample({unit_u})) = {back}"
+        );
+    }
+}
+
+fn run(u: &mut Unstructured) -> Result<()> {
+    let (a, a_ok) = parameter(u)?;
+    let (b, b_ok) = parameter(u)?;
+    let (c, c_ok) = parameter(u)?;
+    let (any_u, unit_u, any_w) = (any_vec2(u)?, unit_vec2(u)?, any_direction(u)?);
+    let any_x = any_f32(u)?;
+    let ok = a_ok && b_ok && c_ok;
+    match u.int_in_range(0u8..=11)? {
+        0 => check_1d(("linear", &|v| sample_linear(a, b, v), &|x| pdf_linear(a, b, x), &|x| invert_linear(a, b, x)), any_u.x, unit_u.x, any_x, ok),
+        1 => check_1d(("tent", &|v| sample_tent(a, v), &|x| pdf_tent(a, x), &|x| invert_tent(a, x)), any_u.x, unit_u.x, any_x, ok),
+        2 => check_1d(("exponential", &|v| sample_exponential(a, v), &|x| pdf_exponential(a, x), &|x| invert_exponential(a, x)), any_u.x, unit_u.x, any_x, ok),
+        3 => check_1d(("trimmed exponential", &|v| sample_trimmed_exponential(a, b, v), &|x| pdf_trimmed_exponential(a, b, x), &|x| invert_trimmed_exponential(a, b, x)), any_u.x, unit_u.x, any_x, ok),
+        // Bounds: a sensible σ and mean in [0.1, 10] keep the f32 spacing of x below σ·10⁻⁵.
+        4 => check_1d(("normal", &|v| sample_normal(a, b, v), &|x| pdf_normal(a, b, x), &|x| invert_normal(a, b, x)), any_u.x, unit_u.x, any_x, ok),
+        5 => check_1d(("logistic", &|v| sample_logistic(a, v), &|x| pdf_logistic(a, x), &|x| invert_logistic(a, x)), any_u.x, unit_u.x, any_x, ok),
+        6 => {
+            let (lo, hi) = (-b, c);
+            check_1d(("trimmed logistic", &|v| sample_trimmed_logistic(a, lo, hi, v), &|x| pdf_trimmed_logistic(a, lo, hi, x), &|x| invert_trimmed_logistic(a, lo, hi, x)), any_u.x, unit_u.x, any_x, ok)
+        }
+        7 => check_1d(("smoothstep", &|v| sample_smoothstep(-a, b, v), &|x| pdf_smoothstep(-a, b, x), &|x| invert_smoothstep(-a, b, x)), any_u.x, unit_u.x, any_x, ok),
+        8 => check_1d(("visible wavelength", &sample_visible_wavelength, &pdf_visible_wavelength, &invert_visible_wavelength), any_u.x, unit_u.x, any_x, true),
+        9 => {
+            let w = [a, b, c, any_x];
+            let p = sample_bilinear(w, any_u);
+            assert!((0.0..1.0).contains(&p.x) && (0.0..1.0).contains(&p.y), "bilinear {w:?} {any_u} = {p}");
+            assert_positive_density(pdf_bilinear(w, p), "bilinear", &(w, any_u, p));
+            let density = pdf_bilinear(w, any_u);
+            assert!(density.is_finite() && density >= 0.0, "bilinear pdf {w:?} {any_u} = {density}");
+            let back = invert_bilinear(w, any_u);
+            assert_unit_interval(back.x, "invert bilinear", &(w, any_u));
+            assert_unit_interval(back.y, "invert bilinear", &(w, any_u));
+            let w = [a, b, c, 1.0];
+            if ok && (unit_u - Vec2::splat(0.5)).abs().max_element() <= 0.5 - 1.0e-4 {
+                let back = invert_bilinear(w, sample_bilinear(w, unit_u));
+                assert!((back - unit_u).abs().max_element() <= WARP_ROUND_TRIP_TOLERANCE, "bilinear {w:?}: {unit_u} -> {back}");
+            }
+        }
+        10 => {
+            // g in (−1, 1) from the sensible parameter; any float otherwise.
+            let g = if a_ok { a / 10.0 - 0.5 } else { a };
+            check_direction_warp(
+                &DirectionWarp {
+                    name: "Henyey–Greenstein",
+                    sample: &|v: Vec2| sample_henyey_greenstein(g, v),
+                    pdf: &|w: Vec3| pdf_henyey_greenstein(g, w.z),
+                    invert: &|w: Vec3| invert_henyey_greenstein(g, w),
+                    in_domain: &|_| true,
+                    invertible_at: &|v: Vec2| a_ok && (1.0e-4..=1.0 - 1.0e-4).contains(&v.x),
+                    periodic: [false, true],
+                },
+                any_u,
+                unit_u,
+                any_w,
+            );
+        }
+        _ => {
+            // κ up to 10⁸ from the sensible parameter; any float otherwise.
+            let kappa = if a_ok { libm::powf(10.0, a - 2.0) } else { a };
+            check_direction_warp(
+                &DirectionWarp {
+                    name: "von Mises–Fisher",
+                    sample: &|v: Vec2| sample_von_mises_fisher(kappa, v),
+                    pdf: &|w: Vec3| pdf_von_mises_fisher(kappa, w),
+                    invert: &|w: Vec3| invert_von_mises_fisher(kappa, w),
+                    in_domain: &|_| true,
+                    invertible_at: &|v: Vec2| a_ok && (1.0e-4..=1.0 - 1.0e-4).contains(&v.x),
+                    periodic: [false, true],
+                },
+                any_u,
+                unit_u,
+                any_w,
+            );
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,175 @@
+//! Linear densities: on `[0, 1]` proportional to `lerp(a, b, x) = (1 − x)·a + x·b`, and on
+//! `[0, 1]²` proportional to the bilinear interpolation of four corner weights.
+//!
+//! Formulas as in PBRT-v4 (`util/sampling.h`, `SampleLinear`, `SampleBilinear`): the linear
+//! inverse CDF in its rationalized form `x = u(a + b) / (a + √((1 − u)a² + u b²))`, which has
+//! no cancellation anywhere on `[0, 1]` and needs no special case for `a = b`; the bilinear
+//! density sampled as the linear marginal of `y` followed by the linear conditional of `x`.
+//!
+//! Weights: NaN and negative weights count as 0; all-zero weights give the uniform density;
+//! infinite weights take all the mass (an infinite weight counts as 1, the others as 0);
+//! weights whose largest value is outside `[10⁻¹⁸, 10¹⁸]` are rescaled so that it is 1
+//! (the density depends only on their ratios, and the squares must not overflow or vanish).
+
+use glam::Vec2;
+
+use super::parameter::unit_away_from_zero;
+use crate::fixed::{ONE_MINUS_EPSILON, clamp_unit};
+
+const WEIGHT_MIN: f32 = 1.0e-18;
+const WEIGHT_MAX: f32 = 1.0e18;
+
+/// The weights the linear density uses (see the module documentation).
+#[inline]
+fn linear_weights(a: f32, b: f32) -> (f32, f32) {
+    let largest = a.max(b);
+    if a >= 0.0 && b >= 0.0 && (WEIGHT_MIN..=WEIGHT_MAX).contains(&largest) {
+        return (a, b);
+    }
+    let [a, b] = sanitized_weights([a, b]);
+    (a, b)
+}
+
+/// Weights with NaN/negatives → 0, infinities → 1 (others 0), all-zero → all 1, and the
+/// largest rescaled to 1 when it is outside `[WEIGHT_MIN, WEIGHT_MAX]`.
+fn sanitized_weights<const N: usize>(w: [f32; N]) -> [f32; N] {
+    let w = w.map(|x| if x > 0.0 { x } else { 0.0 });
+    if w.contains(&f32::INFINITY) {
+        return w.map(|x| if x == f32::INFINITY { 1.0 } else { 0.0 });
+    }
+    let largest = w.iter().fold(0.0f32, |m, &x| m.max(x));
+    if largest == 0.0 {
+        [1.0; N]
+    } else if (WEIGHT_MIN..=WEIGHT_MAX).contains(&largest) {
+        w
+    } else {
+        w.map(|x| x / largest)
+    }
+}
+
+/// `(1 − t)·a + t·b`.
+#[inline]
+fn lerp(t: f32, a: f32, b: f32) -> f32 {
+    (1.0 - t) * a + t * b
+}
+
+/// A point of `[0, 1)` with density `p(x) = 2·lerp(a, b, x) / (a + b)`:
+/// `x = u(a + b) / (a + √((1 − u)a² + u b²))` (PBRT-v4's `SampleLinear`, the inverse of the
+/// CDF `F(x) = x(a(2 − x) + b x)/(a + b)` rationalized so that it never cancels).
+///
+/// `u` is clamped into `[2⁻²⁴, 1 − 2⁻²⁴]`, so that `x > 0` even for `a = 0` (where
+/// `p(0) = 0`), and the result is at most [`ONE_MINUS_EPSILON`]; weights as in the
+/// [module documentation](self).
+///
+/// ```
+/// use vzorek::warp::{invert_linear, pdf_linear, sample_linear};
+/// let x = sample_linear(0.0, 1.0, 0.25); // p(x) = 2x, F(x) = x², x = √u
+/// assert!((x - 0.5).abs() < 1e-6);
+/// assert!((pdf_linear(0.0, 1.0, x) - 1.0).abs() < 1e-6);
+/// assert!((invert_linear(0.0, 1.0, x) - 0.25).abs() < 1e-6);
+/// assert_eq!(sample_linear(3.0, 3.0, 0.5), 0.5); // equal weights: uniform
+/// ```
+#[inline]
+pub fn sample_linear(a: f32, b: f32, u: f32) -> f32 {
+    let (a, b) = linear_weights(a, b);
+    let u = unit_away_from_zero(u);
+    let x = u * (a + b) / (a + libm::sqrtf(lerp(u, a * a, b * b)));
+    x.min(ONE_MINUS_EPSILON)
+}
+
+/// The density of [`sample_linear`]: `2·lerp(a, b, x) / (a + b)` on `[0, 1]`, 0 outside it
+/// and for NaN.
+///
+/// ```
+/// use vzorek::warp::pdf_linear;
+/// assert_eq!(pdf_linear(1.0, 3.0, 0.5), 1.0);
+/// assert_eq!(pdf_linear(1.0, 3.0, 0.0), 0.5);
+/// assert_eq!(pdf_linear(1.0, 3.0, 1.5), 0.0);
+/// ```
+#[inline]
+pub fn pdf_linear(a: f32, b: f32, x: f32) -> f32 {
+    if !(0.0..=1.0).contains(&x) {
+        return 0.0;
+    }
+    let (a, b) = linear_weights(a, b);
+    2.0 * lerp(x, a, b) / (a + b)
+}
+
+/// The inverse of [`sample_linear`], the CDF `u = x(a(2 − x) + b x) / (a + b)`, for `x`
+/// clamped into `[0, 1)` (NaN → 0); the result is in `[0, ONE_MINUS_EPSILON]`.
+///
+/// ```
+/// use vzorek::warp::invert_linear;
+/// assert_eq!(invert_linear(1.0, 1.0, 0.3), 0.3);
+/// assert_eq!(invert_linear(0.0, 1.0, 0.5), 0.25);
+/// ```
+#[inline]
+pub fn invert_linear(a: f32, b: f32, x: f32) -> f32 {
+    let (a, b) = linear_weights(a, b);
+    let x = clamp_unit(x);
+    clamp_unit(x * (a * (2.0 - x) + b * x) / (a + b))
+}
+
+/// A point of `[0, 1)²` with density proportional to the bilinear interpolation of the
+/// corner weights `w = [w₀₀, w₁₀, w₀₁, w₁₁]` (`w_xy` is the weight at corner `(x, y)`):
+///
+/// `p(x, y) = 4·((1−x)(1−y)w₀₀ + x(1−y)w₁₀ + (1−x)y w₀₁ + x y w₁₁) / (w₀₀ + w₁₀ + w₀₁ + w₁₁)`.
+///
+/// `y` from `u.y` by the linear marginal with weights `(w₀₀ + w₁₀, w₀₁ + w₁₁)`, then `x` from
+/// `u.x` by the linear conditional with weights `(lerp(y, w₀₀, w₀₁), lerp(y, w₁₀, w₁₁))`
+/// (PBRT-v4's `SampleBilinear`). Weights as in the [module documentation](self).
+///
+/// ```
+/// use glam::Vec2;
+/// use vzorek::warp::{invert_bilinear, pdf_bilinear, sample_bilinear};
+/// let w = [1.0, 2.0, 3.0, 4.0];
+/// let p = sample_bilinear(w, Vec2::new(0.3, 0.6));
+/// assert!((invert_bilinear(w, p) - Vec2::new(0.3, 0.6)).abs().max_element() < 1e-6);
+/// // The density at the centre is the mean weight over the mean weight: 1.
+/// assert!((pdf_bilinear(w, Vec2::splat(0.5)) - 1.0).abs() < 1e-6);
+/// ```
+#[inline]
+pub fn sample_bilinear(w: [f32; 4], u: Vec2) -> Vec2 {
+    let w = sanitized_weights(w);
+    let y = sample_linear(w[0] + w[1], w[2] + w[3], u.y);
+    let x = sample_linear(lerp(y, w[0], w[2]), lerp(y, w[1], w[3]), u.x);
+    Vec2::new(x, y)
+}
+
+/// The density of [`sample_bilinear`] (formula there) on `[0, 1]²`; 0 outside it and for
+/// NaN coordinates.
+///
+/// ```
+/// use glam::Vec2;
+/// use vzorek::warp::pdf_bilinear;
+/// assert_eq!(pdf_bilinear([1.0, 0.0, 0.0, 0.0], Vec2::ZERO), 4.0);
+/// assert_eq!(pdf_bilinear([0.0; 4], Vec2::new(0.2, 0.9)), 1.0); // all zero: uniform
+/// assert_eq!(pdf_bilinear([1.0; 4], Vec2::new(1.5, 0.5)), 0.0);
+/// ```
+#[inline]
+pub fn pdf_bilinear(w: [f32; 4], p: Vec2) -> f32 {
+    if !(0.0..=1.0).contains(&p.x) || !(0.0..=1.0).contains(&p.y) {
+        return 0.0;
+    }
+    let w = sanitized_weights(w);
+    let value = lerp(p.y, lerp(p.x, w[0], w[1]), lerp(p.x, w[2], w[3]));
+    4.0 * value / (w[0] + w[1] + w[2] + w[3])
+}
+
+/// The inverse of [`sample_bilinear`]: `u.y` by the marginal's CDF, `u.x` by the
+/// conditional's at `y` ([`invert_linear`]); `p` is clamped into `[0, 1)²`.
+///
+/// ```
+/// use glam::Vec2;
+/// use vzorek::warp::invert_bilinear;
+/// assert_eq!(invert_bilinear([1.0; 4], Vec2::new(0.25, 0.75)), Vec2::new(0.25, 0.75));
+/// ```
+#[inline]
+pub fn invert_bilinear(w: [f32; 4], p: Vec2) -> Vec2 {
+    let w = sanitized_weights(w);
+    let y = clamp_unit(p.y);
+    Vec2::new(
+        invert_linear(lerp(y, w[0], w[2]), lerp(y, w[1], w[3]), p.x),
+        invert_linear(w[0] + w[1], w[2] + w[3], y),
+    )
+}
