@@ -29,7 +29,12 @@ fn parameter(u: &mut Unstructured) -> Result<(f32, bool)> {
     }
 }
 
-type Warp1D<'a> = (&'static str, &'a dyn Fn(f32) -> f32, &'a dyn Fn(f32) -> f32, &'a dyn Fn(f32) -> f32);
+type Warp1D<'a> = (
+    &'static str,
+    &'a dyn Fn(f32) -> f32,
+    &'a dyn Fn(f32) -> f32,
+    &'a dyn Fn(f32) -> f32,
+);
 
 fn check_1d(warp: Warp1D, any_u: f32, unit_u: f32, any_x: f32, invertible: bool) {
     let (name, sample, pdf, invert) = warp;
@@ -38,7 +43,10 @@ fn check_1d(warp: Warp1D, any_u: f32, unit_u: f32, any_x: f32, invertible: bool)
     assert_positive_density(pdf(x), name, &(any_u, x));
     assert_unit_interval(invert(x), name, &x);
     let density = pdf(any_x);
-    assert!(density.is_finite() && density >= 0.0, "{name} pdf({any_x}) = {density}");
+    assert!(
+        density.is_finite() && density >= 0.0,
+        "{name} pdf({any_x}) = {density}"
+    );
     assert_unit_interval(invert(any_x), name, &any_x);
     if invertible && (1.0e-4..=1.0 - 1.0e-4).contains(&unit_u) {
         let back = invert(sample(unit_u));
@@ -57,37 +65,145 @@ fn run(u: &mut Unstructured) -> Result<()> {
     let any_x = any_f32(u)?;
     let ok = a_ok && b_ok && c_ok;
     match u.int_in_range(0u8..=11)? {
-        0 => check_1d(("linear", &|v| sample_linear(a, b, v), &|x| pdf_linear(a, b, x), &|x| invert_linear(a, b, x)), any_u.x, unit_u.x, any_x, ok),
-        1 => check_1d(("tent", &|v| sample_tent(a, v), &|x| pdf_tent(a, x), &|x| invert_tent(a, x)), any_u.x, unit_u.x, any_x, ok),
-        2 => check_1d(("exponential", &|v| sample_exponential(a, v), &|x| pdf_exponential(a, x), &|x| invert_exponential(a, x)), any_u.x, unit_u.x, any_x, ok),
-        3 => check_1d(("trimmed exponential", &|v| sample_trimmed_exponential(a, b, v), &|x| pdf_trimmed_exponential(a, b, x), &|x| invert_trimmed_exponential(a, b, x)), any_u.x, unit_u.x, any_x, ok),
+        0 => check_1d(
+            (
+                "linear",
+                &|v| sample_linear(a, b, v),
+                &|x| pdf_linear(a, b, x),
+                &|x| invert_linear(a, b, x),
+            ),
+            any_u.x,
+            unit_u.x,
+            any_x,
+            ok,
+        ),
+        1 => check_1d(
+            ("tent", &|v| sample_tent(a, v), &|x| pdf_tent(a, x), &|x| {
+                invert_tent(a, x)
+            }),
+            any_u.x,
+            unit_u.x,
+            any_x,
+            ok,
+        ),
+        2 => check_1d(
+            (
+                "exponential",
+                &|v| sample_exponential(a, v),
+                &|x| pdf_exponential(a, x),
+                &|x| invert_exponential(a, x),
+            ),
+            any_u.x,
+            unit_u.x,
+            any_x,
+            ok,
+        ),
+        3 => check_1d(
+            (
+                "trimmed exponential",
+                &|v| sample_trimmed_exponential(a, b, v),
+                &|x| pdf_trimmed_exponential(a, b, x),
+                &|x| invert_trimmed_exponential(a, b, x),
+            ),
+            any_u.x,
+            unit_u.x,
+            any_x,
+            ok,
+        ),
         // Bounds: a sensible σ and mean in [0.1, 10] keep the f32 spacing of x below σ·10⁻⁵.
-        4 => check_1d(("normal", &|v| sample_normal(a, b, v), &|x| pdf_normal(a, b, x), &|x| invert_normal(a, b, x)), any_u.x, unit_u.x, any_x, ok),
-        5 => check_1d(("logistic", &|v| sample_logistic(a, v), &|x| pdf_logistic(a, x), &|x| invert_logistic(a, x)), any_u.x, unit_u.x, any_x, ok),
+        4 => check_1d(
+            (
+                "normal",
+                &|v| sample_normal(a, b, v),
+                &|x| pdf_normal(a, b, x),
+                &|x| invert_normal(a, b, x),
+            ),
+            any_u.x,
+            unit_u.x,
+            any_x,
+            ok,
+        ),
+        5 => check_1d(
+            (
+                "logistic",
+                &|v| sample_logistic(a, v),
+                &|x| pdf_logistic(a, x),
+                &|x| invert_logistic(a, x),
+            ),
+            any_u.x,
+            unit_u.x,
+            any_x,
+            ok,
+        ),
         6 => {
             let (lo, hi) = (-b, c);
-            check_1d(("trimmed logistic", &|v| sample_trimmed_logistic(a, lo, hi, v), &|x| pdf_trimmed_logistic(a, lo, hi, x), &|x| invert_trimmed_logistic(a, lo, hi, x)), any_u.x, unit_u.x, any_x, ok)
+            check_1d(
+                (
+                    "trimmed logistic",
+                    &|v| sample_trimmed_logistic(a, lo, hi, v),
+                    &|x| pdf_trimmed_logistic(a, lo, hi, x),
+                    &|x| invert_trimmed_logistic(a, lo, hi, x),
+                ),
+                any_u.x,
+                unit_u.x,
+                any_x,
+                ok,
+            )
         }
-        7 => check_1d(("smoothstep", &|v| sample_smoothstep(-a, b, v), &|x| pdf_smoothstep(-a, b, x), &|x| invert_smoothstep(-a, b, x)), any_u.x, unit_u.x, any_x, ok),
-        8 => check_1d(("visible wavelength", &sample_visible_wavelength, &pdf_visible_wavelength, &invert_visible_wavelength), any_u.x, unit_u.x, any_x, true),
+        7 => check_1d(
+            (
+                "smoothstep",
+                &|v| sample_smoothstep(-a, b, v),
+                &|x| pdf_smoothstep(-a, b, x),
+                &|x| invert_smoothstep(-a, b, x),
+            ),
+            any_u.x,
+            unit_u.x,
+            any_x,
+            ok,
+        ),
+        8 => check_1d(
+            (
+                "visible wavelength",
+                &sample_visible_wavelength,
+                &pdf_visible_wavelength,
+                &invert_visible_wavelength,
+            ),
+            any_u.x,
+            unit_u.x,
+            any_x,
+            true,
+        ),
         9 => {
             let w = [a, b, c, any_x];
             let p = sample_bilinear(w, any_u);
-            assert!((0.0..1.0).contains(&p.x) && (0.0..1.0).contains(&p.y), "bilinear {w:?} {any_u} = {p}");
+            assert!(
+                (0.0..1.0).contains(&p.x) && (0.0..1.0).contains(&p.y),
+                "bilinear {w:?} {any_u} = {p}"
+            );
             assert_positive_density(pdf_bilinear(w, p), "bilinear", &(w, any_u, p));
             let density = pdf_bilinear(w, any_u);
-            assert!(density.is_finite() && density >= 0.0, "bilinear pdf {w:?} {any_u} = {density}");
+            assert!(
+                density.is_finite() && density >= 0.0,
+                "bilinear pdf {w:?} {any_u} = {density}"
+            );
             let back = invert_bilinear(w, any_u);
             assert_unit_interval(back.x, "invert bilinear", &(w, any_u));
             assert_unit_interval(back.y, "invert bilinear", &(w, any_u));
             let w = [a, b, c, 1.0];
             if ok && (unit_u - Vec2::splat(0.5)).abs().max_element() <= 0.5 - 1.0e-4 {
                 let back = invert_bilinear(w, sample_bilinear(w, unit_u));
-                assert!((back - unit_u).abs().max_element() <= WARP_ROUND_TRIP_TOLERANCE, "bilinear {w:?}: {unit_u} -> {back}");
+                assert!(
+                    (back - unit_u).abs().max_element() <= WARP_ROUND_TRIP_TOLERANCE,
+                    "bilinear {w:?}: {unit_u} -> {back}"
+                );
             }
         }
         10 => {
-            // g in (−1, 1) from the sensible parameter; any float otherwise.
+            // g in (−0.49, 0.49) from the sensible parameter; any float otherwise. Round trips
+            // keep 10⁻² from the poles: there a direction moves √(K/(1 − u)) per unit of u
+            // (K = (1 − cos θ)/(1 − u), up to ~9 for g = −0.49), so one f32 step of u near 1
+            // moves it by more than the 10⁻⁵ the direction-space check allows.
             let g = if a_ok { a / 10.0 - 0.5 } else { a };
             check_direction_warp(
                 &DirectionWarp {
@@ -96,7 +212,7 @@ fn run(u: &mut Unstructured) -> Result<()> {
                     pdf: &|w: Vec3| pdf_henyey_greenstein(g, w.z),
                     invert: &|w: Vec3| invert_henyey_greenstein(g, w),
                     in_domain: &|_| true,
-                    invertible_at: &|v: Vec2| a_ok && (1.0e-4..=1.0 - 1.0e-4).contains(&v.x),
+                    invertible_at: &|v: Vec2| a_ok && (1.0e-2..=1.0 - 1.0e-2).contains(&v.x),
                     periodic: [false, true],
                 },
                 any_u,
@@ -114,7 +230,7 @@ fn run(u: &mut Unstructured) -> Result<()> {
                     pdf: &|w: Vec3| pdf_von_mises_fisher(kappa, w),
                     invert: &|w: Vec3| invert_von_mises_fisher(kappa, w),
                     in_domain: &|_| true,
-                    invertible_at: &|v: Vec2| a_ok && (1.0e-4..=1.0 - 1.0e-4).contains(&v.x),
+                    invertible_at: &|v: Vec2| a_ok && (1.0e-2..=1.0 - 1.0e-2).contains(&v.x),
                     periodic: [false, true],
                 },
                 any_u,

@@ -4,7 +4,8 @@
 //! Inverse CDFs as in PBRT-v4 (`SampleExponential`, `SampleTrimmedExponential`), written
 //! with `log1p`/`expm1` so that nothing cancels for small `u`, small `λx` or small `λ x_max`:
 //!
-//! * `x = −log1p(−u) / λ`, `u = −expm1(−λx)`;
+//! * `x = −log1p(−u) / λ` (as `−ln(1 − u)` where `1 − u` is exact, e.g. for every `u` on the
+//!   `2⁻²⁴` grid), `u = −expm1(−λx)`;
 //! * trimmed: `x = −log1p(u · expm1(−λ x_max)) / λ`, `u = expm1(−λx) / expm1(−λ x_max)`,
 //!   `p(x) = λ e^{−λx} / (−expm1(−λ x_max))`.
 //!
@@ -38,7 +39,20 @@ fn sanitized_x_max(x_max: f32) -> f32 {
 /// ```
 #[inline]
 pub fn sample_exponential(rate: f32, u: f32) -> f32 {
-    -libm::log1pf(-clamp_unit(u)) / sanitized_scale(rate)
+    -log_one_minus(clamp_unit(u)) / sanitized_scale(rate)
+}
+
+/// `ln(1 − u)` for `u ∈ [0, 1)`: `logf(1 − u)` when `1 − u` is exact (every `u` on the
+/// `2⁻²⁴` grid of [`crate::fixed::to_f32`], and every `u ≥ ½`), where it is as accurate as
+/// `log1pf(−u)` and cheaper; `log1pf(−u)` otherwise.
+#[inline]
+pub(crate) fn log_one_minus(u: f32) -> f32 {
+    let d = 1.0 - u;
+    if 1.0 - d == u {
+        libm::logf(d)
+    } else {
+        libm::log1pf(-u)
+    }
 }
 
 /// The exponential density `λ e^{−λx}` for `x ≥ 0`, 0 for `x < 0` and NaN.
@@ -98,7 +112,15 @@ pub fn sample_trimmed_exponential(rate: f32, x_max: f32, u: f32) -> f32 {
     let x = if rate_x_max < UNIFORM_BELOW {
         u * x_max
     } else {
-        -libm::log1pf(u * libm::expm1f(-rate_x_max)) / rate
+        // ln(1 + y) for y = u·expm1(−λ x_max) ∈ (−1, 0]: logf(1 + y) where 1 + y ≤ ¾ (its
+        // rounding, ≤ 2⁻²⁵, is then below 2⁻²³ of the result), log1pf(y) above.
+        let y = u * libm::expm1f(-rate_x_max);
+        let log = if y < -0.25 {
+            libm::logf(1.0 + y)
+        } else {
+            libm::log1pf(y)
+        };
+        -log / rate
     };
     x.clamp(0.0, x_max)
 }

@@ -19,11 +19,20 @@ use crate::fixed::{ONE_MINUS_EPSILON, clamp_unit};
 const WEIGHT_MIN: f32 = 1.0e-18;
 const WEIGHT_MAX: f32 = 1.0e18;
 
+/// Whether weights need no sanitizing: all non-negative (sign bit clear), finite, at most
+/// `WEIGHT_MAX`, and the largest at least `WEIGHT_MIN`. For non-negative floats the bit
+/// patterns order as the values; a negative weight or NaN has bits above `WEIGHT_MAX`'s.
+#[inline]
+fn weights_are_plain(w: &[f32]) -> bool {
+    let largest = w.iter().fold(0u32, |m, x| m.max(x.to_bits()));
+    // One unsigned comparison for WEIGHT_MIN ≤ largest ≤ WEIGHT_MAX (as bits).
+    largest.wrapping_sub(WEIGHT_MIN.to_bits()) <= WEIGHT_MAX.to_bits() - WEIGHT_MIN.to_bits()
+}
+
 /// The weights the linear density uses (see the module documentation).
 #[inline]
 fn linear_weights(a: f32, b: f32) -> (f32, f32) {
-    let largest = a.max(b);
-    if a >= 0.0 && b >= 0.0 && (WEIGHT_MIN..=WEIGHT_MAX).contains(&largest) {
+    if weights_are_plain(&[a, b]) {
         return (a, b);
     }
     let [a, b] = sanitized_weights([a, b]);
@@ -32,7 +41,16 @@ fn linear_weights(a: f32, b: f32) -> (f32, f32) {
 
 /// Weights with NaN/negatives → 0, infinities → 1 (others 0), all-zero → all 1, and the
 /// largest rescaled to 1 when it is outside `[WEIGHT_MIN, WEIGHT_MAX]`.
+#[inline]
 fn sanitized_weights<const N: usize>(w: [f32; N]) -> [f32; N] {
+    if weights_are_plain(&w) {
+        return w;
+    }
+    sanitized_weights_slow(w)
+}
+
+#[cold]
+fn sanitized_weights_slow<const N: usize>(w: [f32; N]) -> [f32; N] {
     let w = w.map(|x| if x > 0.0 { x } else { 0.0 });
     if w.contains(&f32::INFINITY) {
         return w.map(|x| if x == f32::INFINITY { 1.0 } else { 0.0 });

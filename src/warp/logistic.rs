@@ -3,8 +3,8 @@
 //! `[a, b]`.
 //!
 //! Its CDF is `P(x) = 1/(1 + e^{−x/s})` and its inverse `x = s·ln(u/(1 − u))`, evaluated as
-//! `s·(ln u − log1p(−u))` so that neither tail cancels (PBRT-v4's `SampleLogistic` writes
-//! `−s ln(1/u − 1)`, which loses the digits of `u` near 1).
+//! written: `1 − u` is exact for `u ≥ ½` and nearly so below, so neither tail cancels
+//! (PBRT-v4's `SampleLogistic` writes `−s ln(1/u − 1)`, whose `1/u − 1` cancels near `u = 1`).
 //!
 //! The trimmed density is `p(x) / (P(b) − P(a))` on `[a, b]` (PBRT-v4's
 //! `SampleTrimmedLogistic`: `x = P⁻¹(lerp(u, P(a), P(b)))`). Here the interval is first
@@ -30,7 +30,7 @@ use crate::fixed::clamp_unit;
 /// `e^{−|x|/s}/s` to `f32` precision (their ratio is `(1 + e^{−40})⁻²`).
 const TAIL: f32 = 40.0;
 
-/// A point with the logistic density of scale `s`: `x = s·(ln u − log1p(−u))`.
+/// A point with the logistic density of scale `s`: `x = s·ln(u/(1 − u))`.
 ///
 /// ```
 /// use vzorek::warp::{invert_logistic, pdf_logistic, sample_logistic};
@@ -43,8 +43,15 @@ const TAIL: f32 = 40.0;
 #[inline]
 pub fn sample_logistic(scale: f32, u: f32) -> f32 {
     let s = sanitized_scale(scale);
-    let u = unit_away_from_zero(u);
-    s * (libm::logf(u) - libm::log1pf(-u))
+    s * logit(unit_away_from_zero(u))
+}
+
+/// `ln(u/(1 − u))` for `u ∈ (0, 1)`. `1 − u` is exact for `u ≥ ½` and within `2⁻²⁵` of
+/// itself below, so the quotient is within 1.5 ulp and the logarithm within ~10⁻⁷ absolute:
+/// one `logf` where `ln u − log1p(−u)` would take two.
+#[inline]
+fn logit(u: f32) -> f32 {
+    libm::logf(u / (1.0 - u))
 }
 
 /// The logistic density `e^{−|x|/s} / (s(1 + e^{−|x|/s})²)`; 0 for NaN.
@@ -183,7 +190,7 @@ impl Trimmed {
             Shape::Wide => {
                 let p_lo = cdf(s, lo);
                 let target = p_lo + u * (cdf(s, hi) - p_lo);
-                s * (libm::logf(target) - libm::log1pf(-target))
+                s * logit(target)
             }
         };
         x.clamp(lo, hi)

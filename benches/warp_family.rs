@@ -1,0 +1,578 @@
+//! ns per sample of the analytic warp family, one criterion group per family, each against a
+//! port of PBRT-v4's formula (`util/sampling.h`, `util/math.h`) written here, and the normal
+//! and exponential against `rand_distr`'s `Normal` and `Exp` (which draw from an RNG and do
+//! not invert: `Normal` is the Ziggurat, `Exp` too).
+//!
+//! Two ports of each PBRT formula: with `std` math (what PBRT compiles to on this machine:
+//! glibc's `logf`, `expf`, …, which differ in the last bit between platforms) and with the
+//! `libm` crate (vzorek's bit-identical choice), so the ratio of the formulas and the cost of
+//! bit-identity can be read apart.
+//!
+//! Run: `taskset -c 1 cargo bench --bench warp_family -- --warm-up-time 1 --measurement-time 2`
+//!
+//! Instruction counts: with `WARP_FAMILY_INSTRUCTION_CASE=<group>/<case>` set, the binary
+//! skips criterion and runs that case over `COUNT_POINTS` inputs, so that
+//! `valgrind --tool=callgrind` of a case minus the case `baseline` is the cost of
+//! `COUNT_POINTS` samples; `WARP_FAMILY_INSTRUCTION_CASE=list` prints the names.
+
+// The ports keep pbrt's constants as pbrt writes them.
+#![allow(clippy::excessive_precision)]
+
+use std::hint::black_box;
+
+use criterion::{Criterion, Throughput, criterion_group};
+use glam::{Vec2, Vec3};
+use rand::rngs::SmallRng;
+use rand::{RngExt, SeedableRng};
+use rand_distr::{Distribution, Exp, Normal};
+use vzorek::rng::Pcg32;
+use vzorek::warp::*;
+
+/// Samples per criterion iteration; ns per sample = time / BATCH.
+const BATCH: usize = 16_384;
+/// Inputs per instruction-count run.
+const COUNT_POINTS: usize = 1 << 16;
+
+const ONE_MINUS_EPSILON: f32 = vzorek::ONE_MINUS_EPSILON;
+
+/// PBRT-v4's formulas, ported. `M` is the maths: `Std` or `Libm`.
+mod pbrt {
+    use super::ONE_MINUS_EPSILON;
+    use glam::{Vec2, Vec3};
+
+    pub trait Maths {
+        fn sqrt(x: f32) -> f32;
+        fn ln(x: f32) -> f32;
+        fn exp(x: f32) -> f32;
+        fn atanh(x: f32) -> f32;
+        fn sin_cos(x: f32) -> (f32, f32);
+    }
+    pub struct Std;
+    pub struct Libm;
+    impl Maths for Std {
+        fn sqrt(x: f32) -> f32 {
+            x.sqrt()
+        }
+        fn ln(x: f32) -> f32 {
+            x.ln()
+        }
+        fn exp(x: f32) -> f32 {
+            x.exp()
+        }
+        fn atanh(x: f32) -> f32 {
+            x.atanh()
+        }
+        fn sin_cos(x: f32) -> (f32, f32) {
+            x.sin_cos()
+        }
+    }
+    impl Maths for Libm {
+        fn sqrt(x: f32) -> f32 {
+            libm::sqrtf(x)
+        }
+        fn ln(x: f32) -> f32 {
+            libm::logf(x)
+        }
+        fn exp(x: f32) -> f32 {
+            libm::expf(x)
+        }
+        fn atanh(x: f32) -> f32 {
+            libm::atanhf(x)
+        }
+        fn sin_cos(x: f32) -> (f32, f32) {
+            libm::sincosf(x)
+        }
+    }
+
+    fn lerp(t: f32, a: f32, b: f32) -> f32 {
+        (1.0 - t) * a + t * b
+    }
+
+    /// `SampleLinear`.
+    pub fn linear<M: Maths>(u: f32, a: f32, b: f32) -> f32 {
+        if u == 0.0 && a == 0.0 {
+            return 0.0;
+        }
+        let x = u * (a + b) / (a + M::sqrt(lerp(u, a * a, b * b)));
+        x.min(ONE_MINUS_EPSILON)
+    }
+
+    /// `SampleBilinear`.
+    pub fn bilinear<M: Maths>(u: Vec2, w: [f32; 4]) -> Vec2 {
+        let y = linear::<M>(u.y, w[0] + w[1], w[2] + w[3]);
+        let x = linear::<M>(u.x, lerp(y, w[0], w[2]), lerp(y, w[1], w[3]));
+        Vec2::new(x, y)
+    }
+
+    /// `SampleTent`, with `SampleDiscrete({½, ½}, u, nullptr, &u)` inlined.
+    pub fn tent<M: Maths>(u: f32, r: f32) -> f32 {
+        if u < 0.5 {
+            let u = (u / 0.5).min(ONE_MINUS_EPSILON);
+            -r + r * linear::<M>(u, 0.0, 1.0)
+        } else {
+            let u = ((u - 0.5) / 0.5).min(ONE_MINUS_EPSILON);
+            r * linear::<M>(u, 1.0, 0.0)
+        }
+    }
+
+    /// `SampleExponential`.
+    pub fn exponential<M: Maths>(u: f32, a: f32) -> f32 {
+        -M::ln(1.0 - u) / a
+    }
+
+    /// `SampleTrimmedExponential`.
+    pub fn trimmed_exponential<M: Maths>(u: f32, c: f32, x_max: f32) -> f32 {
+        M::ln(1.0 - u * (1.0 - M::exp(-c * x_max))) / -c
+    }
+
+    /// `ErfInv` (pbrt-v4 `util/math.h`, the CPU path; `FMA` written as multiply-add).
+    pub fn erf_inv<M: Maths>(a: f32) -> f32 {
+        let t = M::ln((1.0 - a * a).max(f32::MIN_POSITIVE));
+        let p = if t.abs() > 6.125 {
+            let mut p = 3.03697567e-10;
+            p = p * t + 2.93243101e-8;
+            p = p * t + 1.22150334e-6;
+            p = p * t + 2.84108955e-5;
+            p = p * t + 3.93552968e-4;
+            p = p * t + 3.02698812e-3;
+            p = p * t + 4.83185798e-3;
+            p = p * t - 2.64646143e-1;
+            p * t + 8.40016484e-1
+        } else {
+            let mut p = 5.43877832e-9;
+            p = p * t + 1.43286059e-7;
+            p = p * t + 1.22775396e-6;
+            p = p * t + 1.12962631e-7;
+            p = p * t - 5.61531961e-5;
+            p = p * t - 1.47697705e-4;
+            p = p * t + 2.31468701e-3;
+            p = p * t + 1.15392562e-2;
+            p = p * t - 2.32015476e-1;
+            p * t + 8.86226892e-1
+        };
+        a * p
+    }
+
+    /// `SampleNormal`.
+    pub fn normal<M: Maths>(u: f32, mu: f32, sigma: f32) -> f32 {
+        mu + core::f32::consts::SQRT_2 * sigma * erf_inv::<M>(2.0 * u - 1.0)
+    }
+
+    /// `SampleLogistic`.
+    pub fn logistic<M: Maths>(u: f32, s: f32) -> f32 {
+        -s * M::ln(1.0 / u - 1.0)
+    }
+
+    fn invert_logistic<M: Maths>(x: f32, s: f32) -> f32 {
+        1.0 / (1.0 + M::exp(-x / s))
+    }
+
+    /// `SampleTrimmedLogistic`.
+    pub fn trimmed_logistic<M: Maths>(u: f32, s: f32, a: f32, b: f32) -> f32 {
+        let u = lerp(u, invert_logistic::<M>(a, s), invert_logistic::<M>(b, s));
+        logistic::<M>(u, s).clamp(a, b)
+    }
+
+    /// `SampleSmoothStep` by `NewtonBisection` (tolerances 10⁻⁶ in x and in f).
+    pub fn smoothstep(u: f32, a: f32, b: f32) -> f32 {
+        let f = |x: f32| {
+            let t = (x - a) / (b - a);
+            let p = 2.0 * t * t * t - t * t * t * t;
+            let t = t.clamp(0.0, 1.0);
+            let pdf = 2.0 / (b - a) * t * t * (3.0 - 2.0 * t);
+            (p - u, pdf)
+        };
+        let (mut x0, mut x1) = (a, b);
+        let (fx0, fx1) = (f(x0).0, f(x1).0);
+        if fx0.abs() < 1e-6 {
+            return x0;
+        }
+        if fx1.abs() < 1e-6 {
+            return x1;
+        }
+        let start_is_negative = fx0 < 0.0;
+        let mut x_mid = x0 + (x1 - x0) * -fx0 / (fx1 - fx0);
+        loop {
+            if !(x0 < x_mid && x_mid < x1) {
+                x_mid = (x0 + x1) / 2.0;
+            }
+            let (f_mid, derivative) = f(x_mid);
+            if start_is_negative == (f_mid < 0.0) {
+                x0 = x_mid;
+            } else {
+                x1 = x_mid;
+            }
+            if (x1 - x0) < 1e-6 || f_mid.abs() < 1e-6 {
+                return x_mid;
+            }
+            x_mid -= f_mid / derivative;
+        }
+    }
+
+    fn spherical_direction<M: Maths>(sin_theta: f32, cos_theta: f32, phi: f32) -> Vec3 {
+        let (sin_phi, cos_phi) = M::sin_cos(phi);
+        Vec3::new(
+            sin_theta.clamp(-1.0, 1.0) * cos_phi,
+            sin_theta.clamp(-1.0, 1.0) * sin_phi,
+            cos_theta.clamp(-1.0, 1.0),
+        )
+    }
+
+    /// `SampleHenyeyGreenstein` in the local frame (the `Frame::FromZ(wo)` rotation left
+    /// out, as vzorek returns local directions). pbrt measures θ from `wo`, so its `g > 0`
+    /// lobe is at `−z`: its direction at `(u₁, u₂)` is vzorek's at `(1 − u₁, u₂)` with `z`
+    /// negated.
+    pub fn henyey_greenstein<M: Maths>(g: f32, u: Vec2) -> Vec3 {
+        let g = g.clamp(-0.99, 0.99);
+        let cos_theta = if g.abs() < 1e-3 {
+            1.0 - 2.0 * u.x
+        } else {
+            let s = (1.0 - g * g) / (1.0 + g - 2.0 * g * u.x);
+            -1.0 / (2.0 * g) * (1.0 + g * g - s * s)
+        };
+        let sin_theta = M::sqrt((1.0 - cos_theta * cos_theta).max(0.0));
+        spherical_direction::<M>(sin_theta, cos_theta, core::f32::consts::TAU * u.y)
+    }
+
+    /// The von Mises–Fisher warp in the direct form of Jakob (2012), eq. (9) (pbrt-v4 has no
+    /// vMF warp; this is the form Mitsuba 0.5 used): `cos θ = 1 + ln(u + (1 − u)e^{−2κ})/κ`.
+    pub fn von_mises_fisher<M: Maths>(kappa: f32, u: Vec2) -> Vec3 {
+        let cos_theta = 1.0 + M::ln(u.x + (1.0 - u.x) * M::exp(-2.0 * kappa)) / kappa;
+        let sin_theta = M::sqrt((1.0 - cos_theta * cos_theta).max(0.0));
+        spherical_direction::<M>(sin_theta, cos_theta, core::f32::consts::TAU * u.y)
+    }
+
+    /// `SampleVisibleWavelengths`.
+    pub fn visible_wavelength<M: Maths>(u: f32) -> f32 {
+        538.0 - 138.888_89 * M::atanh(0.856_910_6 - 1.827_502 * u)
+    }
+}
+
+fn unit_points() -> Vec<f32> {
+    let mut rng = Pcg32::new(1, 2);
+    (0..BATCH).map(|_| rng.next_f32()).collect()
+}
+
+fn unit_square_points() -> Vec<Vec2> {
+    let mut rng = Pcg32::new(3, 4);
+    (0..BATCH)
+        .map(|_| Vec2::new(rng.next_f32(), rng.next_f32()))
+        .collect()
+}
+
+/// A case: a name and a map from one input to one output.
+type Case<'a, P, T> = (&'a str, &'a dyn Fn(P) -> T);
+
+fn group<P: Copy, T>(c: &mut Criterion, name: &str, points: &[P], cases: &[Case<'_, P, T>]) {
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements(points.len() as u64));
+    for (case, warp) in cases {
+        g.bench_function(*case, |b| {
+            b.iter(|| {
+                for &u in points {
+                    black_box(warp(black_box(u)));
+                }
+            })
+        });
+    }
+    g.finish();
+}
+
+use pbrt::{Libm, Std};
+
+/// A parameter hidden from the optimizer, so that neither side's parameter-only work (pbrt's
+/// `exp(−c x_max)`, vzorek's clamps) is folded out of the loop.
+#[inline(always)]
+fn p(x: f32) -> f32 {
+    black_box(x)
+}
+
+fn cases_1d() -> Vec<(&'static str, Vec<Case<'static, f32, f32>>)> {
+    vec![
+        (
+            "warp_family/linear",
+            vec![
+                ("vzorek", &|u| sample_linear(p(1.0), p(3.0), u)),
+                ("pbrt std", &|u| pbrt::linear::<Std>(u, p(1.0), p(3.0))),
+                ("pbrt libm", &|u| pbrt::linear::<Libm>(u, p(1.0), p(3.0))),
+            ],
+        ),
+        (
+            "warp_family/tent",
+            vec![
+                ("vzorek", &|u| sample_tent(p(1.5), u)),
+                ("pbrt std", &|u| pbrt::tent::<Std>(u, p(1.5))),
+                ("pbrt libm", &|u| pbrt::tent::<Libm>(u, p(1.5))),
+            ],
+        ),
+        (
+            "warp_family/exponential",
+            vec![
+                ("vzorek", &|u| sample_exponential(p(2.0), u)),
+                ("pbrt std", &|u| pbrt::exponential::<Std>(u, p(2.0))),
+                ("pbrt libm", &|u| pbrt::exponential::<Libm>(u, p(2.0))),
+            ],
+        ),
+        (
+            "warp_family/trimmed_exponential",
+            vec![
+                ("vzorek", &|u| sample_trimmed_exponential(p(2.0), p(1.5), u)),
+                ("pbrt std", &|u| {
+                    pbrt::trimmed_exponential::<Std>(u, p(2.0), p(1.5))
+                }),
+                ("pbrt libm", &|u| {
+                    pbrt::trimmed_exponential::<Libm>(u, p(2.0), p(1.5))
+                }),
+            ],
+        ),
+        (
+            "warp_family/normal",
+            vec![
+                ("vzorek", &|u| sample_normal(p(0.5), p(2.0), u)),
+                ("pbrt std", &|u| pbrt::normal::<Std>(u, p(0.5), p(2.0))),
+                ("pbrt libm", &|u| pbrt::normal::<Libm>(u, p(0.5), p(2.0))),
+            ],
+        ),
+        (
+            "warp_family/logistic",
+            vec![
+                ("vzorek", &|u| sample_logistic(p(0.5), u)),
+                ("pbrt std", &|u| pbrt::logistic::<Std>(u, p(0.5))),
+                ("pbrt libm", &|u| pbrt::logistic::<Libm>(u, p(0.5))),
+            ],
+        ),
+        (
+            "warp_family/trimmed_logistic",
+            vec![
+                ("vzorek", &|u| {
+                    sample_trimmed_logistic(p(0.5), p(-1.0), p(2.0), u)
+                }),
+                ("pbrt std", &|u| {
+                    pbrt::trimmed_logistic::<Std>(u, p(0.5), p(-1.0), p(2.0))
+                }),
+                ("pbrt libm", &|u| {
+                    pbrt::trimmed_logistic::<Libm>(u, p(0.5), p(-1.0), p(2.0))
+                }),
+            ],
+        ),
+        (
+            "warp_family/smoothstep",
+            vec![
+                ("vzorek", &|u| sample_smoothstep(p(0.0), p(1.0), u)),
+                ("pbrt newton-bisection", &|u| {
+                    pbrt::smoothstep(u, p(0.0), p(1.0))
+                }),
+            ],
+        ),
+        (
+            "warp_family/visible_wavelength",
+            vec![
+                ("vzorek", &sample_visible_wavelength),
+                ("pbrt std", &pbrt::visible_wavelength::<Std>),
+                ("pbrt libm", &pbrt::visible_wavelength::<Libm>),
+            ],
+        ),
+    ]
+}
+
+fn cases_2d() -> Vec<(&'static str, Vec<Case<'static, Vec2, Vec3>>)> {
+    vec![
+        (
+            "warp_family/henyey_greenstein",
+            vec![
+                ("vzorek", &|u| sample_henyey_greenstein(p(0.7), u)),
+                ("pbrt std", &|u| pbrt::henyey_greenstein::<Std>(p(0.7), u)),
+                ("pbrt libm", &|u| pbrt::henyey_greenstein::<Libm>(p(0.7), u)),
+            ],
+        ),
+        (
+            "warp_family/von_mises_fisher",
+            vec![
+                ("vzorek", &|u| sample_von_mises_fisher(p(10.0), u)),
+                ("jakob direct std", &|u| {
+                    pbrt::von_mises_fisher::<Std>(p(10.0), u)
+                }),
+                ("jakob direct libm", &|u| {
+                    pbrt::von_mises_fisher::<Libm>(p(10.0), u)
+                }),
+            ],
+        ),
+    ]
+}
+
+const BILINEAR_WEIGHTS: [f32; 4] = [1.0, 2.0, 3.0, 4.0];
+
+fn bilinear_cases() -> Vec<Case<'static, Vec2, Vec2>> {
+    vec![
+        ("vzorek", &|u| {
+            sample_bilinear(black_box(BILINEAR_WEIGHTS), u)
+        }),
+        ("pbrt std", &|u| {
+            pbrt::bilinear::<Std>(u, black_box(BILINEAR_WEIGHTS))
+        }),
+        ("pbrt libm", &|u| {
+            pbrt::bilinear::<Libm>(u, black_box(BILINEAR_WEIGHTS))
+        }),
+    ]
+}
+
+fn families(c: &mut Criterion) {
+    let (line, square) = (unit_points(), unit_square_points());
+    for (name, cases) in cases_1d() {
+        group(c, name, &line, &cases);
+    }
+    group(c, "warp_family/bilinear", &square, &bilinear_cases());
+    for (name, cases) in cases_2d() {
+        group(c, name, &square, &cases);
+    }
+}
+
+/// The normal and exponential with the random numbers drawn inside the loop, against
+/// `rand_distr`, all from the same `SmallRng` (theirs cannot invert or take QMC points).
+fn against_rand_distr(c: &mut Criterion) {
+    let mut g = c.benchmark_group("warp_family/normal_with_rng");
+    g.throughput(Throughput::Elements(BATCH as u64));
+    g.bench_function("vzorek sample_normal", |b| {
+        let mut rng = SmallRng::seed_from_u64(7);
+        b.iter(|| {
+            for _ in 0..BATCH {
+                black_box(sample_normal(0.5, 2.0, rng.random::<f32>()));
+            }
+        })
+    });
+    let normal = Normal::new(0.5f32, 2.0).unwrap();
+    g.bench_function("rand_distr Normal", |b| {
+        let mut rng = SmallRng::seed_from_u64(7);
+        b.iter(|| {
+            for _ in 0..BATCH {
+                black_box(normal.sample(&mut rng));
+            }
+        })
+    });
+    g.finish();
+    let mut g = c.benchmark_group("warp_family/exponential_with_rng");
+    g.throughput(Throughput::Elements(BATCH as u64));
+    g.bench_function("vzorek sample_exponential", |b| {
+        let mut rng = SmallRng::seed_from_u64(7);
+        b.iter(|| {
+            for _ in 0..BATCH {
+                black_box(sample_exponential(2.0, rng.random::<f32>()));
+            }
+        })
+    });
+    let exp = Exp::new(2.0f32).unwrap();
+    g.bench_function("rand_distr Exp", |b| {
+        let mut rng = SmallRng::seed_from_u64(7);
+        b.iter(|| {
+            for _ in 0..BATCH {
+                black_box(exp.sample(&mut rng));
+            }
+        })
+    });
+    g.finish();
+}
+
+/// Runs one case `COUNT_POINTS` times for callgrind (see the module documentation).
+fn count_instructions(case: &str) {
+    let line: Vec<f32> = {
+        let mut rng = Pcg32::new(5, 6);
+        (0..COUNT_POINTS).map(|_| rng.next_f32()).collect()
+    };
+    let square: Vec<Vec2> = line
+        .iter()
+        .zip(line.iter().rev())
+        .map(|(&a, &b)| Vec2::new(a, b))
+        .collect();
+    let mut names = vec!["baseline".to_string()];
+    let mut found = case == "baseline";
+    if found {
+        for &u in &line {
+            black_box(black_box(u));
+        }
+    }
+    for (group, cases) in cases_1d() {
+        for (name, warp) in cases {
+            let full = format!("{group}/{name}");
+            if full == case {
+                found = true;
+                for &u in &line {
+                    black_box(warp(black_box(u)));
+                }
+            }
+            names.push(full);
+        }
+    }
+    for (group, cases) in cases_2d() {
+        for (name, warp) in cases {
+            let full = format!("{group}/{name}");
+            if full == case {
+                found = true;
+                for &u in &square {
+                    black_box(warp(black_box(u)));
+                }
+            }
+            names.push(full);
+        }
+    }
+    for (name, warp) in bilinear_cases() {
+        let full = format!("warp_family/bilinear/{name}");
+        if full == case {
+            found = true;
+            for &u in &square {
+                black_box(warp(black_box(u)));
+            }
+        }
+        names.push(full);
+    }
+    if !found {
+        println!("{}", names.join("\n"));
+    }
+}
+
+/// With `WARP_FAMILY_COMPARE` set: the largest difference between each case and the
+/// group's first (vzorek's) over the bench inputs, so a port that computes something else
+/// (or NaN) is seen before it is timed.
+fn compare_outputs() {
+    let (line, square) = (unit_points(), unit_square_points());
+    for (group, cases) in cases_1d() {
+        for (name, warp) in &cases[1..] {
+            let worst = line
+                .iter()
+                .map(|&u| (warp(u) - (cases[0].1)(u)).abs())
+                .fold(0.0f32, |m, d| if d.is_nan() { f32::NAN } else { m.max(d) });
+            println!("{group}/{name}: max |Δ| = {worst:e}");
+        }
+    }
+    for (group, cases) in cases_2d() {
+        let pbrt_frame = group.ends_with("henyey_greenstein");
+        for (name, warp) in &cases[1..] {
+            let theirs = |u: Vec2| {
+                if pbrt_frame {
+                    warp(Vec2::new(1.0 - u.x, u.y)) * Vec3::new(1.0, 1.0, -1.0)
+                } else {
+                    warp(u)
+                }
+            };
+            let worst = square
+                .iter()
+                .map(|&u| (theirs(u) - (cases[0].1)(u)).abs().max_element())
+                .fold(0.0f32, |m, d| if d.is_nan() { f32::NAN } else { m.max(d) });
+            println!("{group}/{name}: max |Δ| = {worst:e}");
+        }
+    }
+}
+
+criterion_group!(benches, families, against_rand_distr);
+
+fn main() {
+    if std::env::var_os("WARP_FAMILY_COMPARE").is_some() {
+        compare_outputs();
+        return;
+    }
+    if let Ok(case) = std::env::var("WARP_FAMILY_INSTRUCTION_CASE") {
+        count_instructions(&case);
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}
