@@ -44,6 +44,9 @@
 //! | 5 | physically plausible Phong BRDF, `ρ_d + ρ_s ≤ 1` | [`brdf::Phong`], [`brdf::glossy_albedo`] |
 //! | 5 | component selection by reflectance; the slide's `pdf × pd` read as Russian roulette | [`brdf::Selection::Reflectance`], [`brdf::Selection::ReflectanceWithAbsorption`] |
 //! | 5 | component selection by value (as in Embree), a one-sample MIS estimate | [`brdf::Selection::Value`] |
+//! | — | more 1D/2D densities: linear, bilinear, tent, exponential, normal (inverse CDF), logistic, smoothstep | [`warp::sample_linear`], [`warp::sample_bilinear`], [`warp::sample_tent`], [`warp::sample_exponential`], [`warp::sample_normal`], [`warp::sample_logistic`], [`warp::sample_smoothstep`] |
+//! | — | media and guiding lobes: Henyey–Greenstein, von Mises–Fisher; spectral: visible wavelengths | [`warp::sample_henyey_greenstein`], [`warp::sample_von_mises_fisher`], [`warp::sample_visible_wavelength`] |
+//! | — | smooth tabulated densities (piecewise linear, Mitsuba's `Marginal2D`) | [`distribution::PiecewiseLinear1D`], [`distribution::PiecewiseLinear2D`] |
 //! | — | combining strategies: MIS balance and power heuristics | [`estimate::balance_heuristic`], [`estimate::power_heuristic`] |
 //! | — | proving a sampler matches its pdf (χ² goodness of fit) | [`chi2::pearson_test`], `chi2::Chi2Test` (feature `alloc`) |
 //! | — | random bits | [`rng::Pcg32`], [`rng::RandomBits`], [`fixed`] |

@@ -6,6 +6,8 @@
 //! | [`Discrete2D`] | a cell (column, row) ∝ weights: row by the marginal, column by the conditional | [`Discrete2DSample`] |
 //! | [`PiecewiseConstant1D`] | `x ∈ [0, 1)` with a piecewise-constant density | `(x, pdf)` |
 //! | [`PiecewiseConstant2D`] | `p ∈ [0, 1)²` with a piecewise-constant density | `(p, pdf)` |
+//! | [`PiecewiseLinear1D`] | `x ∈ [0, 1)` with a density linear between vertex values | `(x, pdf)` |
+//! | [`PiecewiseLinear2D`] | `p ∈ [0, 1)²` with a bilinearly interpolated density (Mitsuba's `Marginal2D`) | `(p, pdf)` |
 //! | [`EnvMap`] | a direction ∝ a latitude–longitude map's luminance | [`EnvMapSample`] `{ direction, pdf, pixel }` |
 //!
 //! All of them are built from one table ([`Discrete1D`]'s): a `u32` 0.32 fixed-point CDF in
@@ -31,6 +33,8 @@ mod discrete1d;
 mod discrete2d;
 mod envmap;
 mod piecewise;
+mod piecewise_linear;
+mod piecewise_linear_2d;
 mod storage;
 mod table;
 
@@ -45,4 +49,6 @@ pub use envmap::{EnvMap, EnvMapInner, EnvMapSample, EnvMapView};
 pub use piecewise::{
     PiecewiseConstant1D, PiecewiseConstant1DInner, PiecewiseConstant2D, PiecewiseConstant2DInner,
 };
+pub use piecewise_linear::{PiecewiseLinear1D, PiecewiseLinear1DInner, storage_words_linear};
+pub use piecewise_linear_2d::{PiecewiseLinear2D, PiecewiseLinear2DInner, storage_words_linear_2d};
 pub use storage::CdfStorage;

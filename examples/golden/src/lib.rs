@@ -18,7 +18,8 @@
 //! (`sample_*`, `pdf_*`, `invert_*`) and the shading frame; the analytic warp family
 //! (linear, bilinear, tent, exponential, normal, logistic, smoothstep, wavelengths,
 //! Henyey–Greenstein, von Mises–Fisher); Discrete1D, Discrete2D, the
-//! piecewise-constant densities and EnvMap (sample, pmf/pdf, invert); Halton, Hammersley
+//! piecewise-constant densities and EnvMap (sample, pmf/pdf, invert); the piecewise-linear
+//! densities; Halton, Hammersley
 //! and Sobol points and the stream of every `Sampler`; Phong (sample under each
 //! `Selection`, eval, pdf, albedo); strata, Latin hypercubes, shuffles, star
 //! discrepancies, the estimators, MIS weights, CDF inversion and rejection sampling.
@@ -38,6 +39,7 @@ mod distribution;
 mod estimation;
 mod foundation;
 mod inputs;
+mod piecewise_linear;
 mod qmc;
 mod sampler;
 mod warp;
@@ -62,6 +64,7 @@ pub fn for_each_value(mut sink: impl FnMut(&'static str, u32)) {
     warp::emit(&mut out);
     warp_family::emit(&mut out);
     distribution::emit(&mut out);
+    piecewise_linear::emit(&mut out);
     sampler::emit(&mut out);
     brdf::emit(&mut out);
     estimation::emit(&mut out);

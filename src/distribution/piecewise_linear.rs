@@ -1,0 +1,324 @@
+//! A piecewise-linear density on `[0, 1)` from vertex values, and the pieces its 2D sibling
+//! ([`PiecewiseLinear2D`](super::PiecewiseLinear2D)) shares with it.
+//!
+//! The interval is chosen by the fixed-point CDF of the intervals' trapezoid areas (the table
+//! of [`Discrete1D`](super::Discrete1D), so an interval of positive area is always reachable
+//! and one of zero area never sampled), then the position inside it by the linear warp
+//! (PBRT-v4's `SampleLinear` in its rationalized form, here in `f64`) from the choice's
+//! reused fraction: monotone in `u`, invertible, and the pdf is the exact density of what is
+//! sampled (the interval's fixed-point probability times the linear density inside it).
+
+use super::discrete1d::{check_bins, words_for};
+use super::storage::CdfStorage;
+use super::table::{self, Header, ONE_FIXED, table_len};
+use crate::Error;
+use crate::error::check_weight;
+use crate::fixed::{ONE_MINUS_EPSILON, clamp_unit, from_f32};
+
+/// 2⁻³² as `f64`.
+pub(crate) const INV_2_POW_32: f64 = 1.0 / 4_294_967_296.0;
+
+/// The bin of `x ∈ [0, 1)` among `n` equal bins: `min(⌊x · n⌋, n − 1)`.
+#[inline]
+pub(crate) fn bin_of(x: f32, n: usize) -> usize {
+    ((x as f64 * n as f64) as usize).min(n.saturating_sub(1))
+}
+
+/// `x·n − i` of a point in bin `i`, in `[0, 1]`.
+#[inline]
+pub(crate) fn offset_in_bin(x: f32, index: usize, n: usize) -> f64 {
+    (x as f64 * n as f64 - index as f64).clamp(0.0, 1.0)
+}
+
+/// A 0.32 fraction as the midpoint of its code point, `(r + ½) · 2⁻³² ∈ (0, 1)`: never 0,
+/// so a linear piece whose value at its start is 0 is never sampled at that start.
+#[inline]
+pub(crate) fn code_point_midpoint(r: u32) -> f64 {
+    (r as f64 + 0.5) * INV_2_POW_32
+}
+
+/// `t ∈ [0, 1]` with `∫₀ᵗ lerp(a, b, s) ds / ((a + b)/2) = r`:
+/// `t = r(a + b) / (a + √((1 − r)a² + r b²))` (PBRT-v4's `SampleLinear`), `r` for `a + b = 0`.
+#[inline]
+pub(crate) fn linear_position(a: f64, b: f64, r: f64) -> f64 {
+    if a + b <= 0.0 {
+        return r;
+    }
+    let root = libm::sqrt(((1.0 - r) * a * a + r * b * b).max(0.0));
+    let denominator = a + root;
+    if denominator > 0.0 {
+        (r * (a + b) / denominator).clamp(0.0, 1.0)
+    } else {
+        // a = 0 and r = 0: the start of a piece that rises from 0.
+        0.0
+    }
+}
+
+/// The CDF of the linear piece at `t`: `t(a(2 − t) + b t)/(a + b)` (`t` for `a + b = 0`).
+#[inline]
+pub(crate) fn linear_cdf(a: f64, b: f64, t: f64) -> f64 {
+    if a + b <= 0.0 {
+        return t;
+    }
+    (t * (a * (2.0 - t) + b * t) / (a + b)).clamp(0.0, 1.0)
+}
+
+/// The density of the linear piece at `t`: `2·lerp(a, b, t)/(a + b)` (1 for `a + b = 0`).
+#[inline]
+pub(crate) fn linear_density(a: f64, b: f64, t: f64) -> f64 {
+    if a + b <= 0.0 {
+        return 1.0;
+    }
+    2.0 * ((1.0 - t) * a + t * b) / (a + b)
+}
+
+/// `(index + t) / n` as the `f32` nearest it whose [`bin_of`] is still `index`.
+pub(crate) fn position_in_bin(index: usize, t: f64, n: usize) -> f32 {
+    let mut x = (((index as f64 + t) / n as f64) as f32).min(ONE_MINUS_EPSILON);
+    if bin_of(x, n) > index && x > 0.0 {
+        x = f32::from_bits(x.to_bits() - 1);
+    } else if bin_of(x, n) < index {
+        x = f32::from_bits(x.to_bits() + 1).min(ONE_MINUS_EPSILON);
+    }
+    x
+}
+
+/// The next `f32` above `x ∈ [0, 1)`, kept in bin `index` of `n` (else `x`).
+pub(crate) fn step_up_in_bin(x: f32, index: usize, n: usize) -> f32 {
+    let up = if x == 0.0 {
+        f32::from_bits(1)
+    } else {
+        f32::from_bits(x.to_bits() + 1)
+    };
+    if up < 1.0 && bin_of(up, n) == index {
+        up
+    } else {
+        x
+    }
+}
+
+/// Validates vertex values (finite, ≥ 0) and returns the interval weights' total and the
+/// number of intervals of positive area, for intervals `[v(k), v(k + 1)]`.
+pub(crate) fn validate_vertices(what: &'static str, values: &[f32]) -> Result<(f64, u64), Error> {
+    for (index, &value) in values.iter().enumerate() {
+        check_weight(what, index, value)?;
+    }
+    let (mut total, mut positives) = (0.0f64, 0u64);
+    for pair in values.windows(2) {
+        let area = 0.5 * (pair[0] as f64 + pair[1] as f64);
+        total += area;
+        positives += (area > 0.0) as u64;
+    }
+    if positives == 0 {
+        return Err(Error::ZeroTotal { what });
+    }
+    Ok((total, positives))
+}
+
+/// Words of storage a [`PiecewiseLinear1D`] of `values` vertex values (`values − 1`
+/// intervals) needs: `2(values − 1) + 2` for the interval table and `values` for the values;
+/// 0 for fewer than two values (which the constructor rejects), `usize::MAX` on overflow.
+///
+/// ```
+/// assert_eq!(vzorek::distribution::storage_words_linear(5), 15);
+/// ```
+pub const fn storage_words_linear(values: usize) -> usize {
+    if values < 2 {
+        return 0;
+    }
+    match table_len(values - 1) {
+        Some(words) => match words.checked_add(values) {
+            Some(total) => total,
+            None => usize::MAX,
+        },
+        None => usize::MAX,
+    }
+}
+
+/// A density on `[0, 1)` that is linear between `n + 1` equally spaced vertex values
+/// `v(0), …, v(n)` (at `x = k/n`): `p(x) ∝ lerp(v(k), v(k + 1), x·n − k)`; use it as
+/// [`PiecewiseLinear1D<S>`]. Smooth tabulated data (measured spectra, 1D profiles) sampled
+/// without the staircase of [`PiecewiseConstant1D`](super::PiecewiseConstant1D).
+///
+/// Sampling: the interval `k` by the fixed-point CDF of the trapezoid areas
+/// `(v(k) + v(k + 1))/2`, then `x = (k + t)/n` with `t` from the linear warp of
+/// `(v(k), v(k + 1))` at the reused fraction (in `f64`, never a root of a negative). The pdf is
+/// `pmf(k) · n · 2 lerp(v(k), v(k + 1), t) / (v(k) + v(k + 1))`, the exact density of that
+/// (equal to `p(x)` up to the 2⁻³² resolution of the interval CDF). Storage:
+/// [`storage_words_linear`]`(n + 1)` words.
+///
+/// ```
+/// use vzorek::distribution::{PiecewiseLinear1D, storage_words_linear};
+/// let mut buffer = [0u32; storage_words_linear(2)];
+/// // v = [0, 1]: p(x) = 2x, F(x) = x², x = √u.
+/// let p = PiecewiseLinear1D::new_in(&[0.0, 1.0], &mut buffer[..]).unwrap();
+/// let (x, pdf) = p.sample(0.25);
+/// assert!((x - 0.5).abs() < 1e-6 && (pdf - 1.0).abs() < 1e-6);
+/// assert!((p.invert(x) - 0.25).abs() < 1e-6);
+/// assert!((p.pdf(0.75) - 1.5).abs() < 1e-6);
+/// ```
+#[derive(Clone, Debug)]
+pub struct PiecewiseLinear1DInner<S: ?Sized> {
+    intervals: usize,
+    header: Header,
+    total: f64,
+    storage: S,
+}
+
+/// The name to use for a [`PiecewiseLinear1DInner`] over storage `S`.
+pub type PiecewiseLinear1D<S> = PiecewiseLinear1DInner<S>;
+
+impl<S: CdfStorage> PiecewiseLinear1DInner<S> {
+    /// Builds the density of the vertex `values` in `storage`
+    /// ([`storage_words_linear`]`(values.len())` words).
+    ///
+    /// Errors: [`Error::Invalid`] for fewer than two values; [`Error::NonFinite`] /
+    /// [`Error::Negative`] naming the first bad `values[index]`; [`Error::ZeroTotal`] when
+    /// every interval has zero area; [`Error::CapacityExceeded`] when `storage` is too small.
+    ///
+    /// ```
+    /// use vzorek::{Error, distribution::PiecewiseLinear1D};
+    /// let mut buffer = [0u32; 16];
+    /// let e = PiecewiseLinear1D::new_in(&[1.0, -2.0, 1.0], &mut buffer[..]).unwrap_err();
+    /// assert!(matches!(e, Error::Negative { what: "values", index: 1, .. }));
+    /// let e = PiecewiseLinear1D::new_in(&[1.0], &mut buffer[..]).unwrap_err();
+    /// assert!(matches!(e, Error::Invalid { .. }));
+    /// ```
+    pub fn new_in(values: &[f32], mut storage: S) -> Result<Self, Error> {
+        if values.len() < 2 {
+            return Err(Error::Invalid {
+                what: "values",
+                reason: "a piecewise-linear density needs at least two vertex values",
+            });
+        }
+        let intervals = values.len() - 1;
+        check_bins("values", intervals)?;
+        let (total, positives) = validate_vertices("values", values)?;
+        let table_words = storage_words_linear(values.len()) - values.len();
+        let words = words_for(&mut storage, storage_words_linear(values.len()))?;
+        for (word, value) in words[table_words..].iter_mut().zip(values) {
+            *word = value.to_bits();
+        }
+        let area = |k: usize| 0.5 * (values[k] as f64 + values[k + 1] as f64);
+        let total = table::build_with_total(words, intervals, total, positives, area)
+            .ok_or(Error::ZeroTotal { what: "values" })?;
+        let header = Header::read(words, intervals);
+        Ok(Self {
+            intervals,
+            header,
+            total,
+            storage,
+        })
+    }
+}
+
+#[cfg(feature = "alloc")]
+impl PiecewiseLinear1DInner<alloc::vec::Vec<u32>> {
+    /// Builds in a new `Vec` (feature `alloc`). Errors as [`new_in`](Self::new_in).
+    pub fn from_values(values: &[f32]) -> Result<Self, Error> {
+        Self::new_in(values, alloc::vec::Vec::new())
+    }
+}
+
+impl<S: CdfStorage + ?Sized> PiecewiseLinear1DInner<S> {
+    /// The number of intervals, `n` (one less than the values).
+    pub fn intervals(&self) -> usize {
+        self.intervals
+    }
+
+    /// `∫₀¹ f = Σ (v(k) + v(k + 1)) / (2n)`.
+    pub fn integral(&self) -> f64 {
+        self.total / self.intervals as f64
+    }
+
+    /// Vertex value `k` (`k ≤ n`).
+    #[inline]
+    fn value(&self, k: usize) -> f64 {
+        let words = self.storage.words();
+        f32::from_bits(words[2 * self.intervals + 2 + k]) as f64
+    }
+
+    /// Samples `x ∈ [0, 1)`; returns `(x, pdf(x))`. `u` is clamped by
+    /// [`clamp_unit`](crate::fixed::clamp_unit).
+    #[inline]
+    pub fn sample(&self, u: f32) -> (f32, f32) {
+        self.sample_bits(from_f32(u))
+    }
+
+    /// [`sample`](Self::sample) from a 0.32 fraction; the pdf of the result is positive.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use vzorek::distribution::PiecewiseLinear1D;
+    /// // v = [1, 0, 0, 1]: no mass on the middle third.
+    /// let p = PiecewiseLinear1D::from_values(&[1.0, 0.0, 0.0, 1.0]).unwrap();
+    /// for u in [0u32, 1, 0x7fff_ffff, 0x8000_0000, u32::MAX] {
+    ///     let (x, pdf) = p.sample_bits(u);
+    ///     assert!((x < 1.0 / 3.0 || x >= 2.0 / 3.0) && pdf > 0.0);
+    /// }
+    /// # }
+    /// ```
+    pub fn sample_bits(&self, u: u32) -> (f32, f32) {
+        let n = self.intervals;
+        let found = table::find_with(self.storage.words(), n, self.header, u);
+        let k = found.index;
+        let r = code_point_midpoint(found.reused_bits(u));
+        let t = linear_position(self.value(k), self.value(k + 1), r);
+        let mut x = position_in_bin(k, t, n);
+        let mut pdf = self.pdf(x);
+        if pdf <= 0.0 {
+            // Rounded onto a vertex of value 0: the next float in the interval.
+            x = step_up_in_bin(x, k, n);
+            pdf = self.pdf(x);
+        }
+        (x, pdf)
+    }
+
+    /// The density at `x`: `pmf(k) · n · 2 lerp(v(k), v(k+1), t)/(v(k) + v(k+1))` with
+    /// `k = ⌊x n⌋`, `t = x n − k`, on `[0, 1)`; 0 outside it and for NaN.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use vzorek::distribution::PiecewiseLinear1D;
+    /// let p = PiecewiseLinear1D::from_values(&[1.0, 3.0]).unwrap(); // ∫f = 2
+    /// assert!((p.pdf(0.0) - 0.5).abs() < 1e-6 && (p.pdf(0.5) - 1.0).abs() < 1e-6);
+    /// assert_eq!((p.pdf(1.0), p.pdf(-0.5), p.pdf(f32::NAN)), (0.0, 0.0, 0.0));
+    /// # }
+    /// ```
+    pub fn pdf(&self, x: f32) -> f32 {
+        if !(0.0..1.0).contains(&x) {
+            return 0.0;
+        }
+        let n = self.intervals;
+        let k = bin_of(x, n);
+        let (start, end) = table::bin_range(self.storage.words(), n, k);
+        if end <= start {
+            return 0.0;
+        }
+        let t = offset_in_bin(x, k, n);
+        let pmf = (end - start) as f64 * INV_2_POW_32;
+        (pmf * n as f64 * linear_density(self.value(k), self.value(k + 1), t)) as f32
+    }
+
+    /// The `u` with `sample(u) ≈ x` (`x` clamped into `[0, 1)`): the interval's start in the
+    /// CDF plus its probability times the linear CDF `t(a(2 − t) + b t)/(a + b)` at `t`.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use vzorek::distribution::PiecewiseLinear1D;
+    /// let p = PiecewiseLinear1D::from_values(&[2.0, 2.0, 2.0]).unwrap(); // uniform
+    /// assert!((p.invert(0.3) - 0.3).abs() < 1e-6);
+    /// assert_eq!(p.sample(p.invert(0.7)).0, 0.7);
+    /// # }
+    /// ```
+    pub fn invert(&self, x: f32) -> f32 {
+        let x = clamp_unit(x);
+        let n = self.intervals;
+        let k = bin_of(x, n);
+        let (start, end) = table::bin_range(self.storage.words(), n, k);
+        let t = offset_in_bin(x, k, n);
+        let within = linear_cdf(self.value(k), self.value(k + 1), t);
+        let u = start + ((within * (end - start) as f64) as u64).min((end - start).max(1) - 1);
+        table::fixed_to_f32_in(u.min(ONE_FIXED - 1), start, end.max(start + 1))
+    }
+}
