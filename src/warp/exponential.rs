@@ -39,7 +39,8 @@ fn sanitized_x_max(x_max: f32) -> f32 {
 /// ```
 #[inline]
 pub fn sample_exponential(rate: f32, u: f32) -> f32 {
-    -log_one_minus(clamp_unit(u)) / sanitized_scale(rate)
+    // + 0.0 turns the −0 of u = 0 into +0.
+    -log_one_minus(clamp_unit(u)) / sanitized_scale(rate) + 0.0
 }
 
 /// `ln(1 − u)` for `u ∈ [0, 1)`: `logf(1 − u)` when `1 − u` is exact (every `u` on the

@@ -90,7 +90,12 @@ fn lerp(t: f32, a: f32, b: f32) -> f32 {
 #[inline]
 pub fn sample_linear(a: f32, b: f32, u: f32) -> f32 {
     let (a, b) = linear_weights(a, b);
-    let u = unit_away_from_zero(u);
+    linear_position(a, b, unit_away_from_zero(u))
+}
+
+/// The linear inverse CDF for weights that need no sanitizing and `u ∈ [2⁻²⁴, 1 − 2⁻²⁴]`.
+#[inline]
+fn linear_position(a: f32, b: f32, u: f32) -> f32 {
     let x = u * (a + b) / (a + libm::sqrtf(lerp(u, a * a, b * b)));
     x.min(ONE_MINUS_EPSILON)
 }
@@ -149,7 +154,9 @@ pub fn invert_linear(a: f32, b: f32, x: f32) -> f32 {
 #[inline]
 pub fn sample_bilinear(w: [f32; 4], u: Vec2) -> Vec2 {
     let w = sanitized_weights(w);
-    let y = sample_linear(w[0] + w[1], w[2] + w[3], u.y);
+    // The row sums of sanitized weights need no further check; the conditional's weights
+    // (interpolated at y) may be tiny, so they take the checked path.
+    let y = linear_position(w[0] + w[1], w[2] + w[3], unit_away_from_zero(u.y));
     let x = sample_linear(lerp(y, w[0], w[2]), lerp(y, w[1], w[3]), u.x);
     Vec2::new(x, y)
 }

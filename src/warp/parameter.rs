@@ -2,7 +2,7 @@
 //! treats NaN, infinities, zero widths and out-of-range values the same way.
 
 use super::SMALLEST_UNIT_STEP;
-use crate::fixed::clamp_unit;
+use crate::fixed::ONE_MINUS_EPSILON;
 
 /// The smallest scale (exponential rate's reciprocal, logistic scale, normal σ) and the
 /// smallest rate the warps use, `10⁻³⁰`: smaller values, zero, negatives and NaN are raised
@@ -28,7 +28,10 @@ const ABSOLUTE_WIDTH_MIN: f32 = 7.888_609e-31; // 2^-100
 /// has a positive, finite pdf.
 #[inline]
 pub(crate) fn unit_away_from_zero(u: f32) -> f32 {
-    clamp_unit(u).max(SMALLEST_UNIT_STEP)
+    // `max` with a non-NaN constant returns the constant for NaN (one `maxss`), and the
+    // constant is positive, so no signed zero can come through: the same values as
+    // `clamp_unit(u).max(2⁻²⁴)` in two instructions.
+    u.max(SMALLEST_UNIT_STEP).min(ONE_MINUS_EPSILON)
 }
 
 /// A scale or rate clamped into `[SCALE_MIN, SCALE_MAX]`, NaN → `SCALE_MIN`.
