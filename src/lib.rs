@@ -45,6 +45,7 @@
 //! | 5 | component selection by reflectance; the slide's `pdf × pd` read as Russian roulette | [`brdf::Selection::Reflectance`], [`brdf::Selection::ReflectanceWithAbsorption`] |
 //! | 5 | component selection by value (as in Embree), a one-sample MIS estimate | [`brdf::Selection::Value`] |
 //! | — | combining strategies: MIS balance and power heuristics | [`estimate::balance_heuristic`], [`estimate::power_heuristic`] |
+//! | — | resampled importance sampling, weighted reservoirs (ReSTIR's building blocks) | [`estimate::Reservoir`], [`estimate::resampling`] |
 //! | — | proving a sampler matches its pdf (χ² goodness of fit) | [`chi2::pearson_test`], `chi2::Chi2Test` (feature `alloc`) |
 //! | — | random bits | [`rng::Pcg32`], [`rng::RandomBits`], [`fixed`] |
 //!

@@ -7,6 +7,8 @@
 //! | stratified, `Σ Vₖ m̄ₖ` | [`stratified`] | `Σ Vₖ² σₖ² / nₖ` ≤ plain MC's |
 //! | control variate, `f̄ − β(ḡ − ∫g)` | [`ControlVariate`] | `Var f − 2β Cov + β² Var g` |
 //! | MIS weights | [`balance_heuristic`], [`power_heuristic`] and their `_n` forms | — |
+//! | resampled importance sampling, `f(Y) · Σw / (M p̂(Y))` | [`Reservoir`] (weighted reservoir sampling, merging, M-capping) | → `Var[f/p̂]·(∫p̂)²` as `M → ∞` (sampling ∝ `p̂`) |
+//! | generalised RIS, `f(Y) · Σ mᵢ p̂ Wᵢ / p̂(Y)` | [`resampling_weight`], [`balance_mis_weight`], [`pairwise_mis_weight_canonical`], [`pairwise_mis_weight_neighbour`], [`support_mis_weight`] | unbiased or biased per combination: see [`resampling`] |
 //!
 //! The statistics are kept in `f64` (the values are sums of many `f32` contributions), and
 //! merge exactly, so partial renders can be pooled.
@@ -17,10 +19,17 @@
 
 mod control_variate;
 mod mis;
+pub mod resampling;
+mod reservoir;
 mod running;
 mod stratified;
 
 pub use control_variate::ControlVariate;
 pub use mis::{balance_heuristic, balance_heuristic_n, power_heuristic, power_heuristic_n};
+pub use resampling::{
+    balance_mis_weight, pairwise_mis_weight_canonical, pairwise_mis_weight_neighbour,
+    resampling_weight, support_mis_weight,
+};
+pub use reservoir::Reservoir;
 pub use running::{Estimate, RunningStats, importance_weight, monte_carlo};
 pub use stratified::stratified;

@@ -4,11 +4,15 @@
 //! software: a different summation order or a platform `exp` would show here.
 
 use crate::Out;
-use crate::inputs::UNIT_F32;
+use crate::inputs::{UNIT_BITS, UNIT_F32};
 use glam::{UVec2, Vec2};
 use vzorek::continuous::{CdfInversion, RejectionSampler};
 use vzorek::discrepancy::{l2_star_discrepancy_2d, star_discrepancy_1d, star_discrepancy_2d};
-use vzorek::estimate::{ControlVariate, RunningStats, balance_heuristic, power_heuristic_n};
+use vzorek::estimate::{
+    ControlVariate, Reservoir, RunningStats, balance_heuristic, balance_mis_weight,
+    pairwise_mis_weight_canonical, pairwise_mis_weight_neighbour, power_heuristic_n,
+    resampling_weight, support_mis_weight,
+};
 use vzorek::qmc::{halton_f32, hammersley_2d};
 use vzorek::rng::Pcg32;
 use vzorek::stratify;
@@ -17,6 +21,7 @@ pub(crate) fn emit(out: &mut Out<'_>) {
     emit_stratify(out);
     emit_discrepancy(out);
     emit_estimators(out);
+    emit_reservoir(out);
     emit_continuous(out);
 }
 
@@ -122,6 +127,103 @@ fn emit_estimators(out: &mut Out<'_>) {
             power_heuristic_n(2, u, 3, 0.7, 2.0),
         );
     }
+}
+
+/// Weights of the golden reservoir stream: ordinary, zero, subnormal, huge and the ones the
+/// reservoir must drop (NaN, ±inf, negative).
+const RESERVOIR_WEIGHTS: [f32; 16] = [
+    1.0,
+    0.0,
+    3.5,
+    f32::NAN,
+    0.25,
+    f32::from_bits(1),
+    1.0e30,
+    f32::INFINITY,
+    7.0,
+    -2.0,
+    0.5,
+    1.0e-3,
+    f32::NEG_INFINITY,
+    2.5e30,
+    12.0,
+    0.75,
+];
+
+fn emit_reservoir_state(out: &mut Out<'_>, name: &'static str, r: &Reservoir<u32>) {
+    out.u32(name, r.selected().copied().unwrap_or(u32::MAX));
+    out.f32(name, r.weight_sum());
+    out.u32(name, r.count());
+    out.f32(name, r.selected_weight());
+}
+
+/// A fixed stream with fixed `u`s (f32 and 0.32 fixed point), merges, the contribution
+/// weights, M-capping and the resampling MIS weights.
+fn emit_reservoir(out: &mut Out<'_>) {
+    let (mut a, mut b) = (Reservoir::new(), Reservoir::new());
+    for (i, &w) in RESERVOIR_WEIGHTS.iter().enumerate() {
+        let taken = a.update(i as u32, w, UNIT_F32[i % UNIT_F32.len()]);
+        out.u32("estimate.reservoir.update.taken", u32::from(taken));
+        let taken = b.update_bits(i as u32, w, UNIT_BITS[i]);
+        out.u32("estimate.reservoir.update_bits.taken", u32::from(taken));
+    }
+    emit_reservoir_state(out, "estimate.reservoir.update", &a);
+    emit_reservoir_state(out, "estimate.reservoir.update_bits", &b);
+    let mut c = Reservoir::new();
+    for (i, &u) in UNIT_F32.iter().enumerate() {
+        c.update(100 + i as u32, 0.5 + i as f32, u);
+    }
+    let mut merged = c;
+    merged.merge_same_target(&a, 0.375);
+    emit_reservoir_state(out, "estimate.reservoir.merge_same_target", &merged);
+    merged.merge(&b, 0.125, UNIT_F32[12]);
+    merged.merge_bits(&Reservoir::new(), 1.0, 0);
+    emit_reservoir_state(out, "estimate.reservoir.merge", &merged);
+    for &t in &[1.0f32, 0.3, 1.0e-30, 0.0, f32::NAN] {
+        out.f32(
+            "estimate.reservoir.contribution_weight",
+            c.contribution_weight(t),
+        );
+        out.f32(
+            "estimate.reservoir.contribution_weight_premultiplied",
+            c.contribution_weight_premultiplied(t),
+        );
+    }
+    let mut overflowed = Reservoir::new();
+    overflowed.update(0, f32::MAX, 0.5);
+    overflowed.update(1, f32::MAX, 0.75);
+    overflowed.update_bits(2, 1.0e38, 0x4000_0000);
+    emit_reservoir_state(out, "estimate.reservoir.overflowed", &overflowed);
+    c.cap_count(7);
+    emit_reservoir_state(out, "estimate.reservoir.cap_count", &c);
+    out.f32(
+        "estimate.reservoir.selection_probability",
+        c.selection_probability(),
+    );
+    let densities = [0.5f32, 0.0, 2.0, f32::NAN, 1.0e30];
+    let confidences = [4.0f32, 4.0, 1.0, 2.0];
+    for i in 0..densities.len() {
+        out.f32(
+            "estimate.resampling.balance_mis_weight",
+            balance_mis_weight(i, &densities, &confidences),
+        );
+        out.f32(
+            "estimate.resampling.support_mis_weight",
+            support_mis_weight(i, &densities, &confidences),
+        );
+        out.f32(
+            "estimate.resampling.pairwise_mis_weight_neighbour",
+            pairwise_mis_weight_neighbour(densities.len(), densities[i], 0.7),
+        );
+    }
+    out.f32(
+        "estimate.resampling.pairwise_mis_weight_canonical",
+        pairwise_mis_weight_canonical(0.7, &densities),
+    );
+    out.f32(
+        "estimate.resampling.resampling_weight",
+        resampling_weight(0.3, 0.7, 0.4),
+    );
 }
 
 fn emit_continuous(out: &mut Out<'_>) {
