@@ -100,6 +100,48 @@ fn pbrt_add(input: &Inputs) -> PbrtReservoir<u32> {
     r
 }
 
+/// Streams of 8 candidates, as in RIS over a few light samples: 512 reservoirs, each kept
+/// candidate folded into a checksum.
+const SHORT: usize = 8;
+
+#[inline(never)]
+fn vzorek_update_short(input: &Inputs) -> u32 {
+    let mut checksum = 0u32;
+    for (chunk, (ws, us)) in input
+        .weights
+        .chunks_exact(SHORT)
+        .zip(input.us.chunks_exact(SHORT))
+        .enumerate()
+    {
+        let mut r = Reservoir::new();
+        for (i, (&w, &u)) in ws.iter().zip(us).enumerate() {
+            r.update((chunk * SHORT + i) as u32, w, u);
+        }
+        checksum = checksum.wrapping_add(r.selected().copied().unwrap_or(0));
+    }
+    checksum
+}
+
+#[inline(never)]
+fn pbrt_add_short(input: &Inputs) -> u32 {
+    let mut checksum = 0u32;
+    for (chunk, (ws, us)) in input
+        .weights
+        .chunks_exact(SHORT)
+        .zip(input.us.chunks_exact(SHORT))
+        .enumerate()
+    {
+        let mut r = PbrtReservoir::default();
+        for (i, (&w, &u)) in ws.iter().zip(us).enumerate() {
+            r.add((chunk * SHORT + i) as u32, w, u);
+        }
+        if r.weight_sum > 0.0 {
+            checksum = checksum.wrapping_add(r.reservoir);
+        }
+    }
+    checksum
+}
+
 /// Pairs of single-candidate reservoirs merged in a chain (a stand-in for spatial reuse).
 #[inline(never)]
 fn vzorek_merge(input: &Inputs) -> Reservoir<u32> {
@@ -129,10 +171,65 @@ fn instructions(variant: &str, input: &Inputs) {
             "update" => drop(black_box(vzorek_update(black_box(input)))),
             "update_bits" => drop(black_box(vzorek_update_bits(black_box(input)))),
             "pbrt_add" => drop(black_box(pbrt_add(black_box(input)).reservoir)),
+            "update_short" => drop(black_box(vzorek_update_short(black_box(input)))),
+            "pbrt_add_short" => drop(black_box(pbrt_add_short(black_box(input)))),
             "merge" => drop(black_box(vzorek_merge(black_box(input)))),
             "pbrt_merge" => drop(black_box(pbrt_merge(black_box(input)).reservoir)),
             other => panic!("unknown RESERVOIR_INSTRUCTIONS variant {other}"),
         }
+    }
+}
+
+/// Interleaved timing for a loaded machine: `rounds` rounds, each timing every variant over
+/// 20 batches back to back; prints the minimum and median nanoseconds per candidate of each
+/// and their ratios to PBRT's (the minimum is the figure least disturbed by other processes).
+fn interleaved(input: &Inputs, rounds: usize) {
+    type Variant = (&'static str, fn(&Inputs) -> u32);
+    let variants: [Variant; 7] = [
+        ("pbrt_add", |i| pbrt_add(i).reservoir),
+        ("update", |i| {
+            vzorek_update(i).selected().copied().unwrap_or(0)
+        }),
+        ("update_bits", |i| {
+            vzorek_update_bits(i).selected().copied().unwrap_or(0)
+        }),
+        ("pbrt_add_short", pbrt_add_short),
+        ("update_short", vzorek_update_short),
+        ("pbrt_merge", |i| pbrt_merge(i).reservoir),
+        ("merge", |i| {
+            vzorek_merge(i).selected().copied().unwrap_or(0)
+        }),
+    ];
+    let mut times: Vec<Vec<f64>> = vec![Vec::new(); variants.len()];
+    for _ in 0..rounds {
+        for (k, (_, f)) in variants.iter().enumerate() {
+            let start = std::time::Instant::now();
+            for _ in 0..20 {
+                black_box(f(black_box(input)));
+            }
+            times[k].push(start.elapsed().as_secs_f64() * 1e9 / (20 * BATCH) as f64);
+        }
+    }
+    for t in &mut times {
+        t.sort_by(f64::total_cmp);
+    }
+    for (k, (name, _)) in variants.iter().enumerate() {
+        let (min, median) = (times[k][0], times[k][rounds / 2]);
+        println!("{name:>16}: min {min:.3} ns, median {median:.3} ns per candidate");
+    }
+    let ratio = |a: usize, b: usize| {
+        (
+            times[a][0] / times[b][0],
+            times[a][rounds / 2] / times[b][rounds / 2],
+        )
+    };
+    for (name, a, b) in [
+        ("update / Add", 1, 0),
+        ("update_bits / Add", 2, 0),
+        ("short update / Add", 4, 3),
+    ] {
+        let (min, median) = ratio(a, b);
+        println!("{name:>20}: {min:.3} (minima), {median:.3} (medians)");
     }
 }
 
@@ -142,6 +239,11 @@ fn main() {
     let (a, b) = (vzorek_update(&input), pbrt_add(&input));
     assert_eq!(a.selected().copied(), Some(b.reservoir));
     assert_eq!(a.weight_sum(), b.weight_sum);
+    assert_eq!(vzorek_update_short(&input), pbrt_add_short(&input));
+    if let Ok(rounds) = std::env::var("RESERVOIR_INTERLEAVED") {
+        interleaved(&input, rounds.parse().unwrap_or(200));
+        return;
+    }
     if let Ok(variant) = std::env::var("RESERVOIR_INSTRUCTIONS") {
         instructions(&variant, &input);
         return;
@@ -157,6 +259,15 @@ fn main() {
     });
     group.bench_function("vzorek Reservoir::update_bits", |b| {
         b.iter(|| vzorek_update_bits(black_box(&input)))
+    });
+    group.finish();
+    let mut group = c.benchmark_group("reservoir update, streams of 8, per candidate");
+    group.throughput(Throughput::Elements(BATCH as u64));
+    group.bench_function("pbrt-v4 WeightedReservoirSampler::Add", |b| {
+        b.iter(|| pbrt_add_short(black_box(&input)))
+    });
+    group.bench_function("vzorek Reservoir::update", |b| {
+        b.iter(|| vzorek_update_short(black_box(&input)))
     });
     group.finish();
     let mut group = c.benchmark_group("reservoir merge, per merge");

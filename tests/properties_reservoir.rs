@@ -122,6 +122,9 @@ fn an_overflowing_weight_sum_reports_f32_max_and_takes_nothing_more() {
     other.update(99usize, 1.0, 0.5);
     other.merge_same_target(&r, 0.0);
     assert_eq!((other.selected(), other.weight_sum()), (Some(&0), f32::MAX));
+    // Found by the fuzzer: capping an overflowed reservoir to 0 computed ∞ · 0 = NaN.
+    r.cap_count(0);
+    assert_eq!((r.count(), r.selected(), r.weight_sum()), (0, None, 0.0));
 }
 
 #[test]

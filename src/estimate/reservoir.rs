@@ -66,7 +66,9 @@ const TWO_POW_32: f32 = 4_294_967_296.0;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Reservoir<T> {
     selected: Option<T>,
-    selected_weight: f32,
+    /// The kept candidate's weight, as `f32` bits: an integer select (`cmov`) in the update
+    /// costs fewer instructions than a float blend.
+    selected_weight: u32,
     weight_sum: f32,
     count: u32,
 }
@@ -100,10 +102,11 @@ fn clamped(u: f32) -> f32 {
 
 /// `clamp_unit(u) < p`, for a probability `p ∈ [0, 1]` or NaN (`0/0`, never taken).
 ///
-/// The common case, a rejection, costs two instructions: `u` limited above (NaN passes
-/// through) is not below `p` exactly when the clamped `u` is not, for every `u ≥ 0`; NaN
-/// and negative `u`s go on to the exact test. (Clamping first would put two more
-/// instructions on every candidate.)
+/// The common case, a rejection, costs two instructions and one predictable branch: `u`
+/// limited above (NaN passes through) is not below `p` exactly when the clamped `u` is not,
+/// for every `u ≥ 0`; NaN and negative `u`s go on to the exact test. In long streams takes
+/// are rare (candidate `i` of similar weights is taken with probability about `1/i`), and
+/// this is 0.9 × the time of PBRT-v4's branch-free `Add` (BENCHMARKS.md, #18).
 #[inline]
 #[allow(clippy::neg_cmp_op_on_partial_ord)] // the negation is the point: NaN goes on
 fn accepts(u: f32, p: f32) -> bool {
@@ -141,21 +144,13 @@ fn bits_below(x: u32, p: f32) -> bool {
     u64::from(x) < ceil
 }
 
-/// `Some(candidate)`, out of line and cold, so the compiler branches around a take instead
-/// of computing both outcomes (the reservoir's state stays in registers: only values cross).
-#[cold]
-#[inline(never)]
-fn taken<T>(candidate: T) -> Option<T> {
-    Some(candidate)
-}
-
 impl<T> Reservoir<T> {
     /// The empty reservoir: nothing selected, `weight_sum = 0`, `M = 0`.
     #[inline]
     pub const fn new() -> Self {
         Reservoir {
             selected: None,
-            selected_weight: 0.0,
+            selected_weight: 0,
             weight_sum: 0.0,
             count: 0,
         }
@@ -171,7 +166,7 @@ impl<T> Reservoir<T> {
         if weight_sum > 0.0 {
             Reservoir {
                 selected: Some(selected),
-                selected_weight: sanitized(selected_weight).min(weight_sum),
+                selected_weight: sanitized(selected_weight).min(weight_sum).to_bits(),
                 weight_sum,
                 count,
             }
@@ -237,13 +232,11 @@ impl<T> Reservoir<T> {
         w
     }
 
-    /// Keeps `candidate`. The take is cold ([`taken`]): after the first few candidates of a stream a take
-    /// is rare (candidate `i` of similar weights is taken with probability about `1/i`),
-    /// so a predicted branch past this beats computing both outcomes and selecting.
+    /// Keeps `candidate`.
     #[inline]
     fn keep(&mut self, candidate: T, weight: f32) {
-        self.selected = taken(candidate);
-        self.selected_weight = weight;
+        self.selected = Some(candidate);
+        self.selected_weight = weight.to_bits();
     }
 
     /// Combines another reservoir into this one (Bitterli et al. 2020, Alg. 4): its
@@ -373,7 +366,7 @@ impl<T> Reservoir<T> {
     /// The weight the kept candidate entered with (0 when nothing is kept).
     #[inline]
     pub fn selected_weight(&self) -> f32 {
-        self.selected_weight
+        f32::from_bits(self.selected_weight)
     }
 
     /// `w_Y / Σw`: the probability that this stream kept the candidate it kept, given the
@@ -381,7 +374,7 @@ impl<T> Reservoir<T> {
     #[inline]
     pub fn selection_probability(&self) -> f32 {
         if self.weight_sum > 0.0 {
-            self.selected_weight / self.weight_sum
+            self.selected_weight() / self.weight_sum
         } else {
             0.0
         }
@@ -467,12 +460,13 @@ impl<T> Reservoir<T> {
         }
         let scale = f64::from(cap) / f64::from(self.count);
         self.weight_sum = (f64::from(self.weight_sum) * scale) as f32;
-        self.selected_weight = (f64::from(self.selected_weight) * scale) as f32;
+        self.selected_weight = ((f64::from(self.selected_weight()) * scale) as f32).to_bits();
         self.count = cap;
-        if self.weight_sum <= 0.0 {
-            // The scaled sum underflowed (or cap = 0): nothing is left to keep.
+        if self.weight_sum.is_nan() || self.weight_sum <= 0.0 {
+            // The scaled sum underflowed, or cap = 0 (an overflowed ∞ sum times 0 is NaN):
+            // nothing is left to keep.
             self.selected = None;
-            self.selected_weight = 0.0;
+            self.selected_weight = 0;
             self.weight_sum = 0.0;
         }
     }
