@@ -79,7 +79,9 @@ fn streams(u: &mut Unstructured) -> Result<()> {
                     shadow.holds &= r.selected().is_some();
                     if r.selected().is_some() && cap > 0 {
                         let after = r.contribution_weight(1.0);
-                        assert!((after - w).abs() <= 1e-5 * w, "cap moved W: {w} -> {after}");
+                        // Relative 10⁻⁵, and the scaled sum's rounding where it is subnormal.
+                        let tolerance = 1e-5 * w + f32::MIN_POSITIVE;
+                        assert!((after - w).abs() <= tolerance, "cap moved W: {w} -> {after}");
                     }
                 }
             }
