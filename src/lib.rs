@@ -48,6 +48,7 @@
 //! | — | media and guiding lobes: Henyey–Greenstein, von Mises–Fisher; spectral: visible wavelengths | [`warp::sample_henyey_greenstein`], [`warp::sample_von_mises_fisher`], [`warp::sample_visible_wavelength`] |
 //! | — | smooth tabulated densities (piecewise linear, Mitsuba's `Marginal2D`) | [`distribution::PiecewiseLinear1D`], [`distribution::PiecewiseLinear2D`] |
 //! | — | combining strategies: MIS balance and power heuristics | [`estimate::balance_heuristic`], [`estimate::power_heuristic`] |
+//! | — | resampled importance sampling, weighted reservoirs (ReSTIR's building blocks) | [`estimate::Reservoir`], [`estimate::resampling`] |
 //! | — | proving a sampler matches its pdf (χ² goodness of fit) | [`chi2::pearson_test`], `chi2::Chi2Test` (feature `alloc`) |
 //! | — | random bits | [`rng::Pcg32`], [`rng::RandomBits`], [`fixed`] |
 //!
