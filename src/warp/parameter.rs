@@ -27,6 +27,8 @@ const ABSOLUTE_WIDTH_MIN: f32 = 7.888_609e-31; // 2^-100
 /// of their domain, or whose inverse CDF is infinite there, use this so that a sample always
 /// has a positive, finite pdf.
 #[inline]
+// `f32::clamp` would pass NaN through; `max` then `min` maps it to 2⁻²⁴.
+#[allow(clippy::manual_clamp)]
 pub(crate) fn unit_away_from_zero(u: f32) -> f32 {
     // `max` with a non-NaN constant returns the constant for NaN (one `maxss`), and the
     // constant is positive, so no signed zero can come through: the same values as
