@@ -14,7 +14,7 @@
 //! negatives → `f32::MIN_POSITIVE`); `x_max = +∞` is the untrimmed density. `u` is clamped
 //! into `[0, ONE_MINUS_EPSILON]`, so `x ≤ 24 ln 2 / λ ≈ 16.6/λ` and `p(x) ≥ 2⁻²⁴ λ > 0`.
 
-use super::parameter::sanitized_scale;
+use super::parameter::{limit, sanitized_scale};
 use crate::fixed::clamp_unit;
 
 /// The upper end the trimmed exponential uses.
@@ -123,7 +123,7 @@ pub fn sample_trimmed_exponential(rate: f32, x_max: f32, u: f32) -> f32 {
         };
         -log / rate
     };
-    x.clamp(0.0, x_max)
+    limit(x, 0.0, x_max)
 }
 
 /// The density of [`sample_trimmed_exponential`]: `λ e^{−λx} / (−expm1(−λ x_max))` on

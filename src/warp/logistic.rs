@@ -23,7 +23,7 @@
 //! ordered, and widened to at least `2⁻²⁰` of their magnitude. `u` is clamped into
 //! `[2⁻²⁴, 1 − 2⁻²⁴]`, so untrimmed samples are within `±16.7 s`.
 
-use super::parameter::{interval, sanitized_scale, unit_away_from_zero};
+use super::parameter::{interval, limit, sanitized_scale, unit_away_from_zero};
 use crate::fixed::clamp_unit;
 
 /// How many scales into the tail the logistic density is its exponential asymptote
@@ -193,7 +193,7 @@ impl Trimmed {
                 s * logit(target)
             }
         };
-        x.clamp(lo, hi)
+        limit(x, lo, hi)
     }
 
     /// The density at `x ∈ [lo, hi]` of the mirrored frame.
@@ -295,7 +295,7 @@ pub fn pdf_trimmed_logistic(scale: f32, a: f32, b: f32, x: f32) -> f32 {
 pub fn invert_trimmed_logistic(scale: f32, a: f32, b: f32, x: f32) -> f32 {
     let trimmed = Trimmed::new(scale, a, b);
     let x = if x.is_nan() { interval(a, b).0 } else { x };
-    let x = trimmed.mirror_if_needed(x).clamp(trimmed.lo, trimmed.hi);
+    let x = limit(trimmed.mirror_if_needed(x), trimmed.lo, trimmed.hi);
     let c = trimmed.cdf(x);
     clamp_unit(if trimmed.mirrored { 1.0 - c } else { c })
 }

@@ -36,6 +36,15 @@ pub(crate) fn unit_away_from_zero(u: f32) -> f32 {
     u.max(SMALLEST_UNIT_STEP).min(ONE_MINUS_EPSILON)
 }
 
+/// `x` limited to `[lo, hi]` (for `lo ≤ hi`; NaN → `lo`). Not `f32::clamp`: with bounds
+/// known only at run time, its panic path (which formats floats) would cost ~15 KB of code on
+/// a Cortex-M0.
+#[inline]
+#[allow(clippy::manual_clamp)]
+pub(crate) fn limit(x: f32, lo: f32, hi: f32) -> f32 {
+    x.max(lo).min(hi)
+}
+
 /// A scale or rate clamped into `[SCALE_MIN, SCALE_MAX]`, NaN → `SCALE_MIN`.
 #[inline]
 pub(crate) fn sanitized_scale(s: f32) -> f32 {

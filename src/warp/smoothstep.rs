@@ -14,7 +14,7 @@
 //! their magnitude (so `a = b` becomes a narrow interval around `a`). `u` is clamped into
 //! `[2⁻²⁴, 1 − 2⁻²⁴]`, so `t ≥ 3·10⁻³` and the pdf of a sample is positive.
 
-use super::parameter::{interval, unit_away_from_zero};
+use super::parameter::{interval, limit, unit_away_from_zero};
 use crate::fixed::clamp_unit;
 
 /// Newton steps from the start above the root.
@@ -52,7 +52,7 @@ pub fn sample_smoothstep(a: f32, b: f32, u: f32) -> f32 {
     let t = smoothstep_cdf_inverse(unit_away_from_zero(u));
     let x = a + t * (b - a);
     // Never exactly a (where the density is 0), never beyond b.
-    x.clamp(next_up(a), b)
+    limit(x, next_up(a), b)
 }
 
 /// The next `f32` above a finite `x`.

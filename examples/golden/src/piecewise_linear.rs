@@ -4,6 +4,11 @@
 
 use crate::Out;
 use crate::inputs::{UNIT_BITS, UNIT_F32, unit_pairs};
+
+/// Indices into [`UNIT_F32`] and [`UNIT_BITS`] (the edges and a few interior values), and the
+/// number of [`unit_pairs`]: kept small for the Cortex-M0's flash.
+const INPUTS: [usize; 6] = [0, 2, 5, 8, 13, 15];
+const PAIR_COUNT: usize = 10;
 use glam::UVec2;
 use vzorek::distribution::{
     PiecewiseLinear1D, PiecewiseLinear2D, storage_words_linear, storage_words_linear_2d,
@@ -28,14 +33,14 @@ pub(crate) fn emit(out: &mut Out<'_>) {
     let Ok(one) = one else {
         return out.u32("piecewise_linear_1d.build_failed", u32::MAX);
     };
-    for u in UNIT_F32 {
+    for u in INPUTS.map(|k| UNIT_F32[k]) {
         let (x, pdf) = one.sample(u);
         out.f32("piecewise_linear_1d.sample", x);
         out.f32("piecewise_linear_1d.pdf", pdf);
         out.f32("piecewise_linear_1d.invert", one.invert(x));
         out.f32("piecewise_linear_1d.pdf_at_u", one.pdf(u));
     }
-    for bits in UNIT_BITS {
+    for bits in INPUTS.map(|k| UNIT_BITS[k % UNIT_BITS.len()]) {
         let (x, pdf) = one.sample_bits(bits);
         out.f32("piecewise_linear_1d.sample_bits", x);
         out.f32("piecewise_linear_1d.pdf", pdf);
@@ -49,14 +54,18 @@ pub(crate) fn emit(out: &mut Out<'_>) {
     let Ok(two) = two else {
         return out.u32("piecewise_linear_2d.build_failed", u32::MAX);
     };
-    for u in unit_pairs() {
+    for u in unit_pairs().take(PAIR_COUNT) {
         let (p, pdf) = two.sample(u);
         out.vec2("piecewise_linear_2d.sample", p);
         out.f32("piecewise_linear_2d.pdf", pdf);
         out.vec2("piecewise_linear_2d.invert", two.invert(p));
         out.f32("piecewise_linear_2d.pdf_at_u", two.pdf(u));
     }
-    for (k, bits) in UNIT_BITS.into_iter().enumerate() {
+    for (k, bits) in INPUTS
+        .map(|k| UNIT_BITS[k % UNIT_BITS.len()])
+        .into_iter()
+        .enumerate()
+    {
         let other = UNIT_BITS[(k * 7 + 3) % UNIT_BITS.len()];
         let (p, pdf) = two.sample_bits(UVec2::new(bits, other));
         out.vec2("piecewise_linear_2d.sample_bits", p);
