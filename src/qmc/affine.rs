@@ -137,6 +137,15 @@ pub fn radical_inverse_affine(base: u32, index: u64, seed: u32) -> u32 {
 /// 53 so that divisions become multiplications.
 #[inline(always)]
 fn with_digit_base(base: u32, index: u64, seed: u32) -> u32 {
+    // Blocks of one digit give the same values by either path (a unit test checks), so
+    // 32-bit targets keep only the runtime one, for code size.
+    #[cfg(not(target_pointer_width = "64"))]
+    macro_rules! arms {
+        ($($b:literal)*) => {
+            affine_in_runtime_base(base, index, seed)
+        };
+    }
+    #[cfg(target_pointer_width = "64")]
     macro_rules! arms {
         ($($b:literal)*) => {
             match base {

@@ -110,6 +110,7 @@ const REVERSED: [[u32; 32]; 4] = {
 /// three XORs per pair of dimensions. (Bit `t` of `r` is index bit `31 − t`.) 16 KiB; for
 /// dimensions 0–1 they cost fewer instructions than the bit reversal and superset transform
 /// (callgrind: 54.5 against 64.5 per dimension for two 2D requests).
+#[cfg(target_pointer_width = "64")]
 static TABLES: [[[u64; 256]; 4]; 2] = {
     let mut tables = [[[0u64; 256]; 4]; 2];
     let mut p = 0;
@@ -138,7 +139,31 @@ static TABLES: [[[u64; 256]; 4]; 2] = {
 };
 
 /// The reversed Sobol coordinates `reverse(x_{2p})`, `reverse(x_{2p+1})` (low, high word) of
+/// the index whose bit reversal is `r`. On targets with 32-bit pointers (wasm32, Cortex-M)
+/// the same values come without the 16 KiB of tables: dimensions 0–1 by the bit reversal
+/// and the superset transform, dimensions 2–3 by XORing the direction numbers of the set
+/// bits (the golden vectors check that every target agrees).
+#[cfg(not(target_pointer_width = "64"))]
+#[inline(always)]
+fn reversed_pair(pair: usize, r: u32) -> u64 {
+    if pair == 0 {
+        let index = r.reverse_bits();
+        return index as u64 | (superset_xor(index) as u64) << 32;
+    }
+    let (mut low, mut high, mut bits) = (0u32, 0u32, r);
+    while bits != 0 {
+        // Bit t of r is index bit 31 − t.
+        let k = 31 - bits.trailing_zeros() as usize;
+        low ^= REVERSED[2][k];
+        high ^= REVERSED[3][k];
+        bits &= bits - 1;
+    }
+    low as u64 | (high as u64) << 32
+}
+
+/// The reversed Sobol coordinates `reverse(x_{2p})`, `reverse(x_{2p+1})` (low, high word) of
 /// the index whose bit reversal is `r`.
+#[cfg(target_pointer_width = "64")]
 #[inline(always)]
 fn reversed_pair(pair: usize, r: u32) -> u64 {
     let t = &TABLES[pair];

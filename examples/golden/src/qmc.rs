@@ -47,10 +47,6 @@ pub(crate) fn emit(out: &mut Out<'_>) {
                     "qmc.radical_inverse_owen",
                     qmc::radical_inverse_owen(base, index, seed),
                 );
-                out.u32(
-                    "qmc.radical_inverse_affine",
-                    qmc::radical_inverse_affine(base, index, seed),
-                );
             }
         }
     }
