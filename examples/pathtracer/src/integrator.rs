@@ -22,6 +22,7 @@
 //! 1 (Russian roulette).
 
 use crate::geometry::Ray;
+use crate::many_lights::LightSelection;
 use crate::material::Material;
 use crate::world::World;
 use glam::{Vec2, Vec3};
@@ -125,14 +126,14 @@ pub fn trace_path<S: Sampler>(
 }
 
 /// What next-event estimation needs to know about the shading point.
-struct Shading<'a> {
-    material: &'a Material,
+pub(crate) struct Shading<'a> {
+    pub(crate) material: &'a Material,
     /// The offset point rays leave from.
-    origin: Vec3,
-    wo: Vec3,
+    pub(crate) origin: Vec3,
+    pub(crate) wo: Vec3,
     /// The normal on `wo`'s side.
-    n: Vec3,
-    selection: Selection,
+    pub(crate) n: Vec3,
+    pub(crate) selection: Selection,
 }
 
 /// The environment's radiance along an escaping ray, MIS-weighted against env sampling when
@@ -169,6 +170,12 @@ fn emitted_radiance(world: &World, light: u32, t: f32, cos_out: f32, brdf_pdf: f
 /// Next-event estimation: one light sample, shadow-tested, MIS-weighted against the BRDF.
 #[inline]
 fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec3 {
+    // RIS among the area lights (`many_lights`); the environment branch stays below.
+    if let LightSelection::Ris { candidates } = world.light_selection
+        && u_light >= world.environment_probability
+    {
+        return crate::many_lights::direct_light_ris(world, at, u_light, u_point, candidates);
+    }
     let Some(ls) = sample_light(world, at.origin, u_light, u_point) else {
         return Vec3::ZERO;
     };
@@ -188,7 +195,7 @@ fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec
 /// Density per steradian of the light-sampling strategy for a BRDF ray that hit area light
 /// `light` at distance `distance`, arriving with cosine `cos_light` at the light.
 #[inline]
-fn area_light_pdf(world: &World, light: u32, distance: f32, cos_light: f32) -> f32 {
+pub(crate) fn area_light_pdf(world: &World, light: u32, distance: f32, cos_light: f32) -> f32 {
     let Some(distribution) = &world.light_distribution else {
         return 0.0;
     };

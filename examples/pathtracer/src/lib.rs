@@ -15,6 +15,7 @@ pub mod font;
 pub mod geometry;
 pub mod image_io;
 pub mod integrator;
+pub mod many_lights;
 pub mod material;
 pub mod packet;
 pub mod plot;

@@ -5,10 +5,12 @@
 //! cargo run --release -p pathtracer -- --scene scenes/envmap.json --spp 256 --sampler halton --output envmap.png
 //! cargo run --release -p pathtracer -- --report          # docs/cornell.png, docs/envmap.png, docs/pt-convergence.png
 //! cargo run --release -p pathtracer -- --generate-sky sky.exr
+//! cargo run --release -p pathtracer -- --scene scenes/many-lights.json --light-selection ris --ris-candidates 8
 //! ```
 
 use clap::Parser;
 use pathtracer::integrator::PathSettings;
+use pathtracer::many_lights::LightSelection;
 use pathtracer::{RenderOptions, SamplerKind, load_job, render};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -33,6 +35,15 @@ impl From<SelectionArg> for Selection {
             SelectionArg::Value => Selection::Value,
         }
     }
+}
+
+/// Next-event light selection, by command-line name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum LightSelectionArg {
+    /// One light ∝ power from the discrete CDF.
+    Power,
+    /// Resampled importance sampling over --ris-candidates power-CDF candidates.
+    Ris,
 }
 
 /// Renders a scene with vzorek's samplers: unidirectional path tracing, next-event estimation
@@ -71,6 +82,12 @@ struct Cli {
     /// Phong component selection strategy.
     #[arg(long, value_enum, default_value_t = SelectionArg::Reflectance)]
     selection: SelectionArg,
+    /// How next-event estimation chooses among the area lights.
+    #[arg(long, value_enum, default_value_t = LightSelectionArg::Power)]
+    light_selection: LightSelectionArg,
+    /// RIS candidates per shading point (with --light-selection ris).
+    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    ris_candidates: u32,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -116,7 +133,13 @@ fn run(cli: Cli) -> Result<(), String> {
         ));
     }
     let scene = resolve_scene(&cli.scene);
-    let job = load_job(&scene, cli.width, cli.height).map_err(|e| e.to_string())?;
+    let mut job = load_job(&scene, cli.width, cli.height).map_err(|e| e.to_string())?;
+    job.world.light_selection = match cli.light_selection {
+        LightSelectionArg::Power => LightSelection::Power,
+        LightSelectionArg::Ris => LightSelection::Ris {
+            candidates: cli.ris_candidates,
+        },
+    };
     let options = RenderOptions {
         spp: cli.spp,
         sampler: cli.sampler,

@@ -49,6 +49,8 @@ pub struct World {
     pub environment_probability: f32,
     /// A length that scales ray offsets: the scene's bounding-box diagonal.
     pub scale: f32,
+    /// How next-event estimation chooses among `lights` (power CDF unless set).
+    pub light_selection: crate::many_lights::LightSelection,
 }
 
 fn invalid(path: &Path, location: String, message: String) -> SceneError {
@@ -155,6 +157,7 @@ impl World {
             environment,
             environment_probability,
             scale,
+            light_selection: Default::default(),
         })
     }
 }
