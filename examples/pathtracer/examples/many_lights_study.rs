@@ -53,6 +53,9 @@ fn name(selection: LightSelection) -> String {
     match selection {
         LightSelection::Power => "power CDF".into(),
         LightSelection::Ris { candidates } => format!("RIS, M = {candidates}"),
+        LightSelection::RisUniform { candidates } => {
+            format!("RIS, M = {candidates}, uniform candidates")
+        }
     }
 }
 
@@ -155,6 +158,7 @@ fn main() -> Result<(), String> {
         LightSelection::Ris { candidates: 8 },
         LightSelection::Ris { candidates: 16 },
         LightSelection::Ris { candidates: 32 },
+        LightSelection::RisUniform { candidates: 8 },
     ];
     for selection in selections {
         let outcome = render_with(

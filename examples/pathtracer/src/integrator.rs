@@ -171,10 +171,12 @@ fn emitted_radiance(world: &World, light: u32, t: f32, cos_out: f32, brdf_pdf: f
 #[inline]
 fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec3 {
     // RIS among the area lights (`many_lights`); the environment branch stays below.
-    if let LightSelection::Ris { candidates } = world.light_selection
+    if let Some((candidates, source)) = world.light_selection.ris()
         && u_light >= world.environment_probability
     {
-        return crate::many_lights::direct_light_ris(world, at, u_light, u_point, candidates);
+        return crate::many_lights::direct_light_ris(
+            world, at, u_light, u_point, candidates, source,
+        );
     }
     let Some(ls) = sample_light(world, at.origin, u_light, u_point) else {
         return Vec3::ZERO;

@@ -44,6 +44,8 @@ enum LightSelectionArg {
     Power,
     /// Resampled importance sampling over --ris-candidates power-CDF candidates.
     Ris,
+    /// The same over --ris-candidates candidates chosen uniformly among the lights.
+    RisUniform,
 }
 
 /// Renders a scene with vzorek's samplers: unidirectional path tracing, next-event estimation
@@ -137,6 +139,9 @@ fn run(cli: Cli) -> Result<(), String> {
     job.world.light_selection = match cli.light_selection {
         LightSelectionArg::Power => LightSelection::Power,
         LightSelectionArg::Ris => LightSelection::Ris {
+            candidates: cli.ris_candidates,
+        },
+        LightSelectionArg::RisUniform => LightSelection::RisUniform {
             candidates: cli.ris_candidates,
         },
     };

@@ -1,9 +1,9 @@
 //! Next-event estimation among many area lights: choose one by the power CDF, or resample
-//! one from `M` power-CDF candidates with resampled importance sampling (Talbot et al. 2005;
+//! one from `M` power-CDF (or uniform) candidates with resampled importance sampling (Talbot et al. 2005;
 //! the initial-candidate stage of ReSTIR, Bitterli et al. 2020), using
 //! [`vzorek::estimate::Reservoir`].
 //!
-//! RIS draws `M` candidates `xᵢ` (a light ∝ power, a uniform point on it; density `p(xᵢ)` per
+//! RIS draws `M` candidates `xᵢ` (a light ∝ power or uniformly, a uniform point on it; density `p(xᵢ)` per
 //! steradian at the shading point), weights each by `p̂(xᵢ)/p(xᵢ)` with the unshadowed
 //! target `p̂(x) = L(f_r(ωo, ωi) · Le) · cos θi` (`L` = luminance), keeps one `Y` in a
 //! reservoir and traces a single shadow ray to it, with the unbiased contribution weight
@@ -29,7 +29,7 @@ use crate::integrator::{Shading, area_light_pdf};
 use crate::world::{World, luminance};
 use glam::{Vec2, Vec3};
 use vzorek::estimate::{Reservoir, power_heuristic};
-use vzorek::fixed::from_f32;
+use vzorek::fixed::{from_f32, scale_to_range};
 use vzorek::rng::Pcg32;
 use vzorek::warp::{sample_uniform_sphere, sample_uniform_triangle};
 
@@ -44,6 +44,34 @@ pub enum LightSelection {
         /// `M`, at least 1.
         candidates: u32,
     },
+    /// RIS over `candidates` candidates chosen uniformly among the lights (pmf `1/N`), same
+    /// target.
+    RisUniform {
+        /// `M`, at least 1.
+        candidates: u32,
+    },
+}
+
+/// Where RIS candidates come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CandidateSource {
+    /// The power CDF.
+    Power,
+    /// Uniformly among the lights.
+    Uniform,
+}
+
+impl LightSelection {
+    /// `(M, source)` for the RIS selections, `None` for the power CDF.
+    pub fn ris(self) -> Option<(u32, CandidateSource)> {
+        match self {
+            LightSelection::Power => None,
+            LightSelection::Ris { candidates } => Some((candidates, CandidateSource::Power)),
+            LightSelection::RisUniform { candidates } => {
+                Some((candidates, CandidateSource::Uniform))
+            }
+        }
+    }
 }
 
 /// A point on an area light seen from the shading point.
@@ -143,6 +171,7 @@ pub(crate) fn direct_light_ris(
     u_light: f32,
     u_point: Vec2,
     candidates: u32,
+    source: CandidateSource,
 ) -> Vec3 {
     let Some(distribution) = &world.light_distribution else {
         return Vec3::ZERO;
@@ -156,9 +185,21 @@ pub(crate) fn direct_light_ris(
         // Candidate m: the vertex's samples rotated by m/M (light choice, stratifying the
         // candidates over the power CDF) and by m times the R2 offsets (point on the light).
         let (u_choice, u_on_light) = stratified_candidate(u_first, u_point, m, m_total);
-        let chosen = distribution.sample(u_choice);
-        let (c, weight) = match candidate(world, at.origin, chosen.index, u_on_light) {
-            Some((c, pdf)) => (c, target(at, &c) / (chosen.pmf * pdf)),
+        let (index, pmf) = match source {
+            CandidateSource::Power => {
+                let chosen = distribution.sample(u_choice);
+                (chosen.index, chosen.pmf)
+            }
+            CandidateSource::Uniform => {
+                let n = world.lights.len() as u32;
+                (
+                    scale_to_range(from_f32(u_choice), n) as usize,
+                    1.0 / n as f32,
+                )
+            }
+        };
+        let (c, weight) = match candidate(world, at.origin, index, u_on_light) {
+            Some((c, pdf)) => (c, target(at, &c) / (pmf * pdf)),
             None => (Candidate::default(), 0.0),
         };
         reservoir.update(c, weight, rng.next_f32());

@@ -61,21 +61,26 @@ fn replicated_mean(job: &pathtracer::Job, replicates: u64, spp: u32) -> (f64, f6
 
 /// Both estimators are unbiased, so their image means agree: two-sample z over 32
 /// replicates each of a 32 × 22 render at 16 spp (independent sampler, fixed seeds),
-/// |z| < 4 (two-sided level 6·10⁻⁵ per comparison, three comparisons). Checked by hand
+/// |z| < 4 (two-sided level 6·10⁻⁵ per comparison, four comparisons). Checked by hand
 /// once: dropping RIS's 1/M gives z = 37.5 at M = 2, and dropping the MIS weight on the RIS
 /// sample (double counting against BRDF hits) z = 7.0.
 #[test]
 fn ris_and_the_power_cdf_agree_in_mean_within_four_standard_errors() {
     let mut job = job("many-lights.json", 32, 22);
     let (power, power_se) = replicated_mean(&job, 32, 16);
-    for candidates in [2, 8, 32] {
-        job.world.light_selection = LightSelection::Ris { candidates };
+    for selection in [
+        LightSelection::Ris { candidates: 2 },
+        LightSelection::Ris { candidates: 8 },
+        LightSelection::Ris { candidates: 32 },
+        LightSelection::RisUniform { candidates: 8 },
+    ] {
+        job.world.light_selection = selection;
         let (ris, ris_se) = replicated_mean(&job, 32, 16);
         let z = (ris - power) / (ris_se * ris_se + power_se * power_se).sqrt();
         eprintln!(
-            "M = {candidates}: RIS {ris:.5} ± {ris_se:.5}, power {power:.5} ± {power_se:.5}, z = {z:.2}"
+            "{selection:?}: RIS {ris:.5} ± {ris_se:.5}, power {power:.5} ± {power_se:.5}, z = {z:.2}"
         );
-        assert!(z.abs() < 4.0, "M = {candidates}: z = {z:.2}");
+        assert!(z.abs() < 4.0, "{selection:?}: z = {z:.2}");
     }
 }
 
