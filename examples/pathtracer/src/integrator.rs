@@ -22,7 +22,6 @@
 //! 1 (Russian roulette).
 
 use crate::geometry::Ray;
-use crate::many_lights::LightSelection;
 use crate::material::Material;
 use crate::world::World;
 use glam::{Vec2, Vec3};
