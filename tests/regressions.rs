@@ -101,3 +101,29 @@ fn phong_sample_weight_is_finite_for_a_tiny_specular_reflectance() {
         );
     }
 }
+
+/// Found by the C ABI's error test (`capi/tests/errors.c`, through the `malloc` interposer,
+/// which caught the panic message being formatted): a borrowed buffer *larger* than
+/// `storage_words_2d` made the 2D build walk conditional rows past the last one and index
+/// the weights out of bounds. Callers size one buffer for the largest map and reuse it.
+#[test]
+fn discrete2d_and_envmap_accept_storage_larger_than_needed() {
+    use vzorek::distribution::{Discrete1D, Discrete2D, storage_words, storage_words_2d};
+    let weights = [1.0f32, 2.0, 3.0, 4.0, 0.0, 6.0];
+    let mut big = [0u32; 64];
+    let mut exact = [0u32; storage_words_2d(3, 2)];
+    let d = Discrete2D::new_in(3, 2, &weights, &mut big[..]).unwrap();
+    let e = Discrete2D::new_in(3, 2, &weights, &mut exact[..]).unwrap();
+    for x in [0u32, 0x4000_0000, 0x9e37_79b9, u32::MAX] {
+        let u = UVec2::new(x, x.rotate_left(7));
+        assert_eq!(d.sample_bits(u), e.sample_bits(u));
+    }
+    let mut big = [0u32; 64];
+    let env = EnvMap::new_in(3, 2, &weights, &mut big[..]).unwrap();
+    assert!(env.sample(Vec2::new(0.3, 0.7)).pdf > 0.0);
+    let mut big = [0u32; 64];
+    let d1 = Discrete1D::new_in(&weights, &mut big[..]).unwrap();
+    let mut exact = [0u32; storage_words(6)];
+    let e1 = Discrete1D::new_in(&weights, &mut exact[..]).unwrap();
+    assert_eq!(d1.sample_bits(0x8000_0000), e1.sample_bits(0x8000_0000));
+}

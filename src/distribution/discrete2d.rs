@@ -427,7 +427,8 @@ fn build_2d<S: CdfStorage + ?Sized>(
         needed: usize::MAX,
         capacity: 0,
     })?;
-    let words = words_for(storage, needed)?;
+    // Exactly the words the tables use: a larger buffer's tail is not a further row.
+    let words = &mut words_for(storage, needed)?[..needed];
     let (marginal, conditionals) = words.split_at_mut(2 * rows + 2);
     let row_words = 2 * columns + 2;
     for (row, region) in conditionals.chunks_exact_mut(row_words).enumerate() {
