@@ -805,6 +805,43 @@ struct vzorek_vec2 vzorek_envmap_invert(const struct vzorek_envmap *env, struct 
 bool vzorek_envmap_pixel(const struct vzorek_envmap *env, struct vzorek_vec3 direction, struct vzorek_uvec2 *pixel);
 
 /**
+ * The unit direction through continuous texel coordinates `texel` of the map (`(0, 0)` the
+ * top-left corner, `(column + ½, row + ½)` a pixel's centre): `φ = 2π·texel.x/W`,
+ * `θ = π·texel.y/H` (clamped to [0, π]), `(sin θ cos φ, sin θ sin φ, cos θ)`; a non-finite
+ * coordinate counts as 0. (0, 0, 0) for NULL or an empty object.
+ *
+ * # Safety
+ * As `vzorek_envmap_sample`.
+ */
+struct vzorek_vec3 vzorek_envmap_texel_direction(const struct vzorek_envmap *env, struct vzorek_vec2 texel);
+
+/**
+ * The continuous texel coordinates of `direction` (any length), the inverse of
+ * `vzorek_envmap_texel_direction`, written to `*texel`: `x ∈ [0, W)`, `y ∈ [0, H]`. `false`
+ * (nothing written) for a zero or non-finite direction, a NULL argument or an empty object.
+ *
+ * # Safety
+ * As `vzorek_envmap_sample`; `texel` is NULL or writable.
+ */
+bool vzorek_envmap_texel_position(const struct vzorek_envmap *env, struct vzorek_vec3 direction, struct vzorek_vec2 *texel);
+
+/**
+ * `vzorek_envmap_texel_direction` for a `width × height` map that does not exist yet (to
+ * generate one); a zero width or height counts as 1.
+ */
+struct vzorek_vec3 vzorek_latlong_texel_direction(struct vzorek_vec2 texel, size_t width, size_t height);
+
+/**
+ * `vzorek_envmap_texel_position` for a `width × height` map that does not exist yet;
+ * `false` (nothing written) for a zero or non-finite direction, a zero width or height, or
+ * a NULL `texel`.
+ *
+ * # Safety
+ * `texel` is NULL or writable.
+ */
+bool vzorek_latlong_texel_position(struct vzorek_vec3 direction, size_t width, size_t height, struct vzorek_vec2 *texel);
+
+/**
  * The solid angle of a pixel in `row` (the same for every column), in steradians; 0 out of
  * range, for NULL or an empty object.
  *

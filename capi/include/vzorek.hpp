@@ -311,6 +311,11 @@ class envmap {
   [[nodiscard]] bool pixel(vec3 direction, uvec2 &out) const noexcept {
     return ::vzorek_envmap_pixel(&raw_, direction, &out);
   }
+  [[nodiscard]] vec3 texel_direction(vec2 texel) const noexcept { return ::vzorek_envmap_texel_direction(&raw_, texel); }
+  /// The continuous texel coordinates of `direction`; false for a zero or non-finite one.
+  [[nodiscard]] bool texel_position(vec3 direction, vec2 &out) const noexcept {
+    return ::vzorek_envmap_texel_position(&raw_, direction, &out);
+  }
   [[nodiscard]] double pixel_solid_angle(std::size_t row) const noexcept {
     return ::vzorek_envmap_pixel_solid_angle(&raw_, row);
   }

@@ -637,6 +637,80 @@ pub unsafe extern "C" fn vzorek_envmap_pixel(
     }
 }
 
+/// The unit direction through continuous texel coordinates `texel` of the map (`(0, 0)` the
+/// top-left corner, `(column + ½, row + ½)` a pixel's centre): `φ = 2π·texel.x/W`,
+/// `θ = π·texel.y/H` (clamped to [0, π]), `(sin θ cos φ, sin θ sin φ, cos θ)`; a non-finite
+/// coordinate counts as 0. (0, 0, 0) for NULL or an empty object.
+///
+/// # Safety
+/// As `vzorek_envmap_sample`.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_envmap_texel_direction(
+    env: *const vzorek_envmap,
+    texel: vzorek_vec2,
+) -> vzorek_vec3 {
+    object!(env, TAG_ENVMAP, RustEnvMap, VZOREK_DISCRETE2D_WORDS)
+        .map_or_else(Default::default, |e| e.texel_direction(texel.into()).into())
+}
+
+/// The continuous texel coordinates of `direction` (any length), the inverse of
+/// `vzorek_envmap_texel_direction`, written to `*texel`: `x ∈ [0, W)`, `y ∈ [0, H]`. `false`
+/// (nothing written) for a zero or non-finite direction, a NULL argument or an empty object.
+///
+/// # Safety
+/// As `vzorek_envmap_sample`; `texel` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_envmap_texel_position(
+    env: *const vzorek_envmap,
+    direction: vzorek_vec3,
+    texel: *mut vzorek_vec2,
+) -> bool {
+    let found = object!(env, TAG_ENVMAP, RustEnvMap, VZOREK_DISCRETE2D_WORDS)
+        .and_then(|e| e.texel_position(direction.into()));
+    match found {
+        Some(t) if !texel.is_null() => {
+            // SAFETY: non-null and writable by the contract.
+            unsafe { texel.write(t.into()) };
+            true
+        }
+        _ => false,
+    }
+}
+
+/// `vzorek_envmap_texel_direction` for a `width × height` map that does not exist yet (to
+/// generate one); a zero width or height counts as 1.
+#[no_mangle]
+pub extern "C" fn vzorek_latlong_texel_direction(
+    texel: vzorek_vec2,
+    width: usize,
+    height: usize,
+) -> vzorek_vec3 {
+    vzorek::distribution::latlong_texel_direction(texel.into(), width, height).into()
+}
+
+/// `vzorek_envmap_texel_position` for a `width × height` map that does not exist yet;
+/// `false` (nothing written) for a zero or non-finite direction, a zero width or height, or
+/// a NULL `texel`.
+///
+/// # Safety
+/// `texel` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_latlong_texel_position(
+    direction: vzorek_vec3,
+    width: usize,
+    height: usize,
+    texel: *mut vzorek_vec2,
+) -> bool {
+    match vzorek::distribution::latlong_texel_position(direction.into(), width, height) {
+        Some(t) if !texel.is_null() => {
+            // SAFETY: non-null and writable by the contract.
+            unsafe { texel.write(t.into()) };
+            true
+        }
+        _ => false,
+    }
+}
+
 /// The solid angle of a pixel in `row` (the same for every column), in steradians; 0 out of
 /// range, for NULL or an empty object.
 ///

@@ -199,6 +199,24 @@ static void envmap_errors(void) {
   expect_true("envmap pixel(+z) is in row 0",
               vzorek_envmap_pixel(&env, vec3(0, 0, 1), &pixel) && pixel.y == 0);
   expect_true("envmap pixel(NULL out) is false", !vzorek_envmap_pixel(&env, vec3(0, 0, 1), NULL));
+  {
+    vzorek_vec2 texel, back;
+    vzorek_vec3 a, b;
+    texel.x = 2.75f;
+    texel.y = 1.25f;
+    a = vzorek_envmap_texel_direction(&env, texel);
+    b = vzorek_latlong_texel_direction(texel, 4, 2);
+    expect_true("texel_direction of the map = latlong_texel_direction", memcmp(&a, &b, sizeof a) == 0);
+    expect_true("texel_position inverts texel_direction",
+                vzorek_envmap_texel_position(&env, a, &back) && fabsf(back.x - texel.x) < 1e-5f &&
+                    fabsf(back.y - texel.y) < 1e-5f);
+    expect_true("latlong_texel_position agrees",
+                vzorek_latlong_texel_position(a, 4, 2, &back) && fabsf(back.x - texel.x) < 1e-5f);
+    expect_true("texel_position(0) is false", !vzorek_envmap_texel_position(&env, vec3(0, 0, 0), &back));
+    expect_true("texel_position(NULL out) is false", !vzorek_latlong_texel_position(a, 4, 2, NULL));
+    expect_true("texel_position on an empty map is false",
+                !vzorek_envmap_texel_position(NULL, a, &back));
+  }
 }
 
 static void phong_errors(void) {
