@@ -240,6 +240,10 @@ macro_rules! for_each_digit {
 /// Calls `$f(base, K, b^K, …)` with `base` a literal for the first 16 primes, and `K`
 /// ([`scrambled_digits`]) and `b^K` constants, so that the inlined digit loop and the final
 /// placement divide by multiplication; with the runtime values otherwise.
+/// On targets with 32-bit pointers (wasm32, Cortex-M) the base stays a runtime value: the same
+/// results, without fifteen inlined copies of the digit loop in the image (about 30 KB on
+/// Cortex-M0, whose 256 KiB also hold the golden vectors).
+#[cfg(target_pointer_width = "64")]
 macro_rules! with_constant_base {
     ($f:ident($base:expr, $index:expr, $seed:expr)) => {
         with_constant_base!(@arms $f($base, $index, $seed); 3 5 7 11 13 17 19 23 29 31 37 41 43 47 53)
@@ -259,6 +263,14 @@ macro_rules! with_constant_base {
             }
         }
     };
+}
+
+#[cfg(not(target_pointer_width = "64"))]
+macro_rules! with_constant_base {
+    ($f:ident($base:expr, $index:expr, $seed:expr)) => {{
+        let (base, digits) = ($base, scrambled_digits($base));
+        $f(base, digits, power_of(base, digits), $index, $seed)
+    }};
 }
 
 /// The 0.32 fraction at a hashed position strictly inside the cell `[r/d, (r+1)/d)`.

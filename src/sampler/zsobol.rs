@@ -14,6 +14,54 @@ const PERMUTATIONS: [u8; 24] = [
     0x4e, 0x1e, 0x93, 0x63, 0x87, 0x27, 0x4b, 0x1b,
 ];
 
+/// `DIGIT_IMAGES[4p + d]`: the image of digit `d` under permutation `p` of [`PERMUTATIONS`],
+/// with its two bits swapped (the digit as it sits in a bit-reversed word).
+const DIGIT_IMAGES: [u8; 96] = {
+    let mut images = [0u8; 96];
+    let mut i = 0;
+    while i < 96 {
+        let image = PERMUTATIONS[i / 4] >> (2 * (i % 4)) & 3;
+        images[i] = (image & 1) << 1 | image >> 1;
+        i += 1;
+    }
+    images
+};
+
+/// The permutation `⌊((n·0x9e3779b9 ⊕ h)·0x85ebca6b >> 24)·24 / 256⌋` of the digit below
+/// quadtree node `n` for the request hash `h`, applied to `digit`, bits swapped.
+#[inline(always)]
+fn permute_digit(node: u32, h: u32, digit: u32) -> u32 {
+    let choice = (((node.wrapping_mul(GOLDEN) ^ h).wrapping_mul(0x85eb_ca6b) >> 24) * 24) >> 8;
+    DIGIT_IMAGES[(choice * 4 + digit) as usize] as u32
+}
+
+/// `rev(π(z))` of `R` base-4 digits (`R` a constant, so the loop unrolls): the permuted
+/// Morton code, bit-reversed, as the Sobol tables take it.
+#[inline(always)]
+fn permute_digits<const R: u32>(morton: u32, h: u32) -> u32 {
+    let mut permuted = 0u32;
+    let mut level = 0;
+    while level < R {
+        let shift = 2 * level;
+        let node = (morton >> shift >> 2) | 1 << (2 * (R - 1 - level));
+        permuted |= permute_digit(node, h, morton >> shift & 3) << (30 - shift);
+        level += 1;
+    }
+    permuted
+}
+
+/// `rev(π(z))` of `r` base-4 digits.
+#[inline]
+fn permute_digits_of(morton: u32, h: u32, r: u32) -> u32 {
+    let mut permuted = 0u32;
+    for level in 0..r {
+        let shift = 2 * level;
+        let node = (morton >> shift >> 2) | 1 << (2 * (r - 1 - level));
+        permuted |= permute_digit(node, h, morton >> shift & 3) << (30 - shift);
+    }
+    permuted
+}
+
 /// The tile side `new` assumes: 2⁸ = 256 pixels.
 pub const ZSOBOL_DEFAULT_LOG2_TILE: u32 = 8;
 
@@ -134,29 +182,25 @@ impl ZSobolPattern {
         self.log2_tile
     }
 
-    /// The global Sobol index `I` of the request with hash `h` (step 3 of the type's doc).
+    /// `rev(I)`, the bit-reversed global Sobol index of the request with hash `h` (step 3 of
+    /// the type's doc), computed in the reversed domain: `rev(π(z) << M) = rev(π(z)) >> M`
+    /// and `rev(ς(s))` is the top `M` bits of `LK(rev(s), ·)`.
     #[inline(always)]
-    fn sobol_index(&self, key: &ZSobolKey, h: u32) -> u32 {
-        let mut permuted = 0u32;
-        let mut level = self.log2_tile;
-        while level > 0 {
-            level -= 1;
-            let shift = 2 * level;
-            let digit = key.morton >> shift & 3;
-            let node = (key.morton >> shift >> 2) | 1 << (2 * (self.log2_tile - 1 - level));
-            let choice =
-                (((node.wrapping_mul(GOLDEN) ^ h).wrapping_mul(0x85eb_ca6b) >> 24) * 24) >> 8;
-            permuted |= ((PERMUTATIONS[choice as usize] as u32) >> (2 * digit) & 3) << shift;
-        }
+    fn reversed_sobol_index(&self, key: &ZSobolKey, h: u32) -> u32 {
+        // The default tile size unrolled (its digit loop has a constant length).
+        let permuted = if self.log2_tile == ZSOBOL_DEFAULT_LOG2_TILE {
+            permute_digits::<{ ZSOBOL_DEFAULT_LOG2_TILE }>(key.morton, h)
+        } else {
+            permute_digits_of(key.morton, h, self.log2_tile)
+        };
         let m = self.log2_samples;
         if m == 0 {
             return permuted;
         }
-        let sample = owen_scramble_reversed(key.reversed_sample, mix32(h ^ key.morton))
-            .reverse_bits()
-            & (u32::MAX >> (32 - m));
-        // 2r + M ≤ 32, so the shift keeps every bit (checked_shl: M = 32 leaves r = 0).
-        permuted.checked_shl(m).unwrap_or(0) | sample
+        let sample =
+            owen_scramble_reversed(key.reversed_sample, mix32(h ^ key.morton)) & !(u32::MAX >> m);
+        // 2r + M ≤ 32, so no digit is lost (checked_shr: M = 32 leaves r = 0).
+        permuted.checked_shr(m).unwrap_or(0) | sample
     }
 
     /// The shared request step: `(rev(I), g)`.
@@ -164,7 +208,7 @@ impl ZSobolPattern {
     fn request(&self, key: &ZSobolKey, dimension: u32) -> (u32, u32) {
         let h = dimension_hash(key.tile, dimension);
         (
-            self.sobol_index(key, h).reverse_bits(),
+            self.reversed_sobol_index(key, h),
             h ^ salt::SOBOL_COORDINATES,
         )
     }
@@ -233,7 +277,26 @@ impl SamplePattern for ZSobolPattern {
 
 #[cfg(test)]
 mod tests {
-    use super::{PERMUTATIONS, morton_2d};
+    use super::{PERMUTATIONS, morton_2d, permute_digits, permute_digits_of};
+
+    #[test]
+    fn unrolled_and_runtime_digit_permutations_agree() {
+        for (morton, h) in [
+            (0u32, 1u32),
+            (0xffff, 0xdead_beef),
+            (0x1234, 7),
+            (0xabcd, u32::MAX),
+        ] {
+            assert_eq!(
+                permute_digits::<8>(morton, h),
+                permute_digits_of(morton, h, 8)
+            );
+            assert_eq!(
+                permute_digits::<3>(morton & 63, h),
+                permute_digits_of(morton & 63, h, 3)
+            );
+        }
+    }
 
     #[test]
     fn permutation_table_holds_the_24_distinct_permutations_of_four() {

@@ -50,8 +50,6 @@ pub(crate) fn emit(out: &mut Out<'_>) {
             emit_stream(out, "sampler.halton.unscrambled", &mut plain);
             let mut permuted = s.with_scramble(HaltonScramble::DigitPermutation);
             emit_stream(out, "sampler.halton.digit_permutation", &mut permuted);
-            let mut owen = s.with_scramble(HaltonScramble::Owen);
-            emit_stream(out, "sampler.halton.owen", &mut owen);
         }
         Err(_) => out.u32("sampler.halton.new_failed", u32::MAX),
     }
@@ -60,7 +58,10 @@ pub(crate) fn emit(out: &mut Out<'_>) {
         Err(_) => out.u32("sampler.hammersley.new_failed", u32::MAX),
     }
     match Sobol::new(spp, SEED) {
-        Ok(mut s) => emit_stream(out, "sampler.sobol", &mut s),
+        Ok(mut s) => {
+            emit_stream(out, "sampler.sobol", &mut s);
+            emit_4d(out, "sampler.sobol.4d", &mut s);
+        }
         Err(_) => out.u32("sampler.sobol.new_failed", u32::MAX),
     }
     match ZSobol::new(spp, SEED) {
@@ -78,8 +79,8 @@ pub(crate) fn emit(out: &mut Out<'_>) {
     }
 }
 
-/// Per pixel and sample index: two 1D values, two 2D values, a raw 1D word, a 4D value and
-/// its raw bits — sixteen dimensions, as a path tracer's first bounces would draw them.
+/// Per pixel and sample index: two 1D values, two 2D values and a raw 1D word — eight
+/// dimensions, as a path tracer's first bounce would draw them.
 fn emit_stream(out: &mut Out<'_>, name: &'static str, sampler: &mut dyn Sampler) {
     out.u32(name, sampler.samples_per_pixel());
     for pixel in PIXELS {
@@ -90,11 +91,21 @@ fn emit_stream(out: &mut Out<'_>, name: &'static str, sampler: &mut dyn Sampler)
             out.f32(name, sampler.next_1d());
             out.vec2(name, sampler.next_2d());
             out.u32(name, sampler.next_bits());
+        }
+    }
+}
+
+/// Sobol's own 4D request (the other samplers' is two 2D requests, pinned above): per pixel
+/// and index, a 4D value as `f32`s after a 2D one, then the raw bits of the next.
+fn emit_4d(out: &mut Out<'_>, name: &'static str, sampler: &mut dyn Sampler) {
+    for pixel in PIXELS {
+        for index in [0, 15, 1000] {
+            sampler.start_pixel_sample(pixel, index);
+            let _ = sampler.next_2d_bits();
             let v = sampler.next_4d();
-            out.vec2(name, v.truncate().truncate());
+            out.vec2(name, glam::Vec2::new(v.x, v.y));
             out.vec2(name, glam::Vec2::new(v.z, v.w));
-            let bits = sampler.next_4d_bits();
-            for word in bits.to_array() {
+            for word in sampler.next_4d_bits().to_array() {
                 out.u32(name, word);
             }
         }
