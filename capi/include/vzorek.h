@@ -389,6 +389,29 @@ typedef uint32_t vzorek_sampler_kind;
 typedef uint32_t vzorek_halton_scramble;
 
 /**
+ * Four values: four sample values in [0, 1), or the corner weights of
+ * `vzorek_sample_bilinear`.
+ */
+typedef struct vzorek_vec4 {
+  /**
+   * First component.
+   */
+  float x;
+  /**
+   * Second component.
+   */
+  float y;
+  /**
+   * Third component.
+   */
+  float z;
+  /**
+   * Fourth component.
+   */
+  float w;
+} vzorek_vec4;
+
+/**
  * By reflectance: `c_d = m_d / (m_d + m_s)`; never absorbs (except glossy directions
  * under the horizon). The returned pdf is the mixture `c_d p_d + c_s p_s`.
  */
@@ -1206,6 +1229,206 @@ float vzorek_pdf_uniform_cone(struct vzorek_vec3 w, float cos_theta_max);
  * The `u` that `vzorek_sample_uniform_cone` maps to `w`.
  */
 struct vzorek_vec2 vzorek_invert_uniform_cone(struct vzorek_vec3 w, float cos_theta_max);
+
+/**
+ * A point of [0, 1) with density `2·lerp(a, b, x)/(a + b)`: `x = u(a + b)/(a + √((1 − u)a² +
+ * u b²))` (PBRT-v4's `SampleLinear`); `u` clamped into [2⁻²⁴, 1 − 2⁻²⁴].
+ */
+float vzorek_sample_linear(float a, float b, float u);
+
+/**
+ * The density of `vzorek_sample_linear`: `2·lerp(a, b, x)/(a + b)` on [0, 1], 0 outside and
+ * for NaN.
+ */
+float vzorek_pdf_linear(float a, float b, float x);
+
+/**
+ * The inverse of `vzorek_sample_linear`, the CDF `x(a(2 − x) + b x)/(a + b)` for `x` clamped
+ * into [0, 1).
+ */
+float vzorek_invert_linear(float a, float b, float x);
+
+/**
+ * A point of [0, 1)² with density ∝ the bilinear interpolation of the corner weights `w =
+ * (w00, w10, w01, w11)` in `(x, y, z, w)` (`wXY` at corner (X, Y)): `y` by the linear
+ * marginal, then `x` by the linear conditional (PBRT-v4's `SampleBilinear`).
+ */
+struct vzorek_vec2 vzorek_sample_bilinear(struct vzorek_vec4 w, struct vzorek_vec2 u);
+
+/**
+ * The density of `vzorek_sample_bilinear` on [0, 1]²: `4·bilerp(w, p)/(w00 + w10 + w01 +
+ * w11)`; 0 outside and for NaN.
+ */
+float vzorek_pdf_bilinear(struct vzorek_vec4 w, struct vzorek_vec2 p);
+
+/**
+ * The inverse of `vzorek_sample_bilinear` (marginal CDF, then the conditional's); `p`
+ * clamped into [0, 1)².
+ */
+struct vzorek_vec2 vzorek_invert_bilinear(struct vzorek_vec4 w, struct vzorek_vec2 p);
+
+/**
+ * A point of (−r, r) with the tent density `(r − |x|)/r²`: `x = r(√(2u) − 1)` for `u < ½`,
+ * `r(1 − √(2(1 − u)))` otherwise.
+ */
+float vzorek_sample_tent(float radius, float u);
+
+/**
+ * The tent density `(1 − |x|/r)/r` for `|x| < r`, 0 otherwise and for NaN.
+ */
+float vzorek_pdf_tent(float radius, float x);
+
+/**
+ * The inverse of `vzorek_sample_tent`, its CDF, in [0, 1 − ε].
+ */
+float vzorek_invert_tent(float radius, float x);
+
+/**
+ * A distance `x ≥ 0` with density `λ e^{−λx}`: `x = −log1p(−u)/λ`.
+ */
+float vzorek_sample_exponential(float rate, float u);
+
+/**
+ * The exponential density `λ e^{−λx}` for `x ≥ 0`; 0 for `x < 0` and NaN.
+ */
+float vzorek_pdf_exponential(float rate, float x);
+
+/**
+ * The inverse of `vzorek_sample_exponential`, the CDF `−expm1(−λx)`, in [0, 1 − ε].
+ */
+float vzorek_invert_exponential(float rate, float x);
+
+/**
+ * A distance in [0, x_max] with density `λ e^{−λx}/(1 − e^{−λ x_max})`: `x =
+ * −log1p(u·expm1(−λ x_max))/λ`.
+ */
+float vzorek_sample_trimmed_exponential(float rate, float x_max, float u);
+
+/**
+ * The density of `vzorek_sample_trimmed_exponential` on [0, x_max]; 0 outside and for NaN.
+ */
+float vzorek_pdf_trimmed_exponential(float rate, float x_max, float x);
+
+/**
+ * The inverse of `vzorek_sample_trimmed_exponential`: `expm1(−λx)/expm1(−λ x_max)`.
+ */
+float vzorek_invert_trimmed_exponential(float rate, float x_max, float x);
+
+/**
+ * A point with the normal density of mean μ and deviation σ: `x = μ + σ√2·erf⁻¹(2u − 1)`.
+ */
+float vzorek_sample_normal(float mean, float sigma, float u);
+
+/**
+ * The normal density `e^{−z²/2}/(σ√(2π))`, `z = (x − μ)/σ`; 0 for NaN.
+ */
+float vzorek_pdf_normal(float mean, float sigma, float x);
+
+/**
+ * The inverse of `vzorek_sample_normal`, the CDF `½ erfc(−(x − μ)/(σ√2))`, in [0, 1 − ε].
+ */
+float vzorek_invert_normal(float mean, float sigma, float x);
+
+/**
+ * A point with the logistic density of scale s: `x = s·ln(u/(1 − u))`.
+ */
+float vzorek_sample_logistic(float scale, float u);
+
+/**
+ * The logistic density `e^{−|x|/s}/(s(1 + e^{−|x|/s})²)`; 0 for NaN.
+ */
+float vzorek_pdf_logistic(float scale, float x);
+
+/**
+ * The inverse of `vzorek_sample_logistic`, the CDF `1/(1 + e^{−x/s})`, in [0, 1 − ε].
+ */
+float vzorek_invert_logistic(float scale, float x);
+
+/**
+ * A point of [a, b] with the logistic density of scale s trimmed to it: `x = P⁻¹(P(a) +
+ * u(P(b) − P(a)))`, stable in the tails.
+ */
+float vzorek_sample_trimmed_logistic(float scale, float a, float b, float u);
+
+/**
+ * The density of `vzorek_sample_trimmed_logistic`, `p(x)/(P(b) − P(a))` on [a, b]; 0 outside
+ * and for NaN.
+ */
+float vzorek_pdf_trimmed_logistic(float scale, float a, float b, float x);
+
+/**
+ * The inverse of `vzorek_sample_trimmed_logistic`: `(P(x) − P(a))/(P(b) − P(a))`.
+ */
+float vzorek_invert_trimmed_logistic(float scale, float a, float b, float x);
+
+/**
+ * A point of [a, b] with the smoothstep density: `x = a + t(b − a)` with `2t³ − t⁴ = u`.
+ */
+float vzorek_sample_smoothstep(float a, float b, float u);
+
+/**
+ * The smoothstep density `2(3t² − 2t³)/(b − a)`, `t = (x − a)/(b − a)`, on [a, b]; 0 outside
+ * and for NaN.
+ */
+float vzorek_pdf_smoothstep(float a, float b, float x);
+
+/**
+ * The inverse of `vzorek_sample_smoothstep`, the CDF `2t³ − t⁴`, in [0, 1 − ε].
+ */
+float vzorek_invert_smoothstep(float a, float b, float x);
+
+/**
+ * A wavelength in [360, 830] nm with the density `A/cosh²(B(λ − 538))` (Radziszewski et al.
+ * 2009).
+ */
+float vzorek_sample_visible_wavelength(float u);
+
+/**
+ * The density of `vzorek_sample_visible_wavelength` per nm on [360, 830]; 0 outside and for
+ * NaN.
+ */
+float vzorek_pdf_visible_wavelength(float lambda);
+
+/**
+ * The inverse of `vzorek_sample_visible_wavelength`, its CDF, for λ clamped into [360, 830].
+ */
+float vzorek_invert_visible_wavelength(float lambda);
+
+/**
+ * A direction scattered by the Henyey–Greenstein phase function of asymmetry g about +z
+ * (`cos θ` from `u.x`, `φ = 2π u.y`); g = 0 is the uniform sphere.
+ */
+struct vzorek_vec3 vzorek_sample_henyey_greenstein(float g, struct vzorek_vec2 u);
+
+/**
+ * The Henyey–Greenstein density per steradian at `cos θ` (clamped into [−1, 1]): `(1 −
+ * g²)/(4π(1 + g² − 2g cos θ)^{3/2})`; 0 for NaN.
+ */
+float vzorek_pdf_henyey_greenstein(float g, float cos_theta);
+
+/**
+ * The inverse of `vzorek_sample_henyey_greenstein`; `w` is normalised first, a zero or non-
+ * finite `w` gives (0, 0).
+ */
+struct vzorek_vec2 vzorek_invert_henyey_greenstein(float g, struct vzorek_vec3 w);
+
+/**
+ * A direction from the von Mises–Fisher distribution of concentration κ about +z: `1 − cos θ
+ * = −log1p((1 − u.x) expm1(−2κ))/κ` (Jakob 2012), `φ = 2π u.y`.
+ */
+struct vzorek_vec3 vzorek_sample_von_mises_fisher(float kappa, struct vzorek_vec2 u);
+
+/**
+ * The von Mises–Fisher density per steradian `κ e^{−κ(1 − cos θ)}/(2π·−expm1(−2κ))`, `cos θ
+ * = w.z` for a unit `w`.
+ */
+float vzorek_pdf_von_mises_fisher(float kappa, struct vzorek_vec3 w);
+
+/**
+ * The inverse of `vzorek_sample_von_mises_fisher`; `w` is normalised first, a zero or non-
+ * finite `w` gives (0, 0).
+ */
+struct vzorek_vec2 vzorek_invert_von_mises_fisher(float kappa, struct vzorek_vec3 w);
 
 #ifdef __cplusplus
 } // extern "C"

@@ -46,6 +46,7 @@ pub mod qmc;
 pub mod sampler;
 pub mod types;
 pub mod warp;
+pub mod warp_family;
 
 /// Bare-metal builds (`thumbv7em-none-eabihf` and friends) have no `std` to provide one. The
 /// entry points never panic; if one did, the core stops here: a permanently undefined

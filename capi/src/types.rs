@@ -24,7 +24,8 @@ pub struct vzorek_vec3 {
     pub z: f32,
 }
 
-/// Four sample values in [0, 1).
+/// Four values: four sample values in [0, 1), or the corner weights of
+/// `vzorek_sample_bilinear`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct vzorek_vec4 {
@@ -103,5 +104,12 @@ impl From<UVec2> for vzorek_uvec2 {
     #[inline(always)]
     fn from(v: UVec2) -> vzorek_uvec2 {
         vzorek_uvec2 { x: v.x, y: v.y }
+    }
+}
+
+impl From<vzorek_vec4> for Vec4 {
+    #[inline(always)]
+    fn from(v: vzorek_vec4) -> Vec4 {
+        Vec4::new(v.x, v.y, v.z, v.w)
     }
 }

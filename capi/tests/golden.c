@@ -382,6 +382,79 @@ static void replay_warps_at(vzorek_vec2 u) {
   check_vec3("frame.to_local", vzorek_frame_to_local(frame, world));
 }
 
+/* ---- warp_family.rs ---- */
+
+static void check_trio(const char *sample_name, const char *pdf_name, const char *invert_name, float x,
+                       float pdf, float u) {
+  check_f32(sample_name, x);
+  check_f32(pdf_name, pdf);
+  check_f32(invert_name, u);
+}
+
+static void replay_warp_family_1d(float a, float b, float u) {
+  float lo = -b, hi = 3.0f * a, x;
+  x = vzorek_sample_linear(a, b, u);
+  check_trio("warp.sample_linear", "warp.pdf_linear", "warp.invert_linear", x, vzorek_pdf_linear(a, b, x),
+             vzorek_invert_linear(a, b, x));
+  x = vzorek_sample_tent(b, u);
+  check_trio("warp.sample_tent", "warp.pdf_tent", "warp.invert_tent", x, vzorek_pdf_tent(b, x),
+             vzorek_invert_tent(b, x));
+  x = vzorek_sample_exponential(a, u);
+  check_trio("warp.sample_exponential", "warp.pdf_exponential", "warp.invert_exponential", x,
+             vzorek_pdf_exponential(a, x), vzorek_invert_exponential(a, x));
+  x = vzorek_sample_trimmed_exponential(a, b, u);
+  check_trio("warp.sample_trimmed_exponential", "warp.pdf_trimmed_exponential", "warp.invert_trimmed_exponential",
+             x, vzorek_pdf_trimmed_exponential(a, b, x), vzorek_invert_trimmed_exponential(a, b, x));
+  x = vzorek_sample_normal(b, a, u);
+  check_trio("warp.sample_normal", "warp.pdf_normal", "warp.invert_normal", x, vzorek_pdf_normal(b, a, x),
+             vzorek_invert_normal(b, a, x));
+  x = vzorek_sample_logistic(a, u);
+  check_trio("warp.sample_logistic", "warp.pdf_logistic", "warp.invert_logistic", x, vzorek_pdf_logistic(a, x),
+             vzorek_invert_logistic(a, x));
+  x = vzorek_sample_smoothstep(a, b, u);
+  check_trio("warp.sample_smoothstep", "warp.pdf_smoothstep", "warp.invert_smoothstep", x,
+             vzorek_pdf_smoothstep(a, b, x), vzorek_invert_smoothstep(a, b, x));
+  x = vzorek_sample_visible_wavelength(u);
+  check_trio("warp.sample_visible_wavelength", "warp.pdf_visible_wavelength", "warp.invert_visible_wavelength", x,
+             vzorek_pdf_visible_wavelength(x), vzorek_invert_visible_wavelength(x));
+  x = vzorek_sample_trimmed_logistic(a, lo, hi, u);
+  check_trio("warp.sample_trimmed_logistic", "warp.pdf_trimmed_logistic", "warp.invert_trimmed_logistic", x,
+             vzorek_pdf_trimmed_logistic(a, lo, hi, x), vzorek_invert_trimmed_logistic(a, lo, hi, x));
+}
+
+static void replay_warp_family(void) {
+  static const size_t inputs[7] = {0, 4, 6, 8, 11, 12, 19};
+  const float pairs[2][2] = {{0.7f, 2.5f}, {NAN, INFINITY}};
+  const float gs[2] = {0.7f, -0.999f}, kappas[2] = {3.0f, 1.0e8f};
+  vzorek_vec4 corners[2];
+  size_t p, k, i;
+  corners[0].x = 1.0f, corners[0].y = 2.0f, corners[0].z = 0.0f, corners[0].w = 4.0f;
+  corners[1].x = NAN, corners[1].y = -1.0f, corners[1].z = 0.0f, corners[1].w = INFINITY;
+  for (p = 0; p < 2; p++) {
+    for (k = 0; k < 7; k++) {
+      if (inputs[k] < unit_f32_count) replay_warp_family_1d(pairs[p][0], pairs[p][1], unit_f32[inputs[k]]);
+    }
+  }
+  for (i = 0; i < 10 && i < unit_pair_count; i++) {
+    vzorek_vec2 u = unit_pairs[i];
+    for (p = 0; p < 2; p++) {
+      vzorek_vec2 q = vzorek_sample_bilinear(corners[p], u);
+      vzorek_vec3 d;
+      check_vec2("warp.sample_bilinear", q);
+      check_f32("warp.pdf_bilinear", vzorek_pdf_bilinear(corners[p], q));
+      check_vec2("warp.invert_bilinear", vzorek_invert_bilinear(corners[p], q));
+      d = vzorek_sample_henyey_greenstein(gs[p], u);
+      check_vec3("warp.sample_henyey_greenstein", d);
+      check_f32("warp.pdf_henyey_greenstein", vzorek_pdf_henyey_greenstein(gs[p], d.z));
+      check_vec2("warp.invert_henyey_greenstein", vzorek_invert_henyey_greenstein(gs[p], d));
+      d = vzorek_sample_von_mises_fisher(kappas[p], u);
+      check_vec3("warp.sample_von_mises_fisher", d);
+      check_f32("warp.pdf_von_mises_fisher", vzorek_pdf_von_mises_fisher(kappas[p], d));
+      check_vec2("warp.invert_von_mises_fisher", vzorek_invert_von_mises_fisher(kappas[p], d));
+    }
+  }
+}
+
 /* ---- distribution.rs ---- */
 
 static void replay_discrete_1d(void) {
@@ -630,6 +703,7 @@ size_t golden_replay(void) {
   replay_scrambles_and_halton();
   replay_points();
   for (i = 0; i < unit_pair_count; i++) replay_warps_at(unit_pairs[i]);
+  replay_warp_family();
   replay_discrete_1d();
   replay_discrete_2d();
   replay_envmap();

@@ -52,6 +52,13 @@ void warps_match(const std::vector<vzorek::vec2> &pairs) {
     vzorek::frame f = vzorek::frame_from_normal(vzorek::vec3{u.x - 0.5f, 0.25f, 1.0f});
     expect(same(vzorek::frame_to_world(f, w), ::vzorek_frame_to_world(f, w)), "frame_to_world");
   }
+  for (vzorek::vec2 u : pairs) {
+    expect(same(vzorek::sample_normal(0.5f, 2.0f, u.x), ::vzorek_sample_normal(0.5f, 2.0f, u.x)), "sample_normal");
+    expect(same(vzorek::sample_henyey_greenstein(0.3f, u), ::vzorek_sample_henyey_greenstein(0.3f, u)),
+           "sample_henyey_greenstein");
+    const vzorek::vec4 w{1.0f, 2.0f, 3.0f, 4.0f};
+    expect(same(vzorek::sample_bilinear(w, u), ::vzorek_sample_bilinear(w, u)), "sample_bilinear");
+  }
   expect(vzorek::radical_inverse(3, 5) == ::vzorek_radical_inverse(3, 5), "radical_inverse");
   expect(vzorek::sobol_2d(17).y == ::vzorek_sobol_2d(17).y, "sobol_2d");
   expect(same(vzorek::to_f32(0xFFFFFFFFu), VZOREK_ONE_MINUS_EPSILON), "to_f32 of the top code is 1 - eps");
