@@ -248,6 +248,119 @@ mod pbrt {
     }
 }
 
+/// pbrt-v4's `PiecewiseLinear2D<0>` (`util/sampling.h`, after Mitsuba 3's `Marginal2D`),
+/// ported for the sample path: f32 running integrals normalized by the total, a binary
+/// search over the marginal and over the interpolated conditional, and the quadratic solve
+/// with its `SafeSqrt` and `is_const` switch.
+mod pbrt_marginal {
+    use glam::Vec2;
+
+    pub struct Marginal2D {
+        size: (usize, usize),
+        data: Vec<f32>,
+        marginal_cdf: Vec<f32>,
+        conditional_cdf: Vec<f32>,
+    }
+
+    /// `FindInterval`: the largest `i` in `[0, size − 2]` with `pred(i)` (pred monotone).
+    fn find_interval(size: usize, pred: impl Fn(usize) -> bool) -> usize {
+        let (mut first, mut len) = (1usize, size - 2);
+        while len > 0 {
+            let half = len >> 1;
+            let middle = first + half;
+            if pred(middle) {
+                first = middle + 1;
+                len -= half + 1;
+            } else {
+                len = half;
+            }
+        }
+        (first - 1).clamp(0, size - 2)
+    }
+
+    fn safe_sqrt(x: f32) -> f32 {
+        x.max(0.0).sqrt()
+    }
+
+    impl Marginal2D {
+        pub fn new(data: &[f32], nx: usize, ny: usize) -> Marginal2D {
+            let mut conditional_cdf = vec![0.0f32; nx * ny];
+            for y in 0..ny {
+                let mut sum = 0.0f64;
+                for x in 0..nx - 1 {
+                    let i = y * nx + x;
+                    sum += 0.5 * (data[i] as f64 + data[i + 1] as f64);
+                    conditional_cdf[i + 1] = sum as f32;
+                }
+            }
+            let mut marginal_cdf = vec![0.0f32; ny];
+            let mut sum = 0.0f64;
+            for y in 0..ny - 1 {
+                sum += 0.5
+                    * (conditional_cdf[(y + 1) * nx - 1] as f64
+                        + conditional_cdf[(y + 2) * nx - 1] as f64);
+                marginal_cdf[y + 1] = sum as f32;
+            }
+            let normalization = 1.0 / marginal_cdf[ny - 1];
+            conditional_cdf.iter_mut().for_each(|c| *c *= normalization);
+            marginal_cdf.iter_mut().for_each(|c| *c *= normalization);
+            let data = data.iter().map(|d| d * normalization).collect();
+            Marginal2D {
+                size: (nx, ny),
+                data,
+                marginal_cdf,
+                conditional_cdf,
+            }
+        }
+
+        pub fn sample(&self, u: Vec2) -> (Vec2, f32) {
+            let (nx, ny) = self.size;
+            let one_minus_epsilon = vzorek::ONE_MINUS_EPSILON;
+            let mut sample = Vec2::new(
+                u.x.clamp(1.0 - one_minus_epsilon, one_minus_epsilon),
+                u.y.clamp(1.0 - one_minus_epsilon, one_minus_epsilon),
+            );
+            let row = find_interval(ny, |i| self.marginal_cdf[i] < sample.y);
+            sample.y -= self.marginal_cdf[row];
+            let offset = row * nx;
+            let r0 = self.conditional_cdf[offset + nx - 1];
+            let r1 = self.conditional_cdf[offset + 2 * nx - 1];
+            let is_const = (r0 - r1).abs() < 1e-4 * (r0 + r1);
+            sample.y = if is_const {
+                2.0 * sample.y
+            } else {
+                r0 - safe_sqrt(r0 * r0 - 2.0 * sample.y * (r0 - r1))
+            };
+            sample.y /= if is_const { r0 + r1 } else { r0 - r1 };
+            sample.x *= (1.0 - sample.y) * r0 + sample.y * r1;
+            let conditional = |i: usize| {
+                (1.0 - sample.y) * self.conditional_cdf[offset + i]
+                    + sample.y * self.conditional_cdf[offset + nx + i]
+            };
+            let col = find_interval(nx, |i| conditional(i) < sample.x);
+            sample.x -= conditional(col);
+            let o = offset + col;
+            let (v00, v10) = (self.data[o], self.data[o + 1]);
+            let (v01, v11) = (self.data[o + nx], self.data[o + nx + 1]);
+            let c0 = (1.0 - sample.y) * v00 + sample.y * v01;
+            let c1 = (1.0 - sample.y) * v10 + sample.y * v11;
+            let is_const = (c0 - c1).abs() < 1e-4 * (c0 + c1);
+            sample.x = if is_const {
+                2.0 * sample.x
+            } else {
+                c0 - safe_sqrt(c0 * c0 - 2.0 * sample.x * (c0 - c1))
+            };
+            sample.x /= if is_const { c0 + c1 } else { c0 - c1 };
+            let point = Vec2::new(
+                (col as f32 + sample.x) / (nx - 1) as f32,
+                (row as f32 + sample.y) / (ny - 1) as f32,
+            );
+            let pdf = ((1.0 - sample.x) * c0 + sample.x * c1) * ((nx - 1) * (ny - 1)) as f32;
+            (point, pdf)
+        }
+    }
+}
+
 fn unit_points() -> Vec<f32> {
     let mut rng = Pcg32::new(1, 2);
     (0..BATCH).map(|_| rng.next_f32()).collect()
@@ -425,6 +538,40 @@ fn families(c: &mut Criterion) {
     for (name, cases) in cases_2d() {
         group(c, name, &square, &cases);
     }
+    piecewise_linear_2d(c, &square);
+}
+
+/// A smooth 33 × 17 grid, `1 + sin²(3x) cos²(2y)`, as a tabulated density would be.
+fn smooth_grid() -> (usize, usize, Vec<f32>) {
+    let (columns, rows) = (33, 17);
+    let values = (0..rows)
+        .flat_map(|j| {
+            (0..columns).map(move |i| {
+                let (x, y) = (i as f32 / 32.0, j as f32 / 16.0);
+                1.0 + (3.0 * x).sin().powi(2) * (2.0 * y).cos().powi(2)
+            })
+        })
+        .collect();
+    (columns, rows, values)
+}
+
+/// `PiecewiseLinear2D::sample` against pbrt-v4's `PiecewiseLinear2D<0>::Sample` (ported).
+fn piecewise_linear_2d(c: &mut Criterion, square: &[Vec2]) {
+    let (columns, rows, values) = smooth_grid();
+    let mut words = vec![0u32; vzorek::distribution::storage_words_linear_2d(columns, rows)];
+    let ours =
+        vzorek::distribution::PiecewiseLinear2D::new_in(columns, rows, &values, &mut words[..])
+            .unwrap();
+    let theirs = pbrt_marginal::Marginal2D::new(&values, columns, rows);
+    group::<Vec2, (Vec2, f32)>(
+        c,
+        "warp_family/piecewise_linear_2d",
+        square,
+        &[
+            ("vzorek", &|u| ours.sample(u)),
+            ("pbrt PiecewiseLinear2D", &|u| theirs.sample(u)),
+        ],
+    );
 }
 
 /// The normal and exponential with the random numbers drawn inside the loop, against
@@ -516,6 +663,26 @@ fn count_instructions(case: &str) {
     }
     for (name, warp) in bilinear_cases() {
         let full = format!("warp_family/bilinear/{name}");
+        if full == case {
+            found = true;
+            for &u in &square {
+                black_box(warp(black_box(u)));
+            }
+        }
+        names.push(full);
+    }
+    let (columns, rows, values) = smooth_grid();
+    let mut words = vec![0u32; vzorek::distribution::storage_words_linear_2d(columns, rows)];
+    let ours =
+        vzorek::distribution::PiecewiseLinear2D::new_in(columns, rows, &values, &mut words[..])
+            .unwrap();
+    let theirs = pbrt_marginal::Marginal2D::new(&values, columns, rows);
+    let pl_cases: [Case<'_, Vec2, (Vec2, f32)>; 2] = [
+        ("vzorek", &|u| ours.sample(u)),
+        ("pbrt PiecewiseLinear2D", &|u| theirs.sample(u)),
+    ];
+    for (name, warp) in pl_cases {
+        let full = format!("warp_family/piecewise_linear_2d/{name}");
         if full == case {
             found = true;
             for &u in &square {

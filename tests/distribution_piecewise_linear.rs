@@ -290,7 +290,7 @@ fn special_inputs_give_points_inside_with_positive_pdf() {
 }
 
 #[test]
-fn heapless_borrowed_and_vec_storage_give_the_same_bits() {
+fn heapless_borrowed_and_vec_storage_give_the_same_bits_and_samples_carry_their_pdf() {
     const WORDS_1D: usize = storage_words_linear(7);
     const WORDS_2D: usize = storage_words_linear_2d(4, 3);
     let vec = PiecewiseLinear1D::from_values(&VALUES_1D).unwrap();
@@ -307,10 +307,12 @@ fn heapless_borrowed_and_vec_storage_give_the_same_bits() {
     for _ in 0..10_000 {
         let u = rng.next_u32();
         let a = vec.sample_bits(u);
+        assert_eq!(a.1, vec.pdf(a.0), "the sample's pdf is pdf(x)");
         assert_eq!(a, owned.sample_bits(u));
         assert_eq!(a, borrowed.sample_bits(u));
         let u = UVec2::new(rng.next_u32(), rng.next_u32());
         let a = vec_2d.sample_bits(u);
+        assert_eq!(a.1, vec_2d.pdf(a.0), "the sample's pdf is pdf(p)");
         assert_eq!(a, owned_2d.sample_bits(u));
         assert_eq!(a, borrowed_2d.sample_bits(u));
     }

@@ -263,13 +263,17 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear1DInner<S> {
         let found = table::find_with(self.storage.words(), n, self.header, u);
         let k = found.index;
         let r = code_point_midpoint(found.reused_bits(u));
-        let t = linear_position(self.value(k), self.value(k + 1), r);
-        let mut x = position_in_bin(k, t, n);
-        let mut pdf = self.pdf(x);
+        let (a, b) = (self.value(k), self.value(k + 1));
+        let mut x = position_in_bin(k, linear_position(a, b, r), n);
+        // pdf(x), from the quantities at hand (the same formula, in the same order).
+        let pmf = found.width() as f64 * INV_2_POW_32;
+        let density =
+            |x: f32| (pmf * n as f64 * linear_density(a, b, offset_in_bin(x, k, n))) as f32;
+        let mut pdf = density(x);
         if pdf <= 0.0 {
             // Rounded onto a vertex of value 0: the next float in the interval.
             x = step_up_in_bin(x, k, n);
-            pdf = self.pdf(x);
+            pdf = density(x);
         }
         (x, pdf)
     }

@@ -298,24 +298,31 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2DInner<S> {
         let r = code_point_midpoint(found.reused_bits(u.y));
         let t = linear_position(self.row_integral(j), self.row_integral(j + 1), r);
         let mut y = position_in_bin(j, t, cells_y);
-        if self.marginal_pdf(j, offset_in_bin(y, j, cells_y)) <= 0.0 {
+        let mut marginal = self.marginal_pdf(j, offset_in_bin(y, j, cells_y));
+        if marginal <= 0.0 {
             y = step_up_in_bin(y, j, cells_y);
+            marginal = self.marginal_pdf(j, offset_in_bin(y, j, cells_y));
         }
-        // The conditional at the y returned, so that pdf(p) describes p.
+        // The conditional at the y returned, so that the pdf describes the point.
         let row = self.row_at(j, offset_in_bin(y, j, cells_y));
         let total = row.running(cells_x);
         let target = code_point_midpoint(u.x) * total;
         let i = row.find(target);
         let (start, end) = (row.running(i), row.running(i + 1));
         let r = ((target - start) / (end - start)).clamp(0.0, 1.0);
-        let t = linear_position(row.value(i), row.value(i + 1), r);
-        let mut point = Vec2::new(position_in_bin(i, t, cells_x), y);
-        let mut pdf = self.pdf(point);
+        let (a, b) = (row.value(i), row.value(i + 1));
+        let mut x = position_in_bin(i, linear_position(a, b, r), cells_x);
+        // pdf(p), from the quantities at hand (the same formula, in the same order).
+        let conditional = |x: f32| {
+            let density = linear_density(a, b, offset_in_bin(x, i, cells_x));
+            (marginal * (end - start) / total * cells_x as f64 * density) as f32
+        };
+        let mut pdf = conditional(x);
         if pdf <= 0.0 {
-            point.x = step_up_in_bin(point.x, i, cells_x);
-            pdf = self.pdf(point);
+            x = step_up_in_bin(x, i, cells_x);
+            pdf = conditional(x);
         }
-        (point, pdf)
+        (Vec2::new(x, y), pdf)
     }
 
     /// The density at `p` of [`sample`](Self::sample) (see the type's documentation), on
