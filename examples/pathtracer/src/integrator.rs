@@ -17,9 +17,10 @@
 //! estimation and MIS, where the environment's importance sampling finds small bright suns.
 //!
 //! Every camera sample draws the same dimensions in the same order, so the QMC samplers' d-th
-//! dimension always means the same thing: 2 for the film position, then per vertex 1 (light
-//! choice), 2 (point on the light / env direction), 1 (BRDF component), 2 (BRDF direction) and
-//! 1 (Russian roulette).
+//! dimension always means the same thing: 2 for the film position, then per vertex one 4D
+//! request (point on the light / env direction, BRDF direction: the four numbers of a bounce,
+//! which `Sobol` draws as Sobol dimensions 0–3 of one shuffled index), one 2D request (light
+//! choice, BRDF component) and 1 (Russian roulette): 7 dimensions in three requests.
 
 use crate::geometry::Ray;
 use crate::material::Material;
@@ -92,13 +93,15 @@ pub fn trace_path<S: Sampler>(
             selection: settings.selection,
         };
 
-        let u_light = sampler.next_1d();
-        let u_point = sampler.next_2d();
+        // The four numbers of a bounce in one 4D request (for Sobol: Sobol dimensions 0–3 of
+        // one shuffled index), then the three 1D decisions.
+        let bounce = sampler.next_4d();
+        let (u_point, u_direction) = (Vec2::new(bounce.x, bounce.y), Vec2::new(bounce.z, bounce.w));
+        let decisions = sampler.next_2d();
+        let (u_light, u_select) = (decisions.x, decisions.y);
+        let u_roulette = sampler.next_1d();
         radiance += throughput * direct_light(world, &shading, u_light, u_point);
 
-        let u_select = sampler.next_1d();
-        let u_direction = sampler.next_2d();
-        let u_roulette = sampler.next_1d();
         let Some(scattered) = material.sample(wo, n, u_select, u_direction, settings.selection)
         else {
             break;
@@ -125,14 +128,14 @@ pub fn trace_path<S: Sampler>(
 }
 
 /// What next-event estimation needs to know about the shading point.
-struct Shading<'a> {
-    material: &'a Material,
+pub(crate) struct Shading<'a> {
+    pub(crate) material: &'a Material,
     /// The offset point rays leave from.
-    origin: Vec3,
-    wo: Vec3,
+    pub(crate) origin: Vec3,
+    pub(crate) wo: Vec3,
     /// The normal on `wo`'s side.
-    n: Vec3,
-    selection: Selection,
+    pub(crate) n: Vec3,
+    pub(crate) selection: Selection,
 }
 
 /// The environment's radiance along an escaping ray, MIS-weighted against env sampling when
@@ -169,6 +172,14 @@ fn emitted_radiance(world: &World, light: u32, t: f32, cos_out: f32, brdf_pdf: f
 /// Next-event estimation: one light sample, shadow-tested, MIS-weighted against the BRDF.
 #[inline]
 fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec3 {
+    // RIS among the area lights (`many_lights`); the environment branch stays below.
+    if let Some((candidates, source)) = world.light_selection.ris()
+        && u_light >= world.environment_probability
+    {
+        return crate::many_lights::direct_light_ris(
+            world, at, u_light, u_point, candidates, source,
+        );
+    }
     let Some(ls) = sample_light(world, at.origin, u_light, u_point) else {
         return Vec3::ZERO;
     };
@@ -188,7 +199,7 @@ fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec
 /// Density per steradian of the light-sampling strategy for a BRDF ray that hit area light
 /// `light` at distance `distance`, arriving with cosine `cos_light` at the light.
 #[inline]
-fn area_light_pdf(world: &World, light: u32, distance: f32, cos_light: f32) -> f32 {
+pub(crate) fn area_light_pdf(world: &World, light: u32, distance: f32, cos_light: f32) -> f32 {
     let Some(distribution) = &world.light_distribution else {
         return 0.0;
     };
