@@ -44,6 +44,9 @@
 //! | 5 | physically plausible Phong BRDF, `ρ_d + ρ_s ≤ 1` | [`brdf::Phong`], [`brdf::glossy_albedo`] |
 //! | 5 | component selection by reflectance; the slide's `pdf × pd` read as Russian roulette | [`brdf::Selection::Reflectance`], [`brdf::Selection::ReflectanceWithAbsorption`] |
 //! | 5 | component selection by value (as in Embree), a one-sample MIS estimate | [`brdf::Selection::Value`] |
+//! | — | microfacets: GGX `D`, Smith `Λ`/`G1`/`G2`, visible normals (Heitz 2018, Dupuy & Benyoub 2023), bounded VNDF (Eto & Tokuyoshi 2023) | [`microfacet::Ggx`] |
+//! | — | GGX rough conductor (Fresnel off, Schlick, complex IOR), bound to a shading point | [`brdf::RoughConductor`], [`brdf::Fresnel`] |
+//! | — | light sampling by solid angle: spherical triangles (Arvo 1995) and rectangles (Ureña et al. 2013) | [`warp::sample_spherical_triangle`], [`warp::sample_spherical_rectangle`] |
 //! | — | combining strategies: MIS balance and power heuristics | [`estimate::balance_heuristic`], [`estimate::power_heuristic`] |
 //! | — | proving a sampler matches its pdf (χ² goodness of fit) | [`chi2::pearson_test`], `chi2::Chi2Test` (feature `alloc`) |
 //! | — | random bits | [`rng::Pcg32`], [`rng::RandomBits`], [`fixed`] |
@@ -62,7 +65,8 @@
 //! * a sampler: `src/sampler/`, as a pure [`sampler::SamplePattern`] keyed by
 //!   (pixel, index, dimension), with the stateful [`sampler::Sampler`] layer on top;
 //! * a BRDF: `src/brdf/`, with `eval`, `sample`, `pdf` and an unbiasedness test against a
-//!   quadrature of its albedo.
+//!   quadrature of its albedo; bound to a shading point as [`brdf::RoughConductor::at`] is;
+//! * a microfacet distribution: `src/microfacet/`, with the methods of [`microfacet::Ggx`].
 //!
 //! ## Features
 //!
@@ -89,6 +93,7 @@ pub mod error;
 pub mod estimate;
 pub mod fixed;
 pub mod frame;
+pub mod microfacet;
 pub mod qmc;
 pub mod rng;
 pub mod sampler;

@@ -1,4 +1,6 @@
-//! BRDFs: the physically plausible Phong model and its component-selection strategies.
+//! BRDFs: the physically plausible Phong model and its component-selection strategies, and
+//! the GGX rough conductor [`RoughConductor`] (bound to a shading point with
+//! [`RoughConductor::at`]).
 //!
 //! [`Phong`] is the modified Phong BRDF of Lafortune & Willems (1994) / Lewis (1994),
 //!
@@ -43,11 +45,15 @@
 //! constructor, and χ², albedo and unbiasedness tests in `tests/brdf_*.rs`.
 
 mod albedo;
+mod fresnel;
 mod phong;
+mod rough_conductor;
 mod selection;
 
 pub use albedo::{glossy_albedo, glossy_fraction_below_horizon};
+pub use fresnel::Fresnel;
 pub use phong::Phong;
+pub use rough_conductor::{Masking, NormalSampling, RoughConductor, RoughConductorAt};
 
 use glam::Vec3;
 

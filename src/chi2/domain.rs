@@ -14,6 +14,7 @@
 //! | [`Disk`] | `Vec2` | `(r², φ/2π)` | π |
 //! | [`SphericalZone`] | unit `Vec3` | `((z − z₀)/(z₁ − z₀), φ/2π)` | `2π(z₁ − z₀)` |
 //! | [`Triangle`] | barycentric `Vec3` | `b₀ = 1 − √s, b₁ = t√s` | ½ |
+//! | [`Lobe`] around an axis | unit `Vec3` | `(τ(1 + c)/(β² + τ), φ/2π)`, `τ = tan²(θ/2)` | `4π β²(1 + c) / ((1 + τ)² (1 + c − s)²)` |
 //!
 //! None of this allocates; the harness itself needs feature `alloc`.
 
@@ -344,5 +345,158 @@ impl Domain for Triangle {
         let root_s = libm::sqrt(s);
         let (b0, b1) = (1.0 - root_s, t * root_s);
         (Vec3::new(b0 as f32, b1 as f32, (1.0 - b0 - b1) as f32), 0.5)
+    }
+}
+
+/// The unit sphere, or a cap of it, gridded around an `axis` for a lobe of angular scale
+/// `width`: with `θ` the angle from the axis, `τ = tan²(θ/2)`, `β = tan(width/2)` and
+/// `τ_max = tan²(θ_max/2)` of the cap (∞ for the whole sphere), the parameter is
+/// `s = τ (1 + c)/(β² + τ)` with `c = β²/τ_max`, and `t = φ/2π` around the axis. Cells are
+/// fine near the axis and coarse far from it, so peaked densities (GGX at α = 0.01, a Phong
+/// lobe of exponent 10⁴) are histogrammed at their own scale without losing their tails, and
+/// the cap's rim (a hemisphere's horizon) is a cell boundary.
+///
+/// With `τ = β² s/(1 + c − s)` the Jacobian is
+/// `dω/(ds dt) = 2π · 2/(1 + τ)² · β²(1 + c)/(1 + c − s)²`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lobe {
+    /// Rows: the tangents and the axis (`[x, y, z]`, each a unit vector in f64).
+    frame: [[f64; 3]; 3],
+    beta_squared: f64,
+    /// `c = β²/τ_max`.
+    cap: f64,
+    radial_bins: usize,
+    angular_bins: usize,
+}
+
+impl Lobe {
+    /// The whole sphere around `axis` (normalised) at angular scale `width` in radians,
+    /// `(0, π)`, with `radial_bins × angular_bins` cells. Fails for a zero or non-finite axis,
+    /// a width outside `(0, π)`, or a zero count.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// let lobe = vzorek::chi2::Lobe::new(Vec3::Z, 0.02, 51, 101).unwrap();
+    /// assert!(vzorek::chi2::Lobe::new(Vec3::ZERO, 0.02, 51, 101).is_err());
+    /// # let _ = lobe;
+    /// ```
+    pub fn new(
+        axis: Vec3,
+        width: f32,
+        radial_bins: usize,
+        angular_bins: usize,
+    ) -> Result<Lobe, Error> {
+        Lobe::cap(
+            axis,
+            width,
+            core::f32::consts::PI,
+            radial_bins,
+            angular_bins,
+        )
+    }
+
+    /// As [`Lobe::new`] over the cap `θ ≤ theta_max` only (`π/2`: the hemisphere around the
+    /// axis). Fails, further, for `theta_max` outside `(0, π]`.
+    pub fn cap(
+        axis: Vec3,
+        width: f32,
+        theta_max: f32,
+        radial_bins: usize,
+        angular_bins: usize,
+    ) -> Result<Lobe, Error> {
+        let Some(z) = crate::frame::unit_direction(axis) else {
+            return Err(Error::Invalid {
+                what: "lobe axis",
+                reason: "must be non-zero and finite",
+            });
+        };
+        for (index, value) in [width, theta_max].into_iter().enumerate() {
+            let pi = core::f32::consts::PI;
+            let valid = value > 0.0 && (value < pi || (index == 1 && value == pi));
+            if !valid {
+                return Err(Error::OutOfRange {
+                    what: "lobe width and cap angle",
+                    index,
+                    value,
+                    min: 0.0,
+                    max: pi,
+                });
+            }
+        }
+        check_resolution("lobe grid", radial_bins, angular_bins)?;
+        // A frame in f64: Duff et al.'s tangents of the f64 axis.
+        let (zx, zy, zz) = (z.x as f64, z.y as f64, z.z as f64);
+        let length = libm::sqrt(zx * zx + zy * zy + zz * zz);
+        let (zx, zy, zz) = (zx / length, zy / length, zz / length);
+        let sign = if zz >= 0.0 { 1.0 } else { -1.0 };
+        let a = -1.0 / (sign + zz);
+        let b = zx * zy * a;
+        let x = [1.0 + sign * zx * zx * a, sign * b, -sign * zx];
+        let y = [b, sign + zy * zy * a, -zy];
+        let beta = libm::tan(width as f64 / 2.0);
+        let cap = if theta_max == core::f32::consts::PI {
+            0.0
+        } else {
+            let t = libm::tan(theta_max as f64 / 2.0);
+            beta * beta / (t * t)
+        };
+        Ok(Lobe {
+            frame: [x, y, [zx, zy, zz]],
+            beta_squared: beta * beta,
+            cap,
+            radial_bins,
+            angular_bins,
+        })
+    }
+}
+
+impl Domain for Lobe {
+    type Point = Vec3;
+    fn resolution(&self) -> (usize, usize) {
+        (self.radial_bins, self.angular_bins)
+    }
+    fn locate(&self, w: Vec3) -> Option<(f64, f64)> {
+        let v = [w.x as f64, w.y as f64, w.z as f64];
+        let length = libm::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        if length.is_nan() || (length - 1.0).abs() > UNIT_LENGTH_TOLERANCE {
+            return None;
+        }
+        let dot = |row: &[f64; 3]| (row[0] * v[0] + row[1] * v[1] + row[2] * v[2]) / length;
+        let (x, y, z) = (
+            dot(&self.frame[0]),
+            dot(&self.frame[1]),
+            dot(&self.frame[2]),
+        );
+        // τ = tan²(θ/2) = (x² + y²)/(1 + z)² = (1 − z)/(1 + z).
+        let tau = if z > 0.0 {
+            (x * x + y * y) / ((1.0 + z) * (1.0 + z))
+        } else {
+            (1.0 - z) / (1.0 + z)
+        };
+        let s = if tau.is_finite() {
+            tau * (1.0 + self.cap) / (self.beta_squared + tau)
+        } else if self.cap == 0.0 {
+            1.0
+        } else {
+            return None;
+        };
+        Some((within_unit(s)?, turn_fraction(y, x)))
+    }
+    fn point_at(&self, s: f64, t: f64) -> (Vec3, f64) {
+        let gap = 1.0 + self.cap - s;
+        let tau = self.beta_squared * s / gap;
+        let cos = (1.0 - tau) / (1.0 + tau);
+        let sin = 2.0 * libm::sqrt(tau) / (1.0 + tau);
+        let (sp, cp) = libm::sincos(TAU * t);
+        let local = [sin * cp, sin * sp, cos];
+        let f = &self.frame;
+        let world = |i: usize| f[0][i] * local[0] + f[1][i] * local[1] + f[2][i] * local[2];
+        let jacobian =
+            TAU * 2.0 / ((1.0 + tau) * (1.0 + tau)) * self.beta_squared * (1.0 + self.cap)
+                / (gap * gap);
+        (
+            Vec3::new(world(0) as f32, world(1) as f32, world(2) as f32),
+            jacobian,
+        )
     }
 }

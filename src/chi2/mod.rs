@@ -17,7 +17,7 @@ pub mod domain;
 mod harness;
 mod stats;
 
-pub use domain::{Disk, Domain, Interval, SphericalZone, Triangle, UnitSquare};
+pub use domain::{Disk, Domain, Interval, Lobe, SphericalZone, Triangle, UnitSquare};
 #[cfg(feature = "alloc")]
 pub use harness::{Chi2Failure, Chi2Report, Chi2Test};
 pub use stats::{Chi2Outcome, chi2_survival, pearson_test, regularized_gamma_q, sidak_alpha};

@@ -1,4 +1,5 @@
-//! Warps from the unit square to disks, hemispheres, spheres, cones, triangles and lobes.
+//! Warps from the unit square to disks, hemispheres, spheres, cones, triangles, lobes, and the
+//! solid angles of spherical triangles and rectangles.
 //!
 //! Every warp is a trio, side by side in one file: `sample_X(u)` maps a point of the unit
 //! square to the domain, `pdf_X(x)` is the density of the result in the measure the caller
@@ -13,6 +14,8 @@
 //! | [`cone`] | [`sample_uniform_cone`] | solid angle |
 //! | [`phong_lobe`] | [`sample_phong_lobe`] | solid angle |
 //! | [`triangle`] | [`sample_uniform_triangle`] | area of the reference triangle |
+//! | [`spherical_triangle`] | [`sample_spherical_triangle`] (Arvo 1995) | solid angle, `1/Ω` |
+//! | [`spherical_rectangle`] | [`sample_spherical_rectangle`] (Ureña et al. 2013) | solid angle, `1/Ω` |
 //!
 //! ## The contract at the edges
 //!
@@ -43,6 +46,8 @@ pub mod disk;
 pub mod hemisphere;
 pub mod phong_lobe;
 pub mod sphere;
+pub mod spherical_rectangle;
+pub mod spherical_triangle;
 pub mod triangle;
 
 pub use cone::{invert_uniform_cone, pdf_uniform_cone, sample_uniform_cone};
@@ -57,6 +62,16 @@ pub use hemisphere::{
 };
 pub use phong_lobe::{PHONG_EXPONENT_MAX, invert_phong_lobe, pdf_phong_lobe, sample_phong_lobe};
 pub use sphere::{invert_uniform_sphere, pdf_uniform_sphere, sample_uniform_sphere};
+pub use spherical_rectangle::{
+    SPHERICAL_RECTANGLE_MAX_SOLID_ANGLE, SPHERICAL_RECTANGLE_MIN_SOLID_ANGLE,
+    SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE, invert_spherical_rectangle,
+    pdf_spherical_rectangle, sample_spherical_rectangle,
+};
+pub use spherical_triangle::{
+    SPHERICAL_TRIANGLE_MAX_SOLID_ANGLE, SPHERICAL_TRIANGLE_MIN_SOLID_ANGLE, SphericalSample,
+    invert_spherical_triangle, pdf_spherical_triangle, sample_spherical_triangle,
+    spherical_triangle_solid_angle,
+};
 pub use triangle::{invert_uniform_triangle, pdf_uniform_triangle, sample_uniform_triangle};
 
 use glam::{Vec2, Vec3};

@@ -36,6 +36,7 @@ mod distribution;
 mod estimation;
 mod foundation;
 mod inputs;
+mod microfacet;
 mod qmc;
 mod sampler;
 mod warp;
@@ -60,6 +61,7 @@ pub fn for_each_value(mut sink: impl FnMut(&'static str, u32)) {
     distribution::emit(&mut out);
     sampler::emit(&mut out);
     brdf::emit(&mut out);
+    microfacet::emit(&mut out);
     estimation::emit(&mut out);
 }
 
