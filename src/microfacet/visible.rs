@@ -28,9 +28,13 @@ use super::Ggx;
 use crate::fixed::{clamp_unit, clamp_unit_vec2};
 use crate::warp::{one_minus_z, turn_fraction, unit_circle_point};
 
-/// How far below the bounded cap's rim (in `c_z`) a normal may be and still get a non-zero
-/// bounded density: room for the rounding of the sample → normal → cap-point round trip, so
-/// every normal the bounded sampler returns has a positive density.
+/// How visible (`wo·h`) a sampled normal must be to be returned: a margin that the density's
+/// own recomputation of `wo·h` cannot round away.
+const VISIBILITY_MARGIN: f32 = 1.0e-6;
+
+/// The relative tolerance of the bounded cap's rim test: room for the rounding of the
+/// sample → normal → rim test round trip, so every normal the bounded sampler returns has a
+/// positive density.
 const CAP_RIM_TOLERANCE: f32 = 1.0e-5;
 
 /// The viewing direction as the VNDF uses it: `wo` with a negative `z` raised to 0 (directions
@@ -98,11 +102,20 @@ impl Ggx {
             nz.max(0.0),
         );
         let h = Vec3::new(self.alpha_x * n.x, self.alpha_y * n.y, n.z);
+        let accept = |h: Vec3| {
+            let cos = view.wo.dot(h);
+            h.z > 0.0
+                && cos > VISIBILITY_MARGIN
+                && (view.k >= 1.0 || self.inside_bounded_cap(view, h, cos))
+        };
         match crate::frame::unit_direction(h) {
-            Some(h) if h.z > 0.0 && view.wo.dot(h) > 0.0 => h,
-            // Only where `c` is (within rounding) the antipode of `v`, on the rim with the view
-            // at the horizon, does `v + c` cancel to noise; there the normal of the cap's top
-            // `c = +z` stands in, which is visible: `wo·S(v + z) = wo·S²wo/|S wo| + wo_z > 0`.
+            Some(h) if accept(h) => h,
+            // Only where `c` is within rounding of the antipode of `v` does `v + c` cancel to
+            // noise, giving a normal at or past the edge of visibility (or, for the bounded
+            // cap with `k ≈ 1`, whose rim passes there, past the rim); there the normal of the
+            // cap's top `c = +z` stands in, which is visible and inside every cap:
+            // `wo·S(v + z) = wo·S²wo/|S wo| + wo_z > 0`. The normals so replaced have
+            // `n·v = |v + c|/2` at the rounding level, a probability `(n·v)²` of order 10⁻¹⁰.
             _ => self.stretch_back(view.stretched + Vec3::Z),
         }
     }
@@ -127,6 +140,25 @@ impl Ggx {
         Some(n * (2.0 * n.dot(v)) - v)
     }
 
+    /// Whether the unit normal `h` (with `cos = wo·h > 0`) has its cap point on or above the
+    /// bounded rim, `c_z ≥ −k v_z`. With `n·v = (h·wo)/(|S⁻¹h| |S wo|)`, `n_z = h_z/|S⁻¹h|`
+    /// and `v_z = wo_z/|S wo|`, that is `2 (h·wo) h_z / |S⁻¹h|² ≥ (1 − k) wo_z`: every term
+    /// unstretched, so the test keeps its precision for tiny α (where `S⁻¹h` would amplify the
+    /// rounding of `h` by `1/α`). The relative tolerance [`CAP_RIM_TOLERANCE`] gives the
+    /// normals the sampler returns at the rim itself a positive density.
+    #[inline]
+    fn inside_bounded_cap(&self, view: &View, h: Vec3, cos: f32) -> bool {
+        if view.k >= 1.0 {
+            return true;
+        }
+        let (x, y) = (h.x / self.alpha_x, h.y / self.alpha_y);
+        let inverse_length_squared = x * x + y * y + h.z * h.z;
+        let lhs = 2.0 * cos * h.z / inverse_length_squared;
+        let rhs = (1.0 - view.k) * view.wo.z;
+        // A non-finite |S⁻¹h|² (h almost tangent, α tiny) leaves lhs = 0: outside unless rhs = 0.
+        lhs * (1.0 + CAP_RIM_TOLERANCE) >= rhs || inverse_length_squared.is_infinite() && rhs == 0.0
+    }
+
     /// The density of the cap sampler's normal `h` per steradian:
     /// `2 max(0, wo·h) D(h) / (k wo_z + |S wo|)` inside the cap, 0 outside.
     #[inline]
@@ -138,11 +170,8 @@ impl Ggx {
         if cos.is_nan() || cos <= 0.0 || h.z <= 0.0 {
             return 0.0;
         }
-        if check_rim {
-            match self.cap_point(view, h) {
-                Some(c) if c.z >= -view.bound - CAP_RIM_TOLERANCE => {}
-                _ => return 0.0,
-            }
+        if check_rim && !self.inside_bounded_cap(view, h, cos) {
+            return 0.0;
         }
         let value = 2.0 * cos * self.d(h) / (view.k * view.wo.z + view.stretched_length);
         if value.is_finite() { value } else { 0.0 }
