@@ -59,6 +59,16 @@ def _rgb(value):
 def _material(desc):
     if desc["type"] == "diffuse":
         return {"type": "diffuse", "reflectance": _rgb(desc["reflectance"])}
+    if desc["type"] == "roughconductor" and desc.get("material", "none") in ("none", "conductor"):
+        # GGX with visible-normal sampling (Mitsuba's default) and its separable Smith term,
+        # which the path tracer's RoughConductor uses too.
+        result = {"type": "roughconductor", "distribution": "ggx", "alpha": float(desc["alpha"]),
+                  "specular_reflectance": _rgb(desc["specular_reflectance"])}
+        if desc.get("material", "none") == "none":
+            result["material"] = "none"
+        else:
+            result["eta"], result["k"] = _rgb(desc["eta"]), _rgb(desc["k"])
+        return result
     raise NotImplementedError(
         f"material type {desc['type']!r} has no Mitsuba 3 equivalent in this translator "
         "(Mitsuba 3 has no Phong BRDF)"
@@ -267,6 +277,42 @@ def check_envmap_orientation(ctx):
     return passed, "\n".join(lines)
 
 
+def compare_with_mitsuba(ctx, path, width, height, spp, reference_spp, seeds, rmse_limit):
+    """Renders `path` `seeds` times at `spp` with both renderers and once with Mitsuba at
+    `reference_spp`; returns (passed, text). Passes if our mean is within 1 % of the reference
+    in every channel and our pooled RMSE against it at most `rmse_limit` x Mitsuba's.
+
+    The RMSE is the root of the mean squared error over the seeds of each renderer, over the
+    pixels that do not see the light directly (reference below 1 in every channel): a pixel
+    on the light's edge has the variance of its partial coverage (about 20 times that of the
+    rest), identical for both renderers, and would only add noise to the ratio."""
+    reference, ref_seconds = ctx.mitsuba(path, reference_spp, seed=1000, width=width, height=height)
+    mask = np.all(reference < 1.0, axis=2)
+    ours_sq, theirs_sq, ours_sum, seconds, their_seconds = 0.0, 0.0, 0.0, 0.0, 0.0
+    for seed in range(1, seeds + 1):
+        ours, ours_seconds = ctx.ours(path, spp, seed=seed, width=width, height=height)
+        theirs, theirs_time = ctx.mitsuba(path, spp, seed=seed, width=width, height=height)
+        ours_sq += np.mean(((ours - reference) ** 2)[mask])
+        theirs_sq += np.mean(((theirs - reference) ** 2)[mask])
+        ours_sum = ours_sum + ours.mean(axis=(0, 1))
+        seconds += ours_seconds
+        their_seconds += theirs_time
+    ref_mean, ours_mean = reference.mean(axis=(0, 1)), ours_sum / seeds
+    mean_error = np.abs(ours_mean / ref_mean - 1.0)
+    our_rmse, their_rmse = np.sqrt(ours_sq / seeds), np.sqrt(theirs_sq / seeds)
+    ok_mean = bool(np.all(mean_error <= 0.01))
+    ok_rmse = bool(our_rmse <= rmse_limit * their_rmse)
+    paths = seeds * spp * width * height
+    text = (f"mean RGB ours ({seeds} x {spp} spp) {np.round(ours_mean, 5)} vs Mitsuba {reference_spp} spp "
+            f"{np.round(ref_mean, 5)}: relative error {np.round(100 * mean_error, 3)} % (limit 1 %)"
+            f"{'' if ok_mean else '  FAIL'}\n"
+            f"RMSE at {spp} spp against the reference, {int(mask.sum())} pixels: ours {our_rmse:.5f}, "
+            f"Mitsuba {their_rmse:.5f}, ratio {our_rmse / their_rmse:.3f} (limit {rmse_limit})"
+            f"{'' if ok_rmse else '  FAIL'}; reference {ref_seconds:.1f} s, ours {seconds:.1f} s in all "
+            f"({paths / seconds / 1e6:.2f} M paths/s with process start-up), Mitsuba {their_seconds:.1f} s")
+    return ok_mean and ok_rmse, text
+
+
 @check("cornell-box")
 def check_cornell_box(ctx, width=64, height=64, spp=32, reference_spp=2048, seeds=16):
     """Area-light transport (the d²/cos conversion, the light pmf, MIS) against Mitsuba: the
@@ -274,35 +320,23 @@ def check_cornell_box(ctx, width=64, height=64, spp=32, reference_spp=2048, seed
     1 % of Mitsuba's 2048-spp reference in every channel, and the RMSE of our 32-spp renders
     against that reference is at most 1.15 x Mitsuba's own 32-spp RMSE.
 
-    The RMSE is the root of the mean squared error over 16 seeds of each renderer, over the
-    pixels that do not see the light directly (reference below 1 in every channel): a pixel
-    on the light's edge has the variance of its partial coverage (about 20 times that of the
-    rest), identical for both renderers, and would only add noise to the ratio. The squared
-    error is heavy-tailed (a rare long path): the ratio for one 64-spp render ranges over
-    0.82-1.48 across 12 seeds, so it is pooled over 16 renders of each, and the limit is 1.15."""
+    The squared error is heavy-tailed (a rare long path): the ratio for one 64-spp render
+    ranges over 0.82-1.48 across 12 seeds, so it is pooled over 16 renders of each, and the
+    limit is 1.15 (see `compare_with_mitsuba`)."""
     path = REPO / "scenes" / "cornell-box.json"
-    reference, ref_seconds = ctx.mitsuba(path, reference_spp, seed=1000, width=width, height=height)
-    mask = np.all(reference < 1.0, axis=2)
-    ours_sq, theirs_sq, ours_sum, seconds = 0.0, 0.0, 0.0, 0.0
-    for seed in range(1, seeds + 1):
-        ours, ours_seconds = ctx.ours(path, spp, seed=seed, width=width, height=height)
-        theirs, _ = ctx.mitsuba(path, spp, seed=seed, width=width, height=height)
-        ours_sq += np.mean(((ours - reference) ** 2)[mask])
-        theirs_sq += np.mean(((theirs - reference) ** 2)[mask])
-        ours_sum = ours_sum + ours.mean(axis=(0, 1))
-        seconds += ours_seconds
-    ref_mean, ours_mean = reference.mean(axis=(0, 1)), ours_sum / seeds
-    mean_error = np.abs(ours_mean / ref_mean - 1.0)
-    our_rmse, their_rmse = np.sqrt(ours_sq / seeds), np.sqrt(theirs_sq / seeds)
-    ok_mean = bool(np.all(mean_error <= 0.01))
-    ok_rmse = bool(our_rmse <= 1.15 * their_rmse)
-    text = (f"mean RGB ours ({seeds} x {spp} spp) {np.round(ours_mean, 5)} vs Mitsuba {reference_spp} spp "
-            f"{np.round(ref_mean, 5)}: relative error {np.round(100 * mean_error, 3)} % (limit 1 %)"
-            f"{'' if ok_mean else '  FAIL'}\n"
-            f"RMSE at {spp} spp against the reference, {int(mask.sum())} pixels: ours {our_rmse:.5f}, "
-            f"Mitsuba {their_rmse:.5f}, ratio {our_rmse / their_rmse:.3f} (limit 1.15)"
-            f"{'' if ok_rmse else '  FAIL'}; reference {ref_seconds:.1f} s, ours {seconds:.1f} s in all")
-    return ok_mean and ok_rmse, text
+    return compare_with_mitsuba(ctx, path, width, height, spp, reference_spp, seeds, rmse_limit=1.15)
+
+
+@check("cornell-rough")
+def check_cornell_rough(ctx, width=64, height=64, spp=32, reference_spp=2048, seeds=16):
+    """GGX rough conductors (α = 0.1 and 0.3, Fresnel off) and solid-angle light sampling
+    against Mitsuba's roughconductor: scenes/cornell-rough.json at 64 x 64, independent
+    sampler in both. Passes if the mean is within 1 % of Mitsuba's 2048-spp reference in
+    every channel and our 32-spp RMSE is no worse than Mitsuba's own (ratio at most 1.0;
+    the path tracer samples the bounded VNDF and the light by solid angle, Mitsuba the full
+    VNDF and the light by area)."""
+    path = REPO / "scenes" / "cornell-rough.json"
+    return compare_with_mitsuba(ctx, path, width, height, spp, reference_spp, seeds, rmse_limit=1.0)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -55,14 +55,11 @@ struct SphericalRectangle {
     solid_angle: f32,
 }
 
-/// The corner angle `atan2(|z₀|·|v|, cos_part)` and its excess over π/2.
+/// The excess `gᵢ − π/2` of the corner angle `gᵢ = atan2(|z₀|·|v|, cos_part)`, as
+/// `atan2(−cos_part, |z₀|·|v|)` (the sine part is positive, so this is exact in (−π/2, π/2)).
 #[inline]
-fn corner(z0: f32, v: Vec3, cos_part: f32) -> (f32, f32) {
-    let sin_part = z0.abs() * v.length();
-    (
-        libm::atan2f(sin_part, cos_part),
-        libm::atan2f(-cos_part, sin_part),
-    )
+fn corner_excess(z0: f32, v: Vec3, cos_part: f32) -> f32 {
+    libm::atan2f(-cos_part, z0.abs() * v.length())
 }
 
 impl SphericalRectangle {
@@ -87,10 +84,10 @@ impl SphericalRectangle {
         if z0.is_nan() || z0 >= 0.0 {
             return None;
         }
-        let (_, e0) = corner(z0, Vec3::new(x1, y0, z0), y0 * x1);
-        let (_, e1) = corner(z0, Vec3::new(x1, y1, z0), -x1 * y1);
-        let (g2, e2) = corner(z0, Vec3::new(x0, y1, z0), x0 * y1);
-        let (g3, e3) = corner(z0, Vec3::new(x0, y0, z0), -x0 * y0);
+        let e0 = corner_excess(z0, Vec3::new(x1, y0, z0), y0 * x1);
+        let e1 = corner_excess(z0, Vec3::new(x1, y1, z0), -x1 * y1);
+        let e2 = corner_excess(z0, Vec3::new(x0, y1, z0), x0 * y1);
+        let e3 = corner_excess(z0, Vec3::new(x0, y0, z0), -x0 * y0);
         let solid_angle = (e0 + e1) + (e2 + e3);
         if !(SPHERICAL_RECTANGLE_MIN_SOLID_ANGLE..=SPHERICAL_RECTANGLE_MAX_SOLID_ANGLE)
             .contains(&solid_angle)
@@ -106,7 +103,8 @@ impl SphericalRectangle {
             y0,
             y1,
             z0,
-            g23: g2 + g3,
+            // g₂ + g₃ = (e₂ + π/2) + (e₃ + π/2).
+            g23: (e2 + e3) + core::f32::consts::PI,
             excess23: e2 + e3,
             b0: -y0 / libm::sqrtf(z0 * z0 + y0 * y0),
             b1: y1 / libm::sqrtf(z0 * z0 + y1 * y1),
@@ -117,8 +115,8 @@ impl SphericalRectangle {
     /// The solid angle of the sub-rectangle `[x₀, x] × [y₀, y₁]`.
     fn sub_solid_angle(&self, x: f32) -> f32 {
         let z0 = self.z0;
-        let (_, e0) = corner(z0, Vec3::new(x, self.y0, z0), self.y0 * x);
-        let (_, e1) = corner(z0, Vec3::new(x, self.y1, z0), -x * self.y1);
+        let e0 = corner_excess(z0, Vec3::new(x, self.y0, z0), self.y0 * x);
+        let e1 = corner_excess(z0, Vec3::new(x, self.y1, z0), -x * self.y1);
         (e0 + e1) + self.excess23
     }
 

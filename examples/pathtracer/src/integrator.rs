@@ -1,5 +1,6 @@
-//! Unidirectional path tracing with next-event estimation on the area lights (uniform area
-//! sampling of a light chosen ∝ power) and on the environment (vzorek's `EnvMap`), combined
+//! Unidirectional path tracing with next-event estimation on the area lights (a light chosen ∝
+//! power, a point on it by solid angle or by area, see [`crate::lights`]) and on the
+//! environment (vzorek's `EnvMap`), combined
 //! with BRDF sampling by multiple importance sampling with the power heuristic (Veach 1997,
 //! ch. 9), Russian roulette from `rr_depth` on, and Mitsuba's `max_depth` semantics: a path has
 //! at most `max_depth` vertices after the camera, so 1 renders only emitters seen directly and
@@ -22,13 +23,13 @@
 //! 1 (Russian roulette).
 
 use crate::geometry::Ray;
+use crate::lights::{LightSampling, direction_pdf, sample_point};
 use crate::material::Material;
 use crate::world::World;
 use glam::{Vec2, Vec3};
 use vzorek::brdf::Selection;
 use vzorek::estimate::power_heuristic;
 use vzorek::sampler::Sampler;
-use vzorek::warp::{sample_uniform_sphere, sample_uniform_triangle};
 
 /// Path-length and material settings.
 #[derive(Debug, Clone, Copy)]
@@ -39,6 +40,8 @@ pub struct PathSettings {
     pub rr_depth: u32,
     /// Phong component selection.
     pub selection: Selection,
+    /// How next-event estimation samples area lights.
+    pub light_sampling: LightSampling,
 }
 
 /// A point sampled on an emitter, seen from a shading point.
@@ -75,7 +78,19 @@ pub fn trace_path<S: Sampler>(
         let geometric = prim.normal_at(point);
         let cos_out = -geometric.dot(ray.direction);
         if prim.light != u32::MAX && cos_out > 0.0 {
-            radiance += throughput * emitted_radiance(world, prim.light, hit.t, cos_out, brdf_pdf);
+            let arrival = Arrival {
+                origin: ray.origin,
+                distance: hit.t,
+                cos_light: cos_out,
+            };
+            radiance += throughput
+                * emitted_radiance(
+                    world,
+                    prim.light,
+                    &arrival,
+                    brdf_pdf,
+                    settings.light_sampling,
+                );
         }
         if depth >= settings.max_depth {
             break;
@@ -90,6 +105,7 @@ pub fn trace_path<S: Sampler>(
             wo,
             n,
             selection: settings.selection,
+            light_sampling: settings.light_sampling,
         };
 
         let u_light = sampler.next_1d();
@@ -133,6 +149,15 @@ struct Shading<'a> {
     /// The normal on `wo`'s side.
     n: Vec3,
     selection: Selection,
+    light_sampling: LightSampling,
+}
+
+/// Where a BRDF-sampled ray met an area light: its origin, the distance, and the cosine at the
+/// light.
+struct Arrival {
+    origin: Vec3,
+    distance: f32,
+    cos_light: f32,
 }
 
 /// The environment's radiance along an escaping ray, MIS-weighted against env sampling when
@@ -154,12 +179,18 @@ fn escaped_radiance(world: &World, ray: &Ray, brdf_pdf: f32) -> Vec3 {
     env.radiance(ray.direction) * weight
 }
 
-/// The emission of area light `light` hit at distance `t` with cosine `cos_out`, weighted
-/// against light sampling when the ray was BRDF-sampled.
+/// The emission of area light `light` reached as `arrival` describes, weighted against light
+/// sampling when the ray was BRDF-sampled.
 #[inline]
-fn emitted_radiance(world: &World, light: u32, t: f32, cos_out: f32, brdf_pdf: f32) -> Vec3 {
+fn emitted_radiance(
+    world: &World,
+    light: u32,
+    arrival: &Arrival,
+    brdf_pdf: f32,
+    mode: LightSampling,
+) -> Vec3 {
     let weight = if brdf_pdf > 0.0 {
-        power_heuristic(brdf_pdf, area_light_pdf(world, light, t, cos_out))
+        power_heuristic(brdf_pdf, area_light_pdf(world, light, arrival, mode))
     } else {
         1.0
     };
@@ -169,7 +200,7 @@ fn emitted_radiance(world: &World, light: u32, t: f32, cos_out: f32, brdf_pdf: f
 /// Next-event estimation: one light sample, shadow-tested, MIS-weighted against the BRDF.
 #[inline]
 fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec3 {
-    let Some(ls) = sample_light(world, at.origin, u_light, u_point) else {
+    let Some(ls) = sample_light(world, at.origin, u_light, u_point, at.light_sampling) else {
         return Vec3::ZERO;
     };
     let cos_in = ls.wi.dot(at.n);
@@ -185,24 +216,36 @@ fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec
     f * ls.radiance * (cos_in * weight / ls.pdf)
 }
 
-/// Density per steradian of the light-sampling strategy for a BRDF ray that hit area light
-/// `light` at distance `distance`, arriving with cosine `cos_light` at the light.
+/// Density per steradian of the light-sampling strategy for a BRDF ray that reached area
+/// light `light` as `arrival` describes.
 #[inline]
-fn area_light_pdf(world: &World, light: u32, distance: f32, cos_light: f32) -> f32 {
+fn area_light_pdf(world: &World, light: u32, arrival: &Arrival, mode: LightSampling) -> f32 {
     let Some(distribution) = &world.light_distribution else {
         return 0.0;
     };
-    let area = world.lights[light as usize].area;
-    (1.0 - world.environment_probability) * distribution.pmf(light as usize) / area
-        * distance
-        * distance
-        / cos_light
+    let area_light = &world.lights[light as usize];
+    let prim = &world.bvh.primitives()[area_light.primitive as usize];
+    let per_sr = direction_pdf(
+        prim,
+        area_light.area,
+        arrival.origin,
+        arrival.distance,
+        arrival.cos_light,
+        mode,
+    );
+    (1.0 - world.environment_probability) * distribution.pmf(light as usize) * per_sr
 }
 
-/// Chooses the environment with its probability, else an area light ∝ power and a uniform
-/// point on it; the density is converted to solid angle at `origin`.
+/// Chooses the environment with its probability, else an area light ∝ power and a point on it
+/// by `mode` ([`crate::lights`]); the density is per steradian at `origin`.
 #[inline]
-fn sample_light(world: &World, origin: Vec3, u_light: f32, u_point: Vec2) -> Option<LightSample> {
+fn sample_light(
+    world: &World,
+    origin: Vec3,
+    u_light: f32,
+    u_point: Vec2,
+    mode: LightSampling,
+) -> Option<LightSample> {
     let p_env = world.environment_probability;
     if u_light < p_env {
         let env = world.environment.as_ref()?;
@@ -220,28 +263,11 @@ fn sample_light(world: &World, origin: Vec3, u_light: f32, u_point: Vec2) -> Opt
     let chosen = distribution.sample(u);
     let light = &world.lights[chosen.index];
     let prim = &world.bvh.primitives()[light.primitive as usize];
-    let point = match &prim.shape {
-        // A parallelogram is the affine image of the unit square: u itself is uniform on it.
-        crate::geometry::Shape::Triangle(t) if t.parallelogram => t.point(u_point.x, u_point.y),
-        crate::geometry::Shape::Triangle(t) => {
-            let b = sample_uniform_triangle(u_point);
-            t.point(b.y, b.z)
-        }
-        crate::geometry::Shape::Sphere(s) => s.center + sample_uniform_sphere(u_point) * s.radius,
-    };
-    let normal = prim.normal_at(point);
-    let to_light = point - origin;
-    let distance_squared = to_light.length_squared();
-    let distance = distance_squared.sqrt();
-    let wi = to_light / distance;
-    let cos_light = -normal.dot(wi);
-    if cos_light <= 0.0 || distance_squared <= 0.0 {
-        return None;
-    }
-    let pdf = (1.0 - p_env) * chosen.pmf / light.area * distance_squared / cos_light;
+    let point = sample_point(prim, light.area, origin, u_point, mode)?;
+    let pdf = (1.0 - p_env) * chosen.pmf * point.pdf;
     (pdf.is_finite() && pdf > 0.0).then_some(LightSample {
-        wi,
-        distance,
+        wi: point.wi,
+        distance: point.distance,
         radiance: light.emission,
         pdf,
     })

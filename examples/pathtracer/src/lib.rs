@@ -15,6 +15,7 @@ pub mod font;
 pub mod geometry;
 pub mod image_io;
 pub mod integrator;
+pub mod lights;
 pub mod material;
 pub mod packet;
 pub mod plot;

@@ -9,6 +9,7 @@
 
 use clap::Parser;
 use pathtracer::integrator::PathSettings;
+use pathtracer::lights::LightSampling;
 use pathtracer::{RenderOptions, SamplerKind, load_job, render};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -31,6 +32,25 @@ impl From<SelectionArg> for Selection {
             SelectionArg::Reflectance => Selection::Reflectance,
             SelectionArg::Absorption => Selection::ReflectanceWithAbsorption,
             SelectionArg::Value => Selection::Value,
+        }
+    }
+}
+
+/// How next-event estimation samples area lights, by command-line name.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum LightSamplingArg {
+    /// A uniform point by area, its density converted to solid angle.
+    Area,
+    /// A uniform direction in the light's solid angle (spherical triangles and rectangles),
+    /// area sampling where the library declines.
+    SolidAngle,
+}
+
+impl From<LightSamplingArg> for LightSampling {
+    fn from(s: LightSamplingArg) -> LightSampling {
+        match s {
+            LightSamplingArg::Area => LightSampling::Area,
+            LightSamplingArg::SolidAngle => LightSampling::SolidAngle,
         }
     }
 }
@@ -71,6 +91,9 @@ struct Cli {
     /// Phong component selection strategy.
     #[arg(long, value_enum, default_value_t = SelectionArg::Reflectance)]
     selection: SelectionArg,
+    /// How next-event estimation samples area lights.
+    #[arg(long, value_enum, default_value_t = LightSamplingArg::SolidAngle)]
+    light_sampling: LightSamplingArg,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -125,6 +148,7 @@ fn run(cli: Cli) -> Result<(), String> {
             max_depth: cli.max_depth.unwrap_or(job.integrator.max_depth),
             rr_depth: job.integrator.rr_depth,
             selection: cli.selection.into(),
+            light_sampling: cli.light_sampling.into(),
         },
         time_budget: cli.time_budget,
         progress: !cli.quiet,

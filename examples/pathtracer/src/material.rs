@@ -1,12 +1,14 @@
 //! Materials: Lambertian diffuse (cosine-weighted hemisphere sampling through vzorek's warps and
-//! frames) and the physically plausible Phong BRDF of `vzorek::brdf::Phong`, whose component
-//! selection strategy is chosen on the command line.
+//! frames), the physically plausible Phong BRDF of `vzorek::brdf::Phong`, whose component
+//! selection strategy is chosen on the command line, and the GGX rough conductor of
+//! `vzorek::brdf::RoughConductor` (bound to the shading point with `at`, sampled by its bounded
+//! visible normals).
 //!
 //! Surfaces reflect on both sides: the shading normal passed in is the geometric normal turned
 //! toward `wo`.
 
 use glam::{Vec2, Vec3};
-use vzorek::brdf::{Phong, Selection};
+use vzorek::brdf::{Fresnel, Phong, RoughConductor, Selection};
 use vzorek::frame::Frame;
 use vzorek::warp::{pdf_cosine_hemisphere, sample_cosine_hemisphere};
 
@@ -20,6 +22,8 @@ pub enum Material {
     },
     /// vzorek's Phong.
     Phong(Phong),
+    /// vzorek's GGX rough conductor.
+    RoughConductor(RoughConductor),
 }
 
 /// A sampled direction.
@@ -48,6 +52,48 @@ pub fn phong_from_desc(
         Vec3::from_array(specular),
         exponent,
     )
+}
+
+/// Builds the library's rough conductor from a `roughconductor` scene entry (it validates the
+/// numbers; the error says which).
+pub fn rough_conductor_from_desc(
+    desc: &crate::scene::MaterialDesc,
+) -> Result<RoughConductor, String> {
+    let crate::scene::MaterialDesc::RoughConductor {
+        alpha,
+        specular_reflectance,
+        material,
+        f0,
+        eta,
+        k,
+    } = desc
+    else {
+        return Err("not a roughconductor".into());
+    };
+    let rgb = |name: &str, v: &Option<[f32; 3]>| {
+        v.map(Vec3::from_array)
+            .ok_or_else(|| format!("material \"{material}\" needs \"{name}\""))
+    };
+    let fresnel = match material.as_str() {
+        "none" => Fresnel::Off,
+        "schlick" => Fresnel::Schlick { f0: rgb("f0", f0)? },
+        "conductor" => Fresnel::Conductor {
+            eta: rgb("eta", eta)?,
+            k: rgb("k", k)?,
+        },
+        other => {
+            return Err(format!(
+                "material \"{other}\" is not one of \"none\", \"schlick\", \"conductor\""
+            ));
+        }
+    };
+    RoughConductor::new(
+        *alpha,
+        *alpha,
+        Vec3::from_array(*specular_reflectance),
+        fresnel,
+    )
+    .map_err(|e| e.to_string())
 }
 
 impl Material {
@@ -89,6 +135,15 @@ impl Material {
                     mis_pdf,
                 })
             }
+            Material::RoughConductor(conductor) => {
+                let s = conductor.at(wo, n)?.sample(u)?;
+                Some(Scattered {
+                    wi: s.wi,
+                    pdf: s.pdf,
+                    value: s.value,
+                    mis_pdf: s.pdf,
+                })
+            }
         }
     }
 
@@ -104,6 +159,9 @@ impl Material {
                 }
             }
             Material::Phong(phong) => phong.eval(wo, wi, n),
+            Material::RoughConductor(conductor) => {
+                conductor.at(wo, n).map_or(Vec3::ZERO, |at| at.eval(wi))
+            }
         }
     }
 
@@ -120,6 +178,7 @@ impl Material {
                 }
             }
             Material::Phong(phong) => phong.pdf(wo, wi, n, selection),
+            Material::RoughConductor(conductor) => conductor.at(wo, n).map_or(0.0, |at| at.pdf(wi)),
         }
     }
 }

@@ -51,6 +51,7 @@ fn options(job: &Job, spp: u32, sampler: SamplerKind, seed: u64, progress: bool)
             max_depth: job.integrator.max_depth,
             rr_depth: job.integrator.rr_depth,
             selection: Selection::Reflectance,
+            light_sampling: crate::lights::LightSampling::SolidAngle,
         },
         time_budget: None,
         progress,

@@ -15,7 +15,12 @@
 //! * `materials`: a map from name to
 //!   * `{"type": "diffuse", "reflectance": [r, g, b]}`, or
 //!   * `{"type": "phong", "diffuse": [r, g, b], "specular": [r, g, b], "exponent": n}` — the
-//!     physically plausible Phong BRDF of `vzorek::brdf::Phong` (ρd + ρs ≤ 1 per channel).
+//!     physically plausible Phong BRDF of `vzorek::brdf::Phong` (ρd + ρs ≤ 1 per channel), or
+//!   * `{"type": "roughconductor", "alpha": α, "specular_reflectance": [r, g, b], "material":
+//!     "none"}` — the GGX rough conductor of `vzorek::brdf::RoughConductor` with separable Smith
+//!     masking, as Mitsuba 3's `roughconductor` (`distribution: ggx`); `material` is `"none"`
+//!     (the default: Fresnel off), `"schlick"` with `"f0": [r, g, b]`, or `"conductor"` with
+//!     `"eta"` and `"k"` (each `[r, g, b]`).
 //! * `shapes`: each with `type`, `material` (a name from `materials`), optional `name`,
 //!   optional `emission` (linear RGB radiance leaving the front side) and:
 //!   * `"rectangle"`: the square [-1,1]² in z = 0, normal +z, mapped by `to_world`;
@@ -157,6 +162,32 @@ pub enum MaterialDesc {
         /// Lobe exponent n ≥ 0.
         exponent: f32,
     },
+    /// GGX rough conductor (`vzorek::brdf::RoughConductor`), as Mitsuba 3's `roughconductor`
+    /// with `distribution: ggx`.
+    #[serde(rename = "roughconductor")]
+    RoughConductor {
+        /// GGX roughness α (Mitsuba's `alpha`), in [10⁻⁴, 100].
+        alpha: f32,
+        /// Colour per channel, in [0, 1] (Mitsuba's `specular_reflectance`).
+        specular_reflectance: Rgb,
+        /// `"none"` (the default: Fresnel off, Mitsuba's `material: none`), `"schlick"`
+        /// (with `f0`) or `"conductor"` (with `eta` and `k`).
+        #[serde(default = "default_conductor_material")]
+        material: String,
+        /// Schlick's reflectance at normal incidence (with `material: schlick`).
+        #[serde(default)]
+        f0: Option<Rgb>,
+        /// Real part of the complex index of refraction (with `material: conductor`).
+        #[serde(default)]
+        eta: Option<Rgb>,
+        /// Extinction coefficient (with `material: conductor`).
+        #[serde(default)]
+        k: Option<Rgb>,
+    },
+}
+
+fn default_conductor_material() -> String {
+    "none".into()
 }
 
 /// A shape entry. (serde cannot combine `deny_unknown_fields` with `flatten`, so a shape's
@@ -386,6 +417,9 @@ fn validate_material(at: &str, material: &MaterialDesc) -> Result<(), Problem> {
                 .map(|_| ())
                 .map_err(|e| (at.to_owned(), e.to_string()))
         }
+        MaterialDesc::RoughConductor { .. } => crate::material::rough_conductor_from_desc(material)
+            .map(|_| ())
+            .map_err(|e| (at.to_owned(), e)),
     }
 }
 

@@ -8,7 +8,7 @@ use crate::geometry::{
     unit_rectangle,
 };
 use crate::image_io::read_linear_image;
-use crate::material::{Material, phong_from_desc};
+use crate::material::{Material, phong_from_desc, rough_conductor_from_desc};
 use crate::scene::{EnvironmentDesc, MaterialDesc, SceneDesc, SceneError, ShapeKind};
 use glam::{Mat4, Vec3};
 use std::collections::BTreeMap;
@@ -171,6 +171,9 @@ fn material_of(desc: &MaterialDesc) -> Result<Material, String> {
         } => phong_from_desc(*diffuse, *specular, *exponent)
             .map(Material::Phong)
             .map_err(|e| e.to_string()),
+        MaterialDesc::RoughConductor { .. } => {
+            rough_conductor_from_desc(desc).map(Material::RoughConductor)
+        }
     }
 }
 

@@ -19,6 +19,7 @@ pub fn render_job(job: &Job, spp: u32, sampler: SamplerKind, seed: u64) -> Rende
             max_depth: job.integrator.max_depth,
             rr_depth: job.integrator.rr_depth,
             selection: Selection::Reflectance,
+            light_sampling: pathtracer::lights::LightSampling::SolidAngle,
         },
         time_budget: None,
         progress: false,

@@ -120,6 +120,7 @@ fn envmap_render_mean_matches_the_quadrature_expectation_for_a_diffuse_sphere() 
             max_depth: 8,
             rr_depth: 5,
             selection: vzorek::brdf::Selection::Reflectance,
+            light_sampling: pathtracer::lights::LightSampling::SolidAngle,
         },
         time_budget: None,
         progress: false,
