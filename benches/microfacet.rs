@@ -7,10 +7,15 @@
 //! rectangle samplers.
 //!
 //! Run: `taskset -c 1 cargo bench --bench microfacet -- --warm-up-time 1 --measurement-time 3`
+//!
+//! Instruction counts (repeatable on a noisy machine): with `MICROFACET_INSTRUCTION_CASE` set
+//! to `ours`, `pbrt` or `baseline` (the same loop, no sampling), the binary skips criterion and
+//! runs that case once over the `BATCH` inputs, so `valgrind --tool=callgrind` of a case minus
+//! the baseline is the cost of `BATCH` sample + pdf calls (the command is in BENCHMARKS.md).
 
 use std::hint::black_box;
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group};
 use glam::{Vec2, Vec3};
 use vzorek::microfacet::Ggx;
 use vzorek::rng::Pcg32;
@@ -188,4 +193,32 @@ fn spherical(c: &mut Criterion) {
 }
 
 criterion_group!(benches, vndf, spherical);
-criterion_main!(benches);
+
+fn main() {
+    if let Ok(case) = std::env::var("MICROFACET_INSTRUCTION_CASE") {
+        let points = inputs();
+        let ggx = Ggx::new(0.3, 0.15).unwrap();
+        let pbrt = PbrtTrowbridgeReitz {
+            alpha_x: 0.3,
+            alpha_y: 0.15,
+        };
+        let mut sum = 0.0f32;
+        for &(wo, u) in &points {
+            sum += match case.as_str() {
+                "ours" => {
+                    let h = ggx.sample_visible_normal(black_box(wo), black_box(u));
+                    ggx.pdf_visible_normal(wo, h)
+                }
+                "pbrt" => {
+                    let h = pbrt.sample_wm(black_box(wo), black_box(u));
+                    pbrt.pdf(wo, h)
+                }
+                _ => black_box(wo).x + black_box(u).x,
+            };
+        }
+        println!("{case}: {sum}");
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

@@ -69,6 +69,10 @@ pub const GGX_ALPHA_MAX: f32 = 100.0;
 pub struct Ggx {
     alpha_x: f32,
     alpha_y: f32,
+    /// `1/αx`, `1/αy`, `1/(π αx αy)`: `D` multiplies instead of dividing.
+    inverse_alpha_x: f32,
+    inverse_alpha_y: f32,
+    d_at_normal: f32,
 }
 
 impl Ggx {
@@ -107,7 +111,13 @@ impl Ggx {
                 });
             }
         }
-        Ok(Ggx { alpha_x, alpha_y })
+        Ok(Ggx {
+            alpha_x,
+            alpha_y,
+            inverse_alpha_x: 1.0 / alpha_x,
+            inverse_alpha_y: 1.0 / alpha_y,
+            d_at_normal: 1.0 / (PI * alpha_x * alpha_y),
+        })
     }
 
     /// The isotropic distribution `Ggx::new(alpha, alpha)`.
@@ -160,11 +170,10 @@ impl Ggx {
         if h.z.is_nan() || h.z <= 0.0 {
             return 0.0;
         }
-        let (x, y) = (h.x / self.alpha_x, h.y / self.alpha_y);
+        let (x, y) = (h.x * self.inverse_alpha_x, h.y * self.inverse_alpha_y);
         let e = x * x + y * y + h.z * h.z;
-        let length_squared = h.length_squared();
-        let value =
-            (length_squared / e) * (length_squared / e) / (PI * self.alpha_x * self.alpha_y);
+        let ratio = h.length_squared() / e;
+        let value = ratio * ratio * self.d_at_normal;
         if value.is_finite() { value } else { 0.0 }
     }
 

@@ -134,8 +134,11 @@ impl Ggx {
         if h.z.is_nan() || h.z <= 0.0 {
             return None;
         }
-        let n =
-            crate::frame::unit_direction(Vec3::new(h.x / self.alpha_x, h.y / self.alpha_y, h.z))?;
+        let n = crate::frame::unit_direction(Vec3::new(
+            h.x * self.inverse_alpha_x,
+            h.y * self.inverse_alpha_y,
+            h.z,
+        ))?;
         let v = view.stretched;
         Some(n * (2.0 * n.dot(v)) - v)
     }
@@ -151,7 +154,7 @@ impl Ggx {
         if view.k >= 1.0 {
             return true;
         }
-        let (x, y) = (h.x / self.alpha_x, h.y / self.alpha_y);
+        let (x, y) = (h.x * self.inverse_alpha_x, h.y * self.inverse_alpha_y);
         let inverse_length_squared = x * x + y * y + h.z * h.z;
         let lhs = 2.0 * cos * h.z / inverse_length_squared;
         let rhs = (1.0 - view.k) * view.wo.z;
@@ -233,7 +236,28 @@ impl Ggx {
     /// ```
     #[inline]
     pub fn pdf_visible_normal(&self, wo: Vec3, h: Vec3) -> f32 {
-        self.pdf_cap(&self.view(wo, false), h, false)
+        // The density is homogeneous of degree 0 in wo, so an ordinary wo needs no
+        // normalisation: 2 max(0, w·ĥ) D(h) / (w_z + |S w|) with w = wo raised to the horizon.
+        let w = Vec3::new(wo.x, wo.y, wo.z.max(0.0));
+        let denominator = w.z + self.stretched_length(w);
+        if !(denominator.is_normal() && denominator < 1.0e18) {
+            return self.pdf_cap(&self.view(wo, false), h, false);
+        }
+        let length_squared = h.length_squared();
+        let h = if (length_squared - 1.0).abs() <= 1.0e-5 {
+            h
+        } else {
+            match crate::frame::unit_direction(h) {
+                Some(h) => h,
+                None => return 0.0,
+            }
+        };
+        let cos = w.dot(h);
+        if cos.is_nan() || cos <= 0.0 || h.z <= 0.0 {
+            return 0.0;
+        }
+        let value = 2.0 * cos * self.d(h) / denominator;
+        if value.is_finite() { value } else { 0.0 }
     }
 
     /// The inverse of [`Ggx::sample_visible_normal`]: with `n = S⁻¹h/|S⁻¹h|` and the cap point
