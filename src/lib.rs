@@ -47,7 +47,11 @@
 //! | — | microfacets: GGX `D`, Smith `Λ`/`G1`/`G2`, visible normals (Heitz 2018, Dupuy & Benyoub 2023), bounded VNDF (Eto & Tokuyoshi 2023) | [`microfacet::Ggx`] |
 //! | — | GGX rough conductor (Fresnel off, Schlick, complex IOR), bound to a shading point | [`brdf::RoughConductor`], [`brdf::Fresnel`] |
 //! | — | light sampling by solid angle: spherical triangles (Arvo 1995) and rectangles (Ureña et al. 2013) | [`warp::sample_spherical_triangle`], [`warp::sample_spherical_rectangle`] |
+//! | — | more 1D/2D densities: linear, bilinear, tent, exponential, normal (inverse CDF), logistic, smoothstep | [`warp::sample_linear`], [`warp::sample_bilinear`], [`warp::sample_tent`], [`warp::sample_exponential`], [`warp::sample_normal`], [`warp::sample_logistic`], [`warp::sample_smoothstep`] |
+//! | — | media and guiding lobes: Henyey–Greenstein, von Mises–Fisher; spectral: visible wavelengths | [`warp::sample_henyey_greenstein`], [`warp::sample_von_mises_fisher`], [`warp::sample_visible_wavelength`] |
+//! | — | smooth tabulated densities (piecewise linear, Mitsuba's `Marginal2D`) | [`distribution::PiecewiseLinear1D`], [`distribution::PiecewiseLinear2D`] |
 //! | — | combining strategies: MIS balance and power heuristics | [`estimate::balance_heuristic`], [`estimate::power_heuristic`] |
+//! | — | resampled importance sampling, weighted reservoirs (ReSTIR's building blocks) | [`estimate::Reservoir`], [`estimate::resampling`] |
 //! | — | proving a sampler matches its pdf (χ² goodness of fit) | [`chi2::pearson_test`], `chi2::Chi2Test` (feature `alloc`) |
 //! | — | random bits | [`rng::Pcg32`], [`rng::RandomBits`], [`fixed`] |
 //!

@@ -6,9 +6,10 @@
 //! i.e. for lights that are close or large. [`LightSampling::SolidAngle`] draws a uniform
 //! direction in the light's solid angle instead — `vzorek::warp::sample_spherical_triangle` for
 //! a triangle, `vzorek::warp::sample_spherical_rectangle` for a parallelogram whose edges are
-//! perpendicular — with density `1/Ω`, chosen per light and shading point: where the library
-//! declines (a solid angle below its documented minimum, a sheared parallelogram, a shading
-//! point in the light's plane) and for spheres, the area sampler is used. The density of the
+//! perpendicular — with density `1/Ω`, chosen per light and shading point: for lights that
+//! subtend less than [`SOLID_ANGLE_WORTH_IT`] (estimated cheaply from the centroid), where the
+//! library declines (a solid angle below its documented minimum, a sheared parallelogram, a
+//! shading point in the light's plane) and for spheres, the area sampler is used. The density of the
 //! sample is the one the same choice gives, so MIS weights computed for a BRDF ray that hits
 //! the light ([`direction_pdf`]) agree with the sampler.
 
@@ -19,6 +20,14 @@ use vzorek::warp::{
     sample_spherical_rectangle, sample_spherical_triangle, sample_uniform_sphere,
     sample_uniform_triangle,
 };
+
+/// The solid angle (sr, estimated as `A cos θ / d²` from the light's centroid) from which
+/// [`LightSampling::SolidAngle`] samples a light by solid angle rather than by area. Measured
+/// on the Cornell boxes (BENCHMARKS.md, #15): sampling every light by solid angle lowers the
+/// RMSE at equal spp by only 1–2 % there (the light subtends about 0.04 sr from most of the
+/// box) but costs 1.5–1.8× the time, so only lights that are close or large, where
+/// `d²/(A cos θ)` varies strongly over them, are worth it.
+pub const SOLID_ANGLE_WORTH_IT: f32 = 0.1;
 
 /// How next-event estimation picks a point on an area light.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -59,6 +68,23 @@ impl Spherical {
             return None;
         }
         let (e1, e2) = (triangle.e1, triangle.e2);
+        // The solid angle estimated from the centroid, A cos θ / d²: below
+        // SOLID_ANGLE_WORTH_IT the density d²/(A cos θ) of area sampling hardly varies over
+        // the light, and the spherical map's setup (four to six atan2, a few square roots)
+        // costs more than the variance it removes.
+        let (to_centroid, area) = if triangle.parallelogram {
+            (corner + (e1 + e2) * 0.5, e1.cross(e2).length())
+        } else {
+            (
+                corner + (e1 + e2) * (1.0 / 3.0),
+                0.5 * e1.cross(e2).length(),
+            )
+        };
+        let distance_squared = to_centroid.length_squared();
+        let cos = -to_centroid.dot(triangle.normal) / distance_squared.sqrt();
+        if area * cos < SOLID_ANGLE_WORTH_IT * distance_squared {
+            return None;
+        }
         if !triangle.parallelogram {
             return Some(Spherical::Triangle(corner, corner + e1, corner + e2));
         }
