@@ -99,7 +99,13 @@ fn main() -> ! {
     let status = match vzorek_golden::check_values_of(PART, values) {
         Ok(count) => {
             hprintln!("{}: all {} golden values match bit for bit", MACHINE, count);
-            match replay_static_discrete1d() {
+            // The static Discrete1D replays the core part's stored weights.
+            let replay = if PART == vzorek_golden::Part::Core {
+                replay_static_discrete1d()
+            } else {
+                Ok(0)
+            };
+            match replay {
                 Ok(matched) => {
                     hprintln!(
                         "{}: static heapless Discrete1D: {} samples match",
