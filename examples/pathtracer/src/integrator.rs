@@ -18,9 +18,10 @@
 //! estimation and MIS, where the environment's importance sampling finds small bright suns.
 //!
 //! Every camera sample draws the same dimensions in the same order, so the QMC samplers' d-th
-//! dimension always means the same thing: 2 for the film position, then per vertex 1 (light
-//! choice), 2 (point on the light / env direction), 1 (BRDF component), 2 (BRDF direction) and
-//! 1 (Russian roulette).
+//! dimension always means the same thing: 2 for the film position, then per vertex one 4D
+//! request (point on the light / env direction, BRDF direction: the four numbers of a bounce,
+//! which `Sobol` draws as Sobol dimensions 0–3 of one shuffled index), one 2D request (light
+//! choice, BRDF component) and 1 (Russian roulette): 7 dimensions in three requests.
 
 use crate::geometry::Ray;
 use crate::lights::{LightSampling, direction_pdf, sample_point};
@@ -108,13 +109,15 @@ pub fn trace_path<S: Sampler>(
             light_sampling: settings.light_sampling,
         };
 
-        let u_light = sampler.next_1d();
-        let u_point = sampler.next_2d();
+        // The four numbers of a bounce in one 4D request (for Sobol: Sobol dimensions 0–3 of
+        // one shuffled index), then the three 1D decisions.
+        let bounce = sampler.next_4d();
+        let (u_point, u_direction) = (Vec2::new(bounce.x, bounce.y), Vec2::new(bounce.z, bounce.w));
+        let decisions = sampler.next_2d();
+        let (u_light, u_select) = (decisions.x, decisions.y);
+        let u_roulette = sampler.next_1d();
         radiance += throughput * direct_light(world, &shading, u_light, u_point);
 
-        let u_select = sampler.next_1d();
-        let u_direction = sampler.next_2d();
-        let u_roulette = sampler.next_1d();
         let Some(scattered) = material.sample(wo, n, u_select, u_direction, settings.selection)
         else {
             break;
@@ -141,15 +144,15 @@ pub fn trace_path<S: Sampler>(
 }
 
 /// What next-event estimation needs to know about the shading point.
-struct Shading<'a> {
-    material: &'a Material,
+pub(crate) struct Shading<'a> {
+    pub(crate) material: &'a Material,
     /// The offset point rays leave from.
-    origin: Vec3,
-    wo: Vec3,
+    pub(crate) origin: Vec3,
+    pub(crate) wo: Vec3,
     /// The normal on `wo`'s side.
-    n: Vec3,
-    selection: Selection,
-    light_sampling: LightSampling,
+    pub(crate) n: Vec3,
+    pub(crate) selection: Selection,
+    pub(crate) light_sampling: LightSampling,
 }
 
 /// Where a BRDF-sampled ray met an area light: its origin, the distance, and the cosine at the
@@ -190,7 +193,7 @@ fn emitted_radiance(
     mode: LightSampling,
 ) -> Vec3 {
     let weight = if brdf_pdf > 0.0 {
-        power_heuristic(brdf_pdf, area_light_pdf(world, light, arrival, mode))
+        power_heuristic(brdf_pdf, light_pdf(world, light, arrival, mode))
     } else {
         1.0
     };
@@ -200,6 +203,15 @@ fn emitted_radiance(
 /// Next-event estimation: one light sample, shadow-tested, MIS-weighted against the BRDF.
 #[inline]
 fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec3 {
+    // RIS among the area lights (`many_lights`); the environment branch stays below. RIS
+    // draws its candidates by area (`--light-sampling` applies to the power selection).
+    if let Some((candidates, source)) = world.light_selection.ris()
+        && u_light >= world.environment_probability
+    {
+        return crate::many_lights::direct_light_ris(
+            world, at, u_light, u_point, candidates, source,
+        );
+    }
     let Some(ls) = sample_light(world, at.origin, u_light, u_point, at.light_sampling) else {
         return Vec3::ZERO;
     };
@@ -219,7 +231,11 @@ fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec
 /// Density per steradian of the light-sampling strategy for a BRDF ray that reached area
 /// light `light` as `arrival` describes.
 #[inline]
-fn area_light_pdf(world: &World, light: u32, arrival: &Arrival, mode: LightSampling) -> f32 {
+fn light_pdf(world: &World, light: u32, arrival: &Arrival, mode: LightSampling) -> f32 {
+    // Under RIS the light-sampling density is the area strategy's (see `many_lights`).
+    if world.light_selection.ris().is_some() {
+        return area_light_pdf(world, light, arrival.distance, arrival.cos_light);
+    }
     let Some(distribution) = &world.light_distribution else {
         return 0.0;
     };
@@ -234,6 +250,21 @@ fn area_light_pdf(world: &World, light: u32, arrival: &Arrival, mode: LightSampl
         mode,
     );
     (1.0 - world.environment_probability) * distribution.pmf(light as usize) * per_sr
+}
+
+/// Density per steradian of area sampling (light ∝ power, a uniform point on it) for a ray
+/// that hit area light `light` at `distance` with cosine `cos_light` at the light: the
+/// density RIS (`many_lights`) weighs its candidates against.
+#[inline]
+pub(crate) fn area_light_pdf(world: &World, light: u32, distance: f32, cos_light: f32) -> f32 {
+    let Some(distribution) = &world.light_distribution else {
+        return 0.0;
+    };
+    let area = world.lights[light as usize].area;
+    (1.0 - world.environment_probability) * distribution.pmf(light as usize) / area
+        * distance
+        * distance
+        / cos_light
 }
 
 /// Chooses the environment with its probability, else an area light ∝ power and a point on it

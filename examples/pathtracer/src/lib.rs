@@ -16,6 +16,7 @@ pub mod geometry;
 pub mod image_io;
 pub mod integrator;
 pub mod lights;
+pub mod many_lights;
 pub mod material;
 pub mod packet;
 pub mod plot;

@@ -36,13 +36,15 @@ fn render_with(
 
 #[test]
 fn solid_angle_and_area_light_sampling_agree_and_solid_angle_has_lower_error() {
-    // 32 × 32, independent sampler: a 2048-spp area-sampled reference, then 64 spp of each.
-    // The means must agree within 1 % (the 64-spp renders' own noise is about 0.3 %), and the
-    // solid-angle render's RMSE against the reference must be below the area render's.
+    // 32 × 32, independent sampler: a 2048-spp area-sampled reference, then 256 spp of each.
+    // The means must agree within 1.5 % (at 64 spp the image mean still moves by ±1.5 %
+    // between seeds: caustic paths diffuse → metal → light; at 256 spp by about half that),
+    // and the solid-angle render's RMSE against the reference must be below the area
+    // render's.
     let job = job("cornell-rough.json", 32, 32);
     let reference = render_with(&job, 2048, 1001, LightSampling::Area);
-    let area = render_with(&job, 64, 7, LightSampling::Area);
-    let solid = render_with(&job, 64, 7, LightSampling::SolidAngle);
+    let area = render_with(&job, 256, 7, LightSampling::Area);
+    let solid = render_with(&job, 256, 7, LightSampling::SolidAngle);
     let (mr, ma, ms) = (reference.mean(), area.mean(), solid.mean());
     for (name, m) in [("area", ma), ("solid angle", ms)] {
         let relative = ((m - mr) / mr).abs().max_element();
