@@ -44,6 +44,9 @@
 //! | 5 | physically plausible Phong BRDF, `ρ_d + ρ_s ≤ 1` | [`brdf::Phong`], [`brdf::glossy_albedo`] |
 //! | 5 | component selection by reflectance; the slide's `pdf × pd` read as Russian roulette | [`brdf::Selection::Reflectance`], [`brdf::Selection::ReflectanceWithAbsorption`] |
 //! | 5 | component selection by value (as in Embree), a one-sample MIS estimate | [`brdf::Selection::Value`] |
+//! | — | microfacets: GGX `D`, Smith `Λ`/`G1`/`G2`, visible normals (Heitz 2018, Dupuy & Benyoub 2023), bounded VNDF (Eto & Tokuyoshi 2023) | [`microfacet::Ggx`] |
+//! | — | GGX rough conductor (Fresnel off, Schlick, complex IOR), bound to a shading point | [`brdf::RoughConductor`], [`brdf::Fresnel`] |
+//! | — | light sampling by solid angle: spherical triangles (Arvo 1995) and rectangles (Ureña et al. 2013) | [`warp::sample_spherical_triangle`], [`warp::sample_spherical_rectangle`] |
 //! | — | more 1D/2D densities: linear, bilinear, tent, exponential, normal (inverse CDF), logistic, smoothstep | [`warp::sample_linear`], [`warp::sample_bilinear`], [`warp::sample_tent`], [`warp::sample_exponential`], [`warp::sample_normal`], [`warp::sample_logistic`], [`warp::sample_smoothstep`] |
 //! | — | media and guiding lobes: Henyey–Greenstein, von Mises–Fisher; spectral: visible wavelengths | [`warp::sample_henyey_greenstein`], [`warp::sample_von_mises_fisher`], [`warp::sample_visible_wavelength`] |
 //! | — | smooth tabulated densities (piecewise linear, Mitsuba's `Marginal2D`) | [`distribution::PiecewiseLinear1D`], [`distribution::PiecewiseLinear2D`] |
@@ -66,7 +69,8 @@
 //! * a sampler: `src/sampler/`, as a pure [`sampler::SamplePattern`] keyed by
 //!   (pixel, index, dimension), with the stateful [`sampler::Sampler`] layer on top;
 //! * a BRDF: `src/brdf/`, with `eval`, `sample`, `pdf` and an unbiasedness test against a
-//!   quadrature of its albedo.
+//!   quadrature of its albedo; bound to a shading point as [`brdf::RoughConductor::at`] is;
+//! * a microfacet distribution: `src/microfacet/`, with the methods of [`microfacet::Ggx`].
 //!
 //! ## Features
 //!
@@ -93,6 +97,7 @@ pub mod error;
 pub mod estimate;
 pub mod fixed;
 pub mod frame;
+pub mod microfacet;
 pub mod qmc;
 pub mod rng;
 pub mod sampler;

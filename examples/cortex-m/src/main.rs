@@ -29,6 +29,13 @@ mod stored {
 /// The QEMU board this image is linked for (set by `build.rs`).
 const MACHINE: &str = env!("VZOREK_QEMU_MACHINE");
 
+/// Which part of the golden values this image checks: the Cortex-M0's flash holds one at a
+/// time (`.ci/targets.sh` runs both on both boards).
+#[cfg(not(feature = "microfacet-part"))]
+const PART: vzorek_golden::Part = vzorek_golden::Part::Core;
+#[cfg(feature = "microfacet-part")]
+const PART: vzorek_golden::Part = vzorek_golden::Part::Microfacet;
+
 /// Bins the static distribution has room for.
 const MAX_BINS: usize = 16;
 
@@ -89,10 +96,16 @@ fn main() -> ! {
                 bits,
             )
         });
-    let status = match vzorek_golden::check_values(values) {
+    let status = match vzorek_golden::check_values_of(PART, values) {
         Ok(count) => {
             hprintln!("{}: all {} golden values match bit for bit", MACHINE, count);
-            match replay_static_discrete1d() {
+            // The static Discrete1D replays the core part's stored weights.
+            let replay = if PART == vzorek_golden::Part::Core {
+                replay_static_discrete1d()
+            } else {
+                Ok(0)
+            };
+            match replay {
                 Ok(matched) => {
                     hprintln!(
                         "{}: static heapless Discrete1D: {} samples match",
