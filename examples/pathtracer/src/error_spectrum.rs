@@ -9,13 +9,12 @@
 //! in rings one frequency bin wide; the figure printed is the fraction of the error energy
 //! (DC excluded) below 1/8 cycle per pixel, which is π/64 ≈ 0.049 for white noise.
 
+use crate::Job;
 use crate::image_io::{RgbImage, write_png_bytes};
 use crate::plot::{Series, log_log_plot};
-use crate::render::{RenderOptions, SamplerKind, render};
-use crate::{Job, integrator::PathSettings};
+use crate::render::{SamplerKind, render};
 use glam::Vec3;
 use std::path::Path;
-use vzorek::brdf::Selection;
 
 /// The samplers and sample counts of the picture.
 const SAMPLERS: [SamplerKind; 3] = [
@@ -134,18 +133,7 @@ pub fn write_error_spectra(job: &Job, reference: &RgbImage, out: &Path) -> Resul
     let mut images = Vec::new();
     for &spp in &COUNTS {
         for &sampler in &SAMPLERS {
-            let options = RenderOptions {
-                spp,
-                sampler,
-                seed: 3,
-                path: PathSettings {
-                    max_depth: job.integrator.max_depth,
-                    rr_depth: job.integrator.rr_depth,
-                    selection: Selection::Reflectance,
-                },
-                time_budget: None,
-                progress: false,
-            };
+            let options = crate::report::options(job, spp, sampler, 3, false);
             let outcome = render(&job.world, &job.camera, &options)?;
             images.push((spp, sampler, error_image(&outcome.image, reference)));
         }

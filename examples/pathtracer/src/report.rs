@@ -43,7 +43,14 @@ impl ReportConfig {
     }
 }
 
-fn options(job: &Job, spp: u32, sampler: SamplerKind, seed: u64, progress: bool) -> RenderOptions {
+/// The render options of the report's renders (the scene's depths, reflectance selection).
+pub(crate) fn options(
+    job: &Job,
+    spp: u32,
+    sampler: SamplerKind,
+    seed: u64,
+    progress: bool,
+) -> RenderOptions {
     RenderOptions {
         spp,
         sampler,
