@@ -412,6 +412,28 @@ typedef struct vzorek_vec4 {
 } vzorek_vec4;
 
 /**
+ * Four 0.32 fixed-point fractions.
+ */
+typedef struct vzorek_uvec4 {
+  /**
+   * First component.
+   */
+  uint32_t x;
+  /**
+   * Second component.
+   */
+  uint32_t y;
+  /**
+   * Third component.
+   */
+  uint32_t z;
+  /**
+   * Fourth component.
+   */
+  uint32_t w;
+} vzorek_uvec4;
+
+/**
  * By reflectance: `c_d = m_d / (m_d + m_s)`; never absorbs (except glossy directions
  * under the horizon). The returned pdf is the mixture `c_d p_d + c_s p_s`.
  */
@@ -1060,6 +1082,24 @@ float vzorek_sampler_next_1d(struct vzorek_sampler *sampler);
  * As `vzorek_sampler_start_pixel_sample`.
  */
 struct vzorek_vec2 vzorek_sampler_next_2d(struct vzorek_sampler *sampler);
+
+/**
+ * The next four dimensions as `float`s in [0, 1 − ε] (`Sampler::next_4d`: Sobol draws
+ * Sobol dimensions 0–3 here, the others two 2D values); zeros for NULL or an empty sampler.
+ *
+ * # Safety
+ * As `vzorek_sampler_start_pixel_sample`.
+ */
+struct vzorek_vec4 vzorek_sampler_next_4d(struct vzorek_sampler *sampler);
+
+/**
+ * The next four dimensions as 0.32 fixed-point fractions; zeros for NULL or an empty
+ * sampler.
+ *
+ * # Safety
+ * As `vzorek_sampler_start_pixel_sample`.
+ */
+struct vzorek_uvec4 vzorek_sampler_next_4d_bits(struct vzorek_sampler *sampler);
 
 /**
  * Fills `out[0..count]` with the next `count` 2D values (dimensions advance by `2·count`),

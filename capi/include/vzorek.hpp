@@ -238,6 +238,8 @@ class sampler {
   [[nodiscard]] vec2 next_2d() noexcept { return ::vzorek_sampler_next_2d(&raw_); }
   /// The next `out.size()` 2D values in one call; returns how many were written.
   std::size_t fill_2d(span<vec2> out) noexcept { return ::vzorek_sampler_fill_2d(&raw_, out.data(), out.size()); }
+  [[nodiscard]] ::vzorek_vec4 next_4d() noexcept { return ::vzorek_sampler_next_4d(&raw_); }
+  [[nodiscard]] ::vzorek_uvec4 next_4d_bits() noexcept { return ::vzorek_sampler_next_4d_bits(&raw_); }
   [[nodiscard]] std::uint32_t next_bits() noexcept { return ::vzorek_sampler_next_bits(&raw_); }
   [[nodiscard]] uvec2 next_2d_bits() noexcept { return ::vzorek_sampler_next_2d_bits(&raw_); }
   [[nodiscard]] std::uint32_t samples_per_pixel() const noexcept {

@@ -5,7 +5,7 @@ use core::ffi::c_int;
 
 use crate::error::{code, VZOREK_ERROR_NULL_POINTER, VZOREK_OK};
 use crate::opaque::{fits, load_mut, slice_mut, store, TAG_BASE};
-use crate::types::{vzorek_uvec2, vzorek_vec2};
+use crate::types::{vzorek_uvec2, vzorek_uvec4, vzorek_vec2, vzorek_vec4};
 use glam::UVec2;
 use vzorek::sampler::{
     Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
@@ -302,6 +302,34 @@ pub unsafe extern "C" fn vzorek_sampler_next_2d(sampler: *mut vzorek_sampler) ->
     match unsafe { sampler.as_mut() } {
         Some(c) => with_sampler!(c, s => s.next_2d().into(), vzorek_vec2::default()),
         None => vzorek_vec2::default(),
+    }
+}
+
+/// The next four dimensions as `float`s in [0, 1 − ε] (`Sampler::next_4d`: Sobol draws
+/// Sobol dimensions 0–3 here, the others two 2D values); zeros for NULL or an empty sampler.
+///
+/// # Safety
+/// As `vzorek_sampler_start_pixel_sample`.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_sampler_next_4d(sampler: *mut vzorek_sampler) -> vzorek_vec4 {
+    // SAFETY: the function's contract.
+    match unsafe { sampler.as_mut() } {
+        Some(c) => with_sampler!(c, s => s.next_4d().into(), vzorek_vec4::default()),
+        None => vzorek_vec4::default(),
+    }
+}
+
+/// The next four dimensions as 0.32 fixed-point fractions; zeros for NULL or an empty
+/// sampler.
+///
+/// # Safety
+/// As `vzorek_sampler_start_pixel_sample`.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_sampler_next_4d_bits(sampler: *mut vzorek_sampler) -> vzorek_uvec4 {
+    // SAFETY: the function's contract.
+    match unsafe { sampler.as_mut() } {
+        Some(c) => with_sampler!(c, s => s.next_4d_bits().into(), vzorek_uvec4::default()),
+        None => vzorek_uvec4::default(),
     }
 }
 

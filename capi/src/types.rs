@@ -1,6 +1,6 @@
 //! The plain vector structs of the ABI and their conversions to glam.
 
-use glam::{UVec2, Vec2, Vec3, Vec4};
+use glam::{UVec2, UVec4, Vec2, Vec3, Vec4};
 
 /// A 2D vector or a pair of sample values in [0, 1).
 #[repr(C)]
@@ -111,5 +111,31 @@ impl From<vzorek_vec4> for Vec4 {
     #[inline(always)]
     fn from(v: vzorek_vec4) -> Vec4 {
         Vec4::new(v.x, v.y, v.z, v.w)
+    }
+}
+
+/// Four 0.32 fixed-point fractions.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct vzorek_uvec4 {
+    /// First component.
+    pub x: u32,
+    /// Second component.
+    pub y: u32,
+    /// Third component.
+    pub z: u32,
+    /// Fourth component.
+    pub w: u32,
+}
+
+impl From<UVec4> for vzorek_uvec4 {
+    #[inline(always)]
+    fn from(v: UVec4) -> vzorek_uvec4 {
+        vzorek_uvec4 {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+            w: v.w,
+        }
     }
 }

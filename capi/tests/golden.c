@@ -589,6 +589,31 @@ static void replay_stream(const char *name, vzorek_sampler *s) {
   }
 }
 
+/* Sobol's own 4D request: after a 2D one, a 4D value as floats, then the next one's bits. */
+static void replay_4d(const char *name, vzorek_sampler *s) {
+  static const uint32_t pixels[4][2] = {{0, 0}, {3, 5}, {130, 64}, {4000, 2999}};
+  static const uint32_t indices[3] = {0, 15, 1000};
+  size_t p, i;
+  for (p = 0; p < 4; p++) {
+    for (i = 0; i < 3; i++) {
+      vzorek_vec4 v;
+      vzorek_uvec4 b;
+      vzorek_sampler_start_pixel_sample(s, pixels[p][0], pixels[p][1], indices[i]);
+      (void)vzorek_sampler_next_2d_bits(s);
+      v = vzorek_sampler_next_4d(s);
+      check_f32(name, v.x);
+      check_f32(name, v.y);
+      check_f32(name, v.z);
+      check_f32(name, v.w);
+      b = vzorek_sampler_next_4d_bits(s);
+      check_u32(name, b.x);
+      check_u32(name, b.y);
+      check_u32(name, b.z);
+      check_u32(name, b.w);
+    }
+  }
+}
+
 static void replay_samplers(void) {
   const uint32_t spp = 16;
   const uint64_t seed = UINT64_C(0x5EED000000000007);
@@ -620,6 +645,7 @@ static void replay_samplers(void) {
   }
   if (vzorek_sampler_init(&s, VZOREK_SAMPLER_SOBOL, spp, seed) == VZOREK_OK) {
     replay_stream("sampler.sobol", &s);
+    replay_4d("sampler.sobol.4d", &s);
   }
 }
 

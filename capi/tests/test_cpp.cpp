@@ -80,6 +80,8 @@ void samplers_match() {
       expect(same(s.next_2d(), ::vzorek_sampler_next_2d(&c)), "sampler next_2d");
       expect(same(s.next_1d(), ::vzorek_sampler_next_1d(&c)), "sampler next_1d");
       expect(s.next_bits() == ::vzorek_sampler_next_bits(&c), "sampler next_bits");
+      vzorek_vec4 a = s.next_4d(), b = ::vzorek_sampler_next_4d(&c);
+      expect(std::memcmp(&a, &b, sizeof a) == 0, "sampler next_4d");
       vzorek::vec2 filled[3];
       expect(s.fill_2d(filled) == 3, "sampler fill_2d");
       for (vzorek::vec2 v : filled) expect(same(v, ::vzorek_sampler_next_2d(&c)), "sampler fill_2d values");
