@@ -1,9 +1,9 @@
 //! [`Discrete1D`]: a discrete distribution over `0..n` by inversion of a fixed-point CDF.
 
+use super::build;
 use super::storage::CdfStorage;
 use super::table::{self, ONE_FIXED};
 use crate::Error;
-use crate::error::check_weight;
 use crate::fixed::from_f32;
 
 /// 2⁻³² as `f32` (exact).
@@ -32,7 +32,10 @@ pub struct DiscreteSample {
 /// `[⌊2³² Σ_{k<i} wₖ / S⌋, …)`, adjusted so that **every positive weight owns at least one
 /// code point** (it can always be sampled by [`sample_bits`](Self::sample_bits)) and **a zero
 /// weight owns none** (never sampled, at `u = 0`, at `u → 1` or on a tie). The widths sum to
-/// exactly 2³², so [`pmf`](Self::pmf) is the exact probability of selection.
+/// exactly 2³², so [`pmf`](Self::pmf) is the exact probability of selection. The prefix sums
+/// are exact integers: each weight is rounded once to 2⁻²⁰ of a code point, `⌊wₖ · 2⁵² / S⌉`,
+/// and summed in `u64`, so the build is a few streaming passes over memory and gives the same
+/// table on every target.
 ///
 /// Lookup is a guide table over the CDF (one cell per bin) followed by a branchless binary
 /// search inside the cell: expected O(1), worst case O(log n). Inversion is monotone, so it
@@ -82,27 +85,6 @@ pub const fn storage_words(bins: usize) -> usize {
     match table::table_len(bins) {
         Some(words) => words,
         None => usize::MAX,
-    }
-}
-
-/// Checks `weights` and that one is positive; returns their sum (in index order, `f64`) and
-/// the number of positive ones.
-pub(crate) fn validate_weights(what: &'static str, weights: &[f32]) -> Result<(f64, u64), Error> {
-    check_bins(what, weights.len())?;
-    let (mut total, mut positives) = (0.0f64, 0u64);
-    for (index, &value) in weights.iter().enumerate() {
-        // Non-negative finite f32s are exactly the bit patterns below +inf's; the rest
-        // (negatives, -0.0 included, and non-finite values) take the full check.
-        if value.to_bits() >= f32::INFINITY.to_bits() {
-            check_weight(what, index, value)?;
-        }
-        total += value as f64;
-        positives += (value > 0.0) as u64;
-    }
-    if positives > 0 {
-        Ok((total, positives))
-    } else {
-        Err(Error::ZeroTotal { what })
     }
 }
 
@@ -200,7 +182,8 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
         self.len == 0
     }
 
-    /// `Σ wᵢ`, accumulated in `f64` (so it does not overflow for any `f32` weights).
+    /// `Σ wᵢ`, accumulated in `f64` over eight interleaved lanes (weight `i` in lane `i mod 8`,
+    /// the lanes added pairwise), so it does not overflow for any `f32` weights.
     #[inline]
     pub fn weight_sum(&self) -> f64 {
         self.weight_sum
@@ -359,10 +342,10 @@ fn build_into<S: CdfStorage + ?Sized>(
     storage: &mut S,
     weights: &[f32],
 ) -> Result<(f64, table::Header), Error> {
-    let (total, positives) = validate_weights("weights", weights)?;
+    check_bins("weights", weights.len())?;
+    let summary = build::summarise_f32("weights", weights)?;
     let n = weights.len();
     let words = words_for(storage, storage_words(n))?;
-    let total = table::build_with_total(words, n, total, positives, |i| weights[i] as f64)
-        .ok_or(Error::ZeroTotal { what: "weights" })?;
-    Ok((total, table::Header::read(words, n)))
+    build::write_table(words, weights, &summary);
+    Ok((summary.sum, table::Header::read(words, n)))
 }

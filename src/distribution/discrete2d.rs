@@ -3,6 +3,7 @@
 
 use glam::{UVec2, Vec2};
 
+use super::build;
 use super::discrete1d::{check_bins, words_for};
 use super::storage::CdfStorage;
 use super::table::{self, ONE_FIXED, table_len};
@@ -432,14 +433,14 @@ fn build_2d<S: CdfStorage + ?Sized>(
     let row_words = 2 * columns + 2;
     for (row, region) in conditionals.chunks_exact_mut(row_words).enumerate() {
         let base = row * columns;
-        if table::build(region, columns, |c| value(base + c)).is_none() {
+        if build::build(region, columns, |c| value(base + c)).is_none() {
             // Never chosen (the marginal gives the row no code points); uniform keeps it valid.
-            table::build(region, columns, |_| 1.0);
+            build::build(region, columns, |_| 1.0);
         }
     }
     let row_weight = |row: usize| {
         let base = row * columns;
         row_factor(row) * (0..columns).map(|c| value(base + c)).sum::<f64>()
     };
-    table::build(marginal, rows, row_weight).ok_or(Error::ZeroTotal { what: "weights" })
+    build::build(marginal, rows, row_weight).ok_or(Error::ZeroTotal { what: "weights" })
 }

@@ -27,6 +27,7 @@
 //! Give it a row in the table above, a χ² or exact-pmf test in `tests/distribution_*.rs`,
 //! and special inputs (NaN, `u = 1`, `u32::MAX`) in the same file.
 
+mod build;
 mod discrete1d;
 mod discrete2d;
 mod envmap;

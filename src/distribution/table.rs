@@ -193,118 +193,6 @@ pub(crate) fn find_index_with(words: &[u32], n: usize, header: Header, u: u32) -
     }
 }
 
-/// Builds a table of `n ≥ 1` bins into `words[..table_len(n)]` from non-negative finite
-/// weights (already validated by the caller). Returns the weights' sum (accumulated in `f64`),
-/// or `None` when every weight is zero; `words` is then left partly written.
-///
-/// Code points: with `S = Σ w` and `C_i = Σ_{k<i} w_k`, bin `i` ideally starts at
-/// `⌊C_i / S · 2³²⌋`. The start is then clamped so that every positive bin keeps at least one
-/// code point and enough remain for the positive bins after it; zero bins get none.
-pub(crate) fn build(words: &mut [u32], n: usize, weight: impl Fn(usize) -> f64) -> Option<f64> {
-    let (mut total, mut positives) = (0.0f64, 0u64);
-    for i in 0..n {
-        let w = weight(i);
-        total += w;
-        positives += (w > 0.0) as u64;
-    }
-    build_with_total(words, n, total, positives, weight)
-}
-
-/// [`build`] when the caller already summed the weights (`total`, in index order) and
-/// counted the positive ones.
-pub(crate) fn build_with_total(
-    words: &mut [u32],
-    n: usize,
-    total: f64,
-    positives: u64,
-    weight: impl Fn(usize) -> f64,
-) -> Option<f64> {
-    if positives == 0 || total <= 0.0 || !total.is_finite() {
-        return None;
-    }
-    let (starts, guide) = words[..2 * n + 2].split_at_mut(n);
-    guide[..=n].fill(0);
-    let n64 = n as u64;
-    let last = write_starts(starts, total, positives, &weight, |i, start| {
-        // Scatter for the guide, see `finish_guide`. start · n + 2³² − n < 2⁶⁴, and the cell
-        // is at most n (start < 2³²).
-        let first_cell = ((start * n64 + (ONE_FIXED - n64)) >> 32) as usize;
-        guide[first_cell] = i as u32;
-    });
-    finish_guide(guide, n, last);
-    guide[n] = last as u32;
-    Some(total)
-}
-
-/// The start pass of [`build`]: writes `starts` and calls `scatter(i, start_i)` for every
-/// bin; returns the index of the last positive bin.
-///
-/// The clamps of the start of the bin after the `j`-th positive one,
-/// `e_j = min(max(ideal_j, e_{j−1} + 1), 2³² − (P − j))` with `e_0 = 0` and `P` positive
-/// bins, become one running maximum in `t_j = e_j − j`: `t_j = min(max(0, max_{k ≤ j}
-/// (ideal_k − k)), 2³² − P)`, because `min(max(a, min(b, c)), c) = min(max(a, b), c)`. So
-/// the loop carries no data-dependent branch: a zero weight leaves the sum, the count and
-/// hence `ideal − j` unchanged, and the maximum with them.
-fn write_starts(
-    starts: &mut [u32],
-    total: f64,
-    positives: u64,
-    weight: &impl Fn(usize) -> f64,
-    mut scatter: impl FnMut(usize, u64),
-) -> usize {
-    let scale = ONE_FIXED as f64 / total;
-    let ceiling = (ONE_FIXED - positives) as i64;
-    let (mut cumulative, mut seen, mut running, mut start) = (0.0f64, 0i64, 0i64, 0u64);
-    let mut last = 0;
-    for (i, slot) in starts.iter_mut().enumerate() {
-        // The bins from here on still need their code points, so start ≤ 2³² − remaining;
-        // only past the last positive bin can it be 2³², stored as 2³² − 1 (`start − ⌊start /
-        // 2³²⌋`, a branch-free `min`).
-        let clamped = start - (start >> 32);
-        *slot = clamped as u32;
-        scatter(i, clamped);
-        let w = weight(i);
-        let positive = w > 0.0;
-        last = select_unpredictable(positive, i, last);
-        seen += positive as i64;
-        cumulative += w;
-        let ideal = (cumulative * scale) as i64;
-        running = running.max(ideal - seen);
-        start = (running.min(ceiling) + seen) as u64;
-    }
-    last
-}
-
-/// The guide pass of [`build`], after the start pass scattered bin `i` to `guide[a_i]`:
-/// `guide[j]` = the bin of `c_j = ⌈j · 2³² / n⌉`, `guide[n + 1]` = the search steps the
-/// widest cell needs.
-///
-/// Bin `i` starts at or before `c_j` exactly when `j ≥ a_i = ⌊(start_i · n + 2³² − n) / 2³²⌋`
-/// (the first cell whose first code point it owns or precedes), so `guide[j] = max{i : a_i ≤
-/// j}`: the scatter (later bins overwrite earlier ones, starts are non-decreasing), then
-/// running maxima. Bins past `last` start at 2³² − 1 and scatter to `guide[n]`, which is
-/// overwritten with `last`. Free of data-dependent branches.
-fn finish_guide(guide: &mut [u32], n: usize, last: usize) {
-    // Bin 0 scattered 0 to guide[0], which it owns anyway.
-    let (mut running, mut previous, mut widest) = (0u32, 0u32, 0u32);
-    for slot in guide[..n].iter_mut() {
-        running = running.max(*slot);
-        *slot = running;
-        widest = widest.max(running - previous);
-        previous = running;
-    }
-    widest = widest.max((last as u32).saturating_sub(previous));
-    // Cell j searches guide[j] ..= guide[j + 1]: `widest + 1` bins, ⌈log₂(widest + 1)⌉ steps.
-    guide[n + 1] = first_step(u32::BITS - widest.leading_zeros());
-}
-
-/// The first step `2^(steps − 1)` of a search of `steps ≤ 32` steps, and 1 for none: one
-/// probe too many (it fails, as the cell's bin is the answer) spares every search the test
-/// for an empty loop.
-fn first_step(steps: u32) -> u32 {
-    ((1u64 << steps.min(32) >> 1) as u32).max(1)
-}
-
 /// A fixed-point `u` (as `u64` in `[lo, hi)`) converted to the `f32` nearest it that
 /// [`crate::fixed::from_f32`] maps back into `[lo, hi)`, when there is one (an `f32` has 24
 /// significant bits, so a bin narrower than the float spacing may hold none: then the nearest).
@@ -329,6 +217,7 @@ pub(crate) fn fixed_to_f32_in(u: u64, lo: u64, hi: u64) -> f32 {
 
 #[cfg(test)]
 mod tests {
+    use super::super::build::build;
     use super::*;
 
     fn table(weights: &[f64]) -> [u32; 64] {

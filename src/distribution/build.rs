@@ -1,0 +1,605 @@
+//! Building the table of [`super::table`] from weights, as a few streaming passes over memory.
+//!
+//! 1. **Summary** (one pass over the weights, vectorised): the sum `Σ` of the weights in `f64`
+//!    over [`LANES`] interleaved lanes (weight `i` goes to lane `i mod 8`; the lanes are added
+//!    pairwise at the end), the number `P` of positive weights, the last positive one, and for
+//!    `f32` input the validation (every bit pattern below +∞'s is a non-negative finite `f32`).
+//! 2. **Starts** (blocks of [`BLOCK`] weights): each weight is mapped once to fixed point,
+//!    `q_i = ⌊w_i · F⌉` (the product rounded to the nearest integer, ties to even), with
+//!    `F = 2⁵² / Σ`, so that `Σ q_i ≈ 2⁵²`: the unit is 2⁻²⁰ of a code point (if rounding
+//!    ever took the total a code point past 2⁵², a slightly smaller `F` is used instead). The exclusive prefix sums `E_i = Σ_{k<i} q_k` are exact integers (a
+//!    `u64` add chain), and bin `i` ideally starts at `⌊E_i / 2²⁰⌋ ≈ ⌊2³² · C_i / Σ⌋`.
+//! 3. **Clamp**, only when some positive weight has `w · F < 2²⁰` (less than one code point):
+//!    every positive bin keeps at least one code point and enough remain for the positive bins
+//!    after it, by one running maximum (see [`clamp_starts`]). Otherwise no clamp can bind and
+//!    the ideal starts stand.
+//! 4. **Guide** (blocks again): each bin's first guide cell, a scatter, then running maxima.
+//!
+//! Every step is exact integer arithmetic except the one rounding of `w_i · F` and the lane
+//! sum, both IEEE 754 operations without FMA, so the table is the same on every target. The
+//! rounding slack `2³² − ⌊E_n / 2²⁰⌋` (zero or one code point) goes to the last positive bin,
+//! whose end is 2³² by definition.
+
+use super::table::ONE_FIXED;
+use crate::Error;
+use crate::error::check_weight;
+
+/// Interleaved lanes of the weight sum.
+pub(crate) const LANES: usize = 8;
+
+/// Weights per block of the start and guide passes (a multiple of [`LANES`]).
+const BLOCK: usize = 64;
+
+/// Fixed-point units per code point: `q_i` is in units of 2⁻²⁰ code points.
+const UNIT_BITS: u32 = 20;
+
+/// 2⁵²: adding it to `0 ≤ x < 2⁵²` rounds `x` to an integer (round to nearest, ties to even,
+/// on every IEEE 754 target), read back from the bits.
+const ROUND_MAGIC: f64 = (1u64 << 52) as f64;
+
+/// `2²⁰` as `f64`: a weight scaled below this owns less than one code point.
+const ONE_CODE_POINT: f64 = (1u64 << UNIT_BITS) as f64;
+
+/// What the summary pass finds: `Σ w` (lane order, `f64`), the index of the last positive
+/// weight and the smallest positive weight.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Summary {
+    pub sum: f64,
+    pub last: usize,
+    /// The smallest positive weight.
+    pub least: f64,
+}
+
+/// Weights a table can be built from: `len` values read block by block as `f64`.
+pub(crate) trait Weights {
+    /// Number of weights.
+    fn len(&self) -> usize;
+    /// `out[k] = w[first + k]`.
+    fn read(&self, first: usize, out: &mut [f64]);
+}
+
+impl Weights for [f32] {
+    #[inline]
+    fn len(&self) -> usize {
+        <[f32]>::len(self)
+    }
+
+    #[inline]
+    fn read(&self, first: usize, out: &mut [f64]) {
+        let len = out.len();
+        for (o, &w) in out.iter_mut().zip(&self[first..first + len]) {
+            *o = w as f64;
+        }
+    }
+}
+
+/// `len` weights given by a function of the index (already validated by the caller).
+pub(crate) struct WeightFn<F>(pub usize, pub F);
+
+impl<F: Fn(usize) -> f64> Weights for WeightFn<F> {
+    #[inline]
+    fn len(&self) -> usize {
+        self.0
+    }
+
+    #[inline]
+    fn read(&self, first: usize, out: &mut [f64]) {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = (self.1)(first + k);
+        }
+    }
+}
+
+/// Adds `values` to [`LANES`] interleaved lanes (the first value has an index ≡ 0 mod
+/// [`LANES`]).
+#[inline]
+fn add_lanes(lanes: &mut [f64; LANES], values: &[f64]) {
+    let mut chunks = values.chunks_exact(LANES);
+    for chunk in &mut chunks {
+        for (lane, &value) in lanes.iter_mut().zip(chunk) {
+            *lane += value;
+        }
+    }
+    for (lane, &value) in lanes.iter_mut().zip(chunks.remainder()) {
+        *lane += value;
+    }
+}
+
+/// `((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))`.
+fn finish_lanes(s: &[f64; LANES]) -> f64 {
+    ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]))
+}
+
+/// The summary of validated weights; `None` when none is positive.
+pub(crate) fn summarise<W: Weights + ?Sized>(weights: &W) -> Option<Summary> {
+    let n = weights.len();
+    let mut lanes = [0.0f64; LANES];
+    let mut block = [0.0f64; BLOCK];
+    let mut last = None;
+    let mut least = f64::INFINITY;
+    let mut first = 0;
+    while first < n {
+        let len = BLOCK.min(n - first);
+        let block = &mut block[..len];
+        weights.read(first, block);
+        add_lanes(&mut lanes, block);
+        if let Some(k) = block.iter().rposition(|&w| w > 0.0) {
+            last = Some(first + k);
+        }
+        for &w in block.iter() {
+            if w > 0.0 && w < least {
+                least = w;
+            }
+        }
+        first += len;
+    }
+    Some(Summary {
+        sum: finish_lanes(&lanes),
+        last: last?,
+        least,
+    })
+}
+
+/// Validates `f32` weights and summarises them in one pass (the same sum and last index as
+/// [`summarise`]). Errors: [`Error::NonFinite`] / [`Error::Negative`] naming the first bad
+/// `what[index]`, [`Error::ZeroTotal`] when none is positive.
+pub(crate) fn summarise_f32(what: &'static str, weights: &[f32]) -> Result<Summary, Error> {
+    let mut lanes = [0.0f64; LANES];
+    // For valid weights the smallest positive one has the smallest positive bit pattern,
+    // and `bits − 1` (wrapping) sends zero past every other.
+    let mut least = [u32::MAX; LANES];
+    let mut chunks = weights.chunks_exact(LANES);
+    let add = |lane: &mut f64, least: &mut u32, w: f32| {
+        *lane += w as f64;
+        *least = (*least).min(w.to_bits().wrapping_sub(1));
+    };
+    for chunk in &mut chunks {
+        for ((lane, least), &w) in lanes.iter_mut().zip(least.iter_mut()).zip(chunk) {
+            add(lane, least, w);
+        }
+    }
+    for ((lane, least), &w) in lanes
+        .iter_mut()
+        .zip(least.iter_mut())
+        .zip(chunks.remainder())
+    {
+        add(lane, least, w);
+    }
+    let least = least.iter().fold(u32::MAX, |a, &b| a.min(b));
+    // Non-negative finite f32s are exactly the bit patterns in [0, 0x7F80_0000): the sign bit
+    // is clear in `bits` and in `bits + 2²³` for them, and set in one of the two for any
+    // other value (negatives, -0.0 included, and ±∞ and NaN). Those take the full check,
+    // which names the first bad weight and accepts -0.0 as a zero weight.
+    let flags = weights.iter().fold(0u32, |flags, &w| {
+        let bits = w.to_bits();
+        flags | bits | bits.wrapping_add(1 << 23)
+    });
+    if flags >> 31 != 0 {
+        for (index, &value) in weights.iter().enumerate() {
+            check_weight(what, index, value)?;
+        }
+    }
+    match weights.iter().rposition(|&w| w > 0.0) {
+        Some(last) => Ok(Summary {
+            sum: finish_lanes(&lanes),
+            last,
+            least: f32::from_bits(least.wrapping_add(1)) as f64,
+        }),
+        None => Err(Error::ZeroTotal { what }),
+    }
+}
+
+/// The fixed-point factor `F = 2⁵² / Σ`, so that `E_i / 2²⁰ ≈ 2³² · C_i / Σ` (exactly, when the
+/// weights and their sum are exact in the unit: `[1, 3]` starts its second bin at 2³⁰).
+fn scale_factor(summary: &Summary) -> f64 {
+    (1u64 << 52) as f64 / summary.sum
+}
+
+/// The factor when [`scale_factor`]'s table would end past 2³² (rounding every `q_i` up and a
+/// lane sum below the exact one can add up to about `n` units; it takes `n ≈ 2⁴⁰` uniform
+/// weights for that to reach one code point): `(2⁵² − n) / (Σ · (1 + (n + 64) · 2⁻⁵²))`.
+///
+/// Why then `Σ q_i ≤ 2⁵²`: the lane sum is within a relative `(n/8 + 3) · 2⁻⁵³` of the exact
+/// sum of the weights (Higham, *Accuracy and Stability of Numerical Algorithms*, §4.2), so the
+/// denominator bounds the exact sum from above even after its own two roundings; the division
+/// and each product `w_i · F` add a relative 2⁻⁵³ each, and rounding each `q_i` to an integer
+/// adds at most ½, which the `− n` pays for. [`write_table`] still checks the total and halves
+/// `F` if it were ever exceeded, so the table's guarantees never rest on this bound.
+fn safe_scale_factor(n: usize, summary: &Summary) -> f64 {
+    let budget = ((1u64 << 52) - n as u64) as f64;
+    let bound = summary.sum * (1.0 + (n as f64 + 64.0) * f64::EPSILON);
+    budget / bound
+}
+
+/// Builds the table of `n = weights.len() ≥ 1` weights with summary `summary` (from
+/// [`summarise`] or [`summarise_f32`] of the same weights) into `words[..2n + 2]`.
+pub(crate) fn write_table<W: Weights + ?Sized>(words: &mut [u32], weights: &W, summary: &Summary) {
+    let n = weights.len();
+    let (starts, guide) = words[..2 * n + 2].split_at_mut(n);
+    let last = summary.last;
+    let mut factor = scale_factor(summary);
+    let mut attempt = 0;
+    loop {
+        let total = write_ideal_starts(starts, guide, last, weights, factor);
+        if total >> UNIT_BITS <= ONE_FIXED {
+            break;
+        }
+        // Past 2³²: all but impossible (see `safe_scale_factor`), and never twice.
+        factor = match attempt {
+            0 => safe_scale_factor(n, summary),
+            _ => factor * 0.5,
+        };
+        attempt += 1;
+    }
+    // A clamp may bind only when a positive weight scales below one code point (x ↦ x · F
+    // is monotone, so the smallest one tells).
+    if summary.least * factor < ONE_CODE_POINT {
+        clamp_starts(starts, guide, last, weights, factor);
+    }
+    // Bins past the last positive one start at 2³², stored as 2³² − 1; never read.
+    starts[last + 1..].fill(u32::MAX);
+}
+
+/// `⌊w · F⌉` for `0 ≤ w · F < 2⁵²`: adding 2⁵² rounds to an integer, read from the bits.
+#[inline(always)]
+fn units(w: f64, factor: f64) -> u64 {
+    (w * factor + ROUND_MAGIC)
+        .to_bits()
+        .wrapping_sub(ROUND_MAGIC.to_bits())
+}
+
+/// The start pass over bins `0 ..= last`: `starts[i] = ⌊E_i / 2²⁰⌋` (mod 2³²; below 2³²
+/// unless a clamp is needed, see [`clamp_starts`], which then rewrites them), and the guide of
+/// those starts. Returns `E` over those bins.
+fn write_ideal_starts<W: Weights + ?Sized>(
+    starts: &mut [u32],
+    guide: &mut [u32],
+    last: usize,
+    weights: &W,
+    factor: f64,
+) -> u64 {
+    let n = starts.len();
+    let mut total = 0u64;
+    let mut values = [0.0f64; BLOCK];
+    let mut quanta = [0u64; BLOCK];
+    let mut writer = GuideWriter::new(n);
+    for (block, starts) in starts[..=last].chunks_mut(BLOCK).enumerate() {
+        let len = starts.len();
+        let (values, quanta) = (&mut values[..len], &mut quanta[..len]);
+        weights.read(block * BLOCK, values);
+        for (q, &w) in quanta.iter_mut().zip(values.iter()) {
+            *q = units(w, factor);
+        }
+        // The block's last bin starts at most at the block's end, which bounds its cells.
+        let end = total + quanta.iter().sum::<u64>();
+        let highest = (end >> UNIT_BITS).min(u32::MAX as u64) as u32;
+        let counts = writer.clear_to(guide, first_cell(highest, n));
+        for k in 0..len {
+            let ideal = (total >> UNIT_BITS) as u32;
+            starts[k] = ideal;
+            counts[first_cell(ideal, n)] += 1;
+            total += quanta[k];
+        }
+        writer.sum_to(guide, first_cell(starts[len - 1], n));
+    }
+    writer.finish(guide, last);
+    total
+}
+
+/// The clamps of the start of the bin after the `j`-th positive one, `e_j = min(max(ideal_j,
+/// e_{j−1} + 1), 2³² − (P − j))` with `e_0 = 0` and `P` positive bins, as one running maximum
+/// in `t_j = e_j − j`: `t_j = min(max(0, max_{k ≤ j} (ideal_k − k)), 2³² − P)`, because
+/// `min(max(a, min(b, c)), c) = min(max(a, b), c)`. A zero weight leaves the count, hence
+/// `ideal − j`, unchanged. Writes the clamped starts of bins `0 ..= last` and their guide.
+///
+/// When every positive weight has at least one code point's worth of units, no clamp binds:
+/// each positive bin raises `ideal` by at least one, so `ideal_j − j` never falls, and the
+/// last positive bin starts below 2³², so with one code point per remaining positive bin
+/// `ideal_j ≤ 2³² − (P − j)`.
+fn clamp_starts<W: Weights + ?Sized>(
+    starts: &mut [u32],
+    guide: &mut [u32],
+    last: usize,
+    weights: &W,
+    factor: f64,
+) {
+    let n = starts.len();
+    let mut values = [0.0f64; BLOCK];
+    let mut positives = 0i64;
+    for (block, starts) in starts[..=last].chunks(BLOCK).enumerate() {
+        let values = &mut values[..starts.len()];
+        weights.read(block * BLOCK, values);
+        positives += values.iter().filter(|&&w| w > 0.0).count() as i64;
+    }
+    let ceiling = ONE_FIXED as i64 - positives;
+    let (mut seen, mut running, mut total) = (0i64, 0i64, 0u64);
+    let mut writer = GuideWriter::new(n);
+    for (block, starts) in starts[..=last].chunks_mut(BLOCK).enumerate() {
+        let values = &mut values[..starts.len()];
+        weights.read(block * BLOCK, values);
+        for (start, &w) in starts.iter_mut().zip(values.iter()) {
+            let ideal = (total >> UNIT_BITS) as i64;
+            running = running.max(ideal - seen);
+            *start = (running.min(ceiling) + seen) as u32;
+            seen += (w > 0.0) as i64;
+            total += units(w, factor);
+        }
+        writer.add(guide, starts);
+    }
+    writer.finish(guide, last);
+}
+
+/// The first guide cell `a` whose first code point `c_a = ⌈a · 2³² / n⌉` a bin starting at
+/// `start` owns or precedes: `⌊(start · n + 2³² − n) / 2³²⌋`, at most `n` (`start < 2³²`,
+/// `n < 2³²`, so the sum is below 2⁶⁴).
+#[inline(always)]
+fn first_cell(start: u32, n: usize) -> usize {
+    let n = n as u64;
+    ((start as u64 * n + (ONE_FIXED - n)) >> 32) as usize
+}
+
+/// The guide, written while the starts stream by: `guide[j]` = the bin of code point `c_j =
+/// ⌈j · 2³² / n⌉`, `guide[n]` = `last`, `guide[n + 1]` = the first search step for the widest
+/// cell.
+///
+/// Bin `i` starts at or before `c_j` exactly when `j ≥ a_i` (its first cell, [`first_cell`]),
+/// and `a` is non-decreasing, so `guide[j] = max{i ≤ last : a_i ≤ j} = #{i ≤ last : a_i ≤ j} −
+/// 1`: a histogram `h` of the `a_i`, then its prefix sums; cell `j` spans `guide[j + 1] −
+/// guide[j] = h[j + 1]` bins. Cells are cleared just before the first bin lands in them and
+/// summed as soon as no later bin can (its cell is below the latest bin's), so the guide is
+/// written in the same pass, while it is in cache. Free of data-dependent branches.
+struct GuideWriter {
+    n: usize,
+    /// Cells `[0, cleared)` are counting.
+    cleared: usize,
+    /// Cells `[0, summed)` hold their final guide entry.
+    summed: usize,
+    /// Bins counted in the summed cells, minus one.
+    running: u32,
+    /// The bitwise OR of the spans `guide[j] − guide[j − 1]` of the summed cells (with
+    /// `guide[−1] = 0`): it has as many bits as the widest span, which is all the search
+    /// needs.
+    spans: u32,
+}
+
+impl GuideWriter {
+    fn new(n: usize) -> Self {
+        GuideWriter {
+            n,
+            cleared: 0,
+            summed: 0,
+            running: 0,
+            spans: 0,
+        }
+    }
+
+    /// Counts the next bins, starting at `starts` (non-decreasing, and not below any start
+    /// added before).
+    #[inline]
+    fn add(&mut self, guide: &mut [u32], starts: &[u32]) {
+        let Some(&highest) = starts.last() else {
+            return;
+        };
+        let highest = first_cell(highest, self.n);
+        let counts = self.clear_to(guide, highest);
+        for &start in starts {
+            counts[first_cell(start, self.n)] += 1;
+        }
+        // No later bin lands below this block's highest cell.
+        self.sum_to(guide, highest);
+    }
+
+    /// Clears the cells up to `highest` (at most `n`) for counting, and returns the counts.
+    #[inline]
+    fn clear_to<'a>(&mut self, guide: &'a mut [u32], highest: usize) -> &'a mut [u32] {
+        if highest >= self.cleared {
+            guide[self.cleared..=highest].fill(0);
+            self.cleared = highest + 1;
+        }
+        &mut guide[..=self.n]
+    }
+
+    /// Turns the counts of cells `[summed, end)` into guide entries.
+    #[inline]
+    fn sum_to(&mut self, guide: &mut [u32], end: usize) {
+        // `running` is the bins counted so far minus one (wrapping before the first).
+        let (mut running, mut spans) = (self.running, self.spans);
+        if self.summed == 0 && end > 0 {
+            // guide[0] − 0 = h[0] − 1 enters the widest span as the tables always had it.
+            running = guide[0].wrapping_sub(1);
+            spans = running;
+            guide[0] = running;
+            self.summed = 1;
+        }
+        let cells = &mut guide[self.summed.min(end)..end];
+        // Indexed: two instructions per cell fewer than `iter_mut` (callgrind).
+        #[allow(clippy::needless_range_loop)]
+        for k in 0..cells.len() {
+            let count = cells[k];
+            running = running.wrapping_add(count);
+            spans |= count;
+            cells[k] = running;
+        }
+        self.summed = self.summed.max(end);
+        (self.running, self.spans) = (running, spans);
+    }
+
+    /// Clears and sums the cells after the last bin's, and writes the header words.
+    fn finish(mut self, guide: &mut [u32], last: usize) {
+        let n = self.n;
+        if self.cleared < n {
+            guide[self.cleared..n].fill(0);
+        }
+        self.sum_to(guide, n);
+        let spans = self.spans | (last as u32 - guide[n - 1]);
+        guide[n] = last as u32;
+        // Cell j searches guide[j] ..= guide[j + 1]: `widest + 1` bins, ⌈log₂(widest + 1)⌉
+        // steps, the bit length of the widest span, which is that of `spans`.
+        guide[n + 1] = first_step(u32::BITS - spans.leading_zeros());
+    }
+}
+
+/// The first step `2^(steps − 1)` of a search of `steps ≤ 32` steps, and 1 for none: one
+/// probe too many (it fails, as the cell's bin is the answer) spares every search the test
+/// for an empty loop.
+fn first_step(steps: u32) -> u32 {
+    ((1u64 << steps.min(32) >> 1) as u32).max(1)
+}
+
+/// Summarises and builds the table of `n` validated weights given as a function of the index
+/// into `words[..2n + 2]`; returns `Σ w`, or `None` (nothing written) when none is positive.
+pub(crate) fn build(words: &mut [u32], n: usize, weight: impl Fn(usize) -> f64) -> Option<f64> {
+    let weights = WeightFn(n, weight);
+    let summary = summarise(&weights)?;
+    write_table(words, &weights, &summary);
+    Some(summary.sum)
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use std::vec;
+    use std::vec::Vec;
+
+    use super::*;
+
+    /// The table as the module documentation defines it, computed the plain way: every
+    /// prefix sum, clamp and guide entry one at a time (the guide by searching the starts).
+    fn reference(weights: &[f64], factor: f64) -> Vec<u32> {
+        let n = weights.len();
+        let positives = weights.iter().filter(|&&w| w > 0.0).count() as i64;
+        let last = weights.iter().rposition(|&w| w > 0.0).unwrap();
+        let mut starts = vec![u32::MAX; n];
+        let (mut total, mut seen, mut running) = (0u64, 0i64, 0i64);
+        for i in 0..=last {
+            let ideal = (total >> UNIT_BITS) as i64;
+            running = running.max(ideal - seen);
+            starts[i] = (running.min(ONE_FIXED as i64 - positives) + seen) as u32;
+            seen += (weights[i] > 0.0) as i64;
+            total += units(weights[i], factor);
+        }
+        let bin_of = |u: u64| (0..=last).rev().find(|&i| starts[i] as u64 <= u).unwrap();
+        let mut words = starts.clone();
+        let guide: Vec<u32> = (0..n)
+            .map(|j| bin_of((j as u64 * ONE_FIXED).div_ceil(n as u64)) as u32)
+            .collect();
+        let mut widest = guide[0];
+        for j in 1..n {
+            widest = widest.max(guide[j] - guide[j - 1]);
+        }
+        widest = widest.max(last as u32 - guide[n - 1]);
+        words.extend_from_slice(&guide);
+        words.push(last as u32);
+        words.push(first_step(u32::BITS - widest.leading_zeros()));
+        words
+    }
+
+    fn built(weights: &[f64], summary: &Summary) -> Vec<u32> {
+        let mut words = vec![0u32; 2 * weights.len() + 2];
+        write_table(
+            &mut words,
+            &WeightFn(weights.len(), |i| weights[i]),
+            summary,
+        );
+        words
+    }
+
+    fn next(state: &mut u64) -> u64 {
+        *state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        *state >> 11
+    }
+
+    /// Random weight families: uniform, with zeros, heavy-tailed (many below one code point),
+    /// a single huge weight among tiny ones, and all equal.
+    fn family(kind: u64, n: usize, state: &mut u64) -> Vec<f64> {
+        (0..n)
+            .map(|i| {
+                let u = next(state) as f64 / (1u64 << 53) as f64;
+                match kind {
+                    0 => u + 1e-3,
+                    1 if next(state).is_multiple_of(3) => 0.0,
+                    1 => u,
+                    2 => (u as f32).powi(40) as f64,
+                    3 if i == n / 2 => 1e30,
+                    3 => u * 1e-3,
+                    _ => 1.0,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_fast_and_clamped_passes_build_the_table_the_definition_gives() {
+        let mut state = 99;
+        for round in 0..600 {
+            let n = 1 + (next(&mut state) % 300) as usize;
+            let mut weights = family(round % 5, n, &mut state);
+            if weights.iter().all(|&w| w <= 0.0) {
+                weights[n - 1] = 1.0;
+            }
+            let summary = summarise(&WeightFn(n, |i| weights[i])).unwrap();
+            let factor = scale_factor(&summary);
+            assert_eq!(
+                built(&weights, &summary),
+                reference(&weights, factor),
+                "round {round}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_total_past_two_pow_52_is_caught_and_rebuilt_with_the_safe_factor() {
+        // A sum reported 4× too small makes the first factor 4× too large: the pass must notice
+        // and fall back to `safe_scale_factor` (still too large here), then halve it twice.
+        let weights = [1.0, 2.0, 0.0, 3.0, 4.0];
+        let mut summary = summarise(&WeightFn(5, |i| weights[i])).unwrap();
+        summary.sum *= 0.25;
+        let words = built(&weights, &summary);
+        let factor = safe_scale_factor(5, &summary) * 0.25;
+        assert_eq!(words, reference(&weights, factor));
+        let (starts, rest) = words.split_at(5);
+        assert_eq!((starts[2], starts[3]), (starts[3], starts[3]));
+        assert!(starts[0] < starts[1] && starts[1] < starts[3] && starts[3] < starts[4]);
+        assert_eq!(rest[5], 4);
+    }
+
+    #[test]
+    fn f32_summary_matches_the_generic_one_and_rejects_every_bad_pattern() {
+        let mut state = 5;
+        for n in [1usize, 7, 8, 9, 64, 65, 1000] {
+            let weights: Vec<f32> = (0..n)
+                .map(|_| match next(&mut state) % 4 {
+                    0 => 0.0,
+                    _ => (next(&mut state) % 1000) as f32 * 0.37,
+                })
+                .chain([1.0])
+                .collect();
+            let generic = summarise(&WeightFn(n + 1, |i| weights[i] as f64)).unwrap();
+            assert_eq!(summarise_f32("w", &weights).unwrap(), generic);
+        }
+        for bad in [
+            f32::NAN,
+            f32::INFINITY,
+            -1.0,
+            f32::NEG_INFINITY,
+            -f32::MIN_POSITIVE,
+        ] {
+            let e = summarise_f32("w", &[1.0, 3.0, bad, 2.0]).unwrap_err();
+            assert!(
+                matches!(
+                    e,
+                    Error::NonFinite { index: 2, .. } | Error::Negative { index: 2, .. }
+                ),
+                "{bad}: {e:?}"
+            );
+        }
+        let with_negative_zero = summarise_f32("w", &[-0.0, 2.0, -0.0]).unwrap();
+        assert_eq!((with_negative_zero.sum, with_negative_zero.last), (2.0, 1));
+        assert!(matches!(
+            summarise_f32("w", &[0.0, -0.0]),
+            Err(Error::ZeroTotal { .. })
+        ));
+    }
+}
