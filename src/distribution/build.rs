@@ -73,6 +73,18 @@ impl Weights for [f32] {
     }
 }
 
+impl<W: Weights + ?Sized> Weights for &W {
+    #[inline]
+    fn len(&self) -> usize {
+        (**self).len()
+    }
+
+    #[inline]
+    fn read(&self, first: usize, out: &mut [f64]) {
+        (**self).read(first, out)
+    }
+}
+
 /// `len` weights given by a function of the index (already validated by the caller).
 pub(crate) struct WeightFn<F>(pub usize, pub F);
 
@@ -91,17 +103,30 @@ impl<F: Fn(usize) -> f64> Weights for WeightFn<F> {
 }
 
 /// Adds `values` to [`LANES`] interleaved lanes (the first value has an index ≡ 0 mod
-/// [`LANES`]).
+/// [`LANES`]), and keeps the smallest positive value of each lane.
 #[inline]
-fn add_lanes(lanes: &mut [f64; LANES], values: &[f64]) {
+fn add_lanes(lanes: &mut [f64; LANES], least: &mut [f64; LANES], values: &[f64]) {
+    let add = |lane: &mut f64, least: &mut f64, value: f64| {
+        *lane += value;
+        let candidate = if value > 0.0 { value } else { f64::INFINITY };
+        *least = if candidate < *least {
+            candidate
+        } else {
+            *least
+        };
+    };
     let mut chunks = values.chunks_exact(LANES);
     for chunk in &mut chunks {
-        for (lane, &value) in lanes.iter_mut().zip(chunk) {
-            *lane += value;
+        for ((lane, least), &value) in lanes.iter_mut().zip(least.iter_mut()).zip(chunk) {
+            add(lane, least, value);
         }
     }
-    for (lane, &value) in lanes.iter_mut().zip(chunks.remainder()) {
-        *lane += value;
+    for ((lane, least), &value) in lanes
+        .iter_mut()
+        .zip(least.iter_mut())
+        .zip(chunks.remainder())
+    {
+        add(lane, least, value);
     }
 }
 
@@ -115,43 +140,80 @@ pub(crate) fn summarise<W: Weights + ?Sized>(weights: &W) -> Option<Summary> {
     let n = weights.len();
     let mut lanes = [0.0f64; LANES];
     let mut block = [0.0f64; BLOCK];
+    let mut least = [f64::INFINITY; LANES];
     let mut last = None;
-    let mut least = f64::INFINITY;
     let mut first = 0;
     while first < n {
         let len = BLOCK.min(n - first);
         let block = &mut block[..len];
         weights.read(first, block);
-        add_lanes(&mut lanes, block);
+        add_lanes(&mut lanes, &mut least, block);
         if let Some(k) = block.iter().rposition(|&w| w > 0.0) {
             last = Some(first + k);
-        }
-        for &w in block.iter() {
-            if w > 0.0 && w < least {
-                least = w;
-            }
         }
         first += len;
     }
     Some(Summary {
         sum: finish_lanes(&lanes),
         last: last?,
-        least,
+        least: least
+            .iter()
+            .fold(f64::INFINITY, |a, &b| if b < a { b } else { a }),
     })
 }
 
-/// Validates `f32` weights and summarises them in one pass (the same sum and last index as
-/// [`summarise`]). Errors: [`Error::NonFinite`] / [`Error::Negative`] naming the first bad
-/// `what[index]`, [`Error::ZeroTotal`] when none is positive.
-pub(crate) fn summarise_f32(what: &'static str, weights: &[f32]) -> Result<Summary, Error> {
+/// Checks `f32` weights: every one finite and non-negative (-0.0 counts as zero). Returns
+/// whether one is positive. Errors: [`Error::NonFinite`] / [`Error::Negative`] naming the
+/// first bad `what[index]`.
+pub(crate) fn validate_f32(what: &'static str, weights: &[f32]) -> Result<bool, Error> {
+    // Non-negative finite f32s are exactly the bit patterns in [0, 0x7F80_0000): the sign bit
+    // is clear in `bits` and in `bits + 2²³` for them, and set in one of the two for any
+    // other value (negatives, -0.0 included, and ±∞ and NaN). Those take the full check,
+    // which names the first bad weight and accepts -0.0 as a zero weight.
+    let (flags, any) = weights.iter().fold((0u32, 0u32), |(flags, any), &w| {
+        let bits = w.to_bits();
+        (flags | bits.wrapping_add(1 << 23), any | bits)
+    });
+    if (flags | any) >> 31 == 0 {
+        return Ok(any != 0);
+    }
+    for (index, &value) in weights.iter().enumerate() {
+        check_weight(what, index, value)?;
+    }
+    Ok(weights.iter().any(|&w| w > 0.0))
+}
+
+/// An `f32` weight, or its bit pattern.
+pub(crate) trait F32Weight: Copy {
+    /// The bit pattern.
+    fn bits(self) -> u32;
+}
+
+impl F32Weight for f32 {
+    #[inline(always)]
+    fn bits(self) -> u32 {
+        self.to_bits()
+    }
+}
+
+impl F32Weight for u32 {
+    #[inline(always)]
+    fn bits(self) -> u32 {
+        self
+    }
+}
+
+/// The summary of validated `f32` weights (the same sum, last index and smallest positive
+/// weight as [`summarise`]); `None` when none is positive.
+pub(crate) fn summary_f32<T: F32Weight>(weights: &[T]) -> Option<Summary> {
     let mut lanes = [0.0f64; LANES];
-    // For valid weights the smallest positive one has the smallest positive bit pattern,
-    // and `bits − 1` (wrapping) sends zero past every other.
+    // The smallest positive weight has the smallest positive bit pattern, and `bits − 1`
+    // (wrapping) sends zero past every other.
     let mut least = [u32::MAX; LANES];
     let mut chunks = weights.chunks_exact(LANES);
-    let add = |lane: &mut f64, least: &mut u32, w: f32| {
-        *lane += w as f64;
-        *least = (*least).min(w.to_bits().wrapping_sub(1));
+    let add = |lane: &mut f64, least: &mut u32, w: T| {
+        *lane += f32::from_bits(w.bits()) as f64;
+        *least = (*least).min(w.bits().wrapping_sub(1));
     };
     for chunk in &mut chunks {
         for ((lane, least), &w) in lanes.iter_mut().zip(least.iter_mut()).zip(chunk) {
@@ -166,27 +228,20 @@ pub(crate) fn summarise_f32(what: &'static str, weights: &[f32]) -> Result<Summa
         add(lane, least, w);
     }
     let least = least.iter().fold(u32::MAX, |a, &b| a.min(b));
-    // Non-negative finite f32s are exactly the bit patterns in [0, 0x7F80_0000): the sign bit
-    // is clear in `bits` and in `bits + 2²³` for them, and set in one of the two for any
-    // other value (negatives, -0.0 included, and ±∞ and NaN). Those take the full check,
-    // which names the first bad weight and accepts -0.0 as a zero weight.
-    let flags = weights.iter().fold(0u32, |flags, &w| {
-        let bits = w.to_bits();
-        flags | bits | bits.wrapping_add(1 << 23)
-    });
-    if flags >> 31 != 0 {
-        for (index, &value) in weights.iter().enumerate() {
-            check_weight(what, index, value)?;
-        }
-    }
-    match weights.iter().rposition(|&w| w > 0.0) {
-        Some(last) => Ok(Summary {
-            sum: finish_lanes(&lanes),
-            last,
-            least: f32::from_bits(least.wrapping_add(1)) as f64,
-        }),
-        None => Err(Error::ZeroTotal { what }),
-    }
+    Some(Summary {
+        sum: finish_lanes(&lanes),
+        last: weights
+            .iter()
+            .rposition(|&w| f32::from_bits(w.bits()) > 0.0)?,
+        least: f32::from_bits(least.wrapping_add(1)) as f64,
+    })
+}
+
+/// Validates `f32` weights and summarises them: [`validate_f32`] and [`summary_f32`], with
+/// [`Error::ZeroTotal`] when none is positive.
+pub(crate) fn summarise_f32(what: &'static str, weights: &[f32]) -> Result<Summary, Error> {
+    validate_f32(what, weights)?;
+    summary_f32(weights).ok_or(Error::ZeroTotal { what })
 }
 
 /// The fixed-point factor `F = 2⁵² / Σ`, so that `E_i / 2²⁰ ≈ 2³² · C_i / Σ` (exactly, when the
@@ -216,11 +271,52 @@ fn safe_scale_factor(n: usize, summary: &Summary) -> f64 {
 pub(crate) fn write_table<W: Weights + ?Sized>(words: &mut [u32], weights: &W, summary: &Summary) {
     let n = weights.len();
     let (starts, guide) = words[..2 * n + 2].split_at_mut(n);
+    write_starts(starts, Some(guide), weights, summary);
+}
+
+/// [`write_table`] for `n` weights kept in the table's own guide words (`words[n..2n]`, as
+/// `f32` bits, summarised by `summary`): the starts first, then the guide over them.
+pub(crate) fn write_table_over_guide(words: &mut [u32], n: usize, summary: &Summary) {
+    let (starts, guide) = words[..2 * n + 2].split_at_mut(n);
+    write_starts(starts, None, &F32Bits(&guide[..n]), summary);
+    let mut writer = GuideWriter::new(n);
+    for block in starts[..=summary.last].chunks(BLOCK) {
+        writer.add(guide, block);
+    }
+    writer.finish(guide, summary.last);
+}
+
+/// `f32` weights kept as their bit patterns.
+struct F32Bits<'a>(&'a [u32]);
+
+impl Weights for F32Bits<'_> {
+    #[inline]
+    fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    #[inline]
+    fn read(&self, first: usize, out: &mut [f64]) {
+        let len = out.len();
+        for (o, &bits) in out.iter_mut().zip(&self.0[first..first + len]) {
+            *o = f32::from_bits(bits) as f64;
+        }
+    }
+}
+
+/// The starts of the table (and its guide, when given one; see [`GuideWriter`]).
+fn write_starts<W: Weights + ?Sized>(
+    starts: &mut [u32],
+    mut guide: Option<&mut [u32]>,
+    weights: &W,
+    summary: &Summary,
+) {
+    let n = weights.len();
     let last = summary.last;
     let mut factor = scale_factor(summary);
     let mut attempt = 0;
     loop {
-        let total = write_ideal_starts(starts, guide, last, weights, factor);
+        let total = write_ideal_starts(starts, guide.as_deref_mut(), last, weights, factor);
         if total >> UNIT_BITS <= ONE_FIXED {
             break;
         }
@@ -253,7 +349,7 @@ fn units(w: f64, factor: f64) -> u64 {
 /// those starts. Returns `E` over those bins.
 fn write_ideal_starts<W: Weights + ?Sized>(
     starts: &mut [u32],
-    guide: &mut [u32],
+    mut guide: Option<&mut [u32]>,
     last: usize,
     weights: &W,
     factor: f64,
@@ -270,6 +366,13 @@ fn write_ideal_starts<W: Weights + ?Sized>(
         for (q, &w) in quanta.iter_mut().zip(values.iter()) {
             *q = units(w, factor);
         }
+        let Some(guide) = guide.as_deref_mut() else {
+            for (start, &q) in starts.iter_mut().zip(quanta.iter()) {
+                *start = (total >> UNIT_BITS) as u32;
+                total += q;
+            }
+            continue;
+        };
         // The block's last bin starts at most at the block's end, which bounds its cells.
         let end = total + quanta.iter().sum::<u64>();
         let highest = (end >> UNIT_BITS).min(u32::MAX as u64) as u32;
@@ -282,7 +385,9 @@ fn write_ideal_starts<W: Weights + ?Sized>(
         }
         writer.sum_to(guide, first_cell(starts[len - 1], n));
     }
-    writer.finish(guide, last);
+    if let Some(guide) = guide {
+        writer.finish(guide, last);
+    }
     total
 }
 
@@ -298,7 +403,7 @@ fn write_ideal_starts<W: Weights + ?Sized>(
 /// `ideal_j ≤ 2³² − (P − j)`.
 fn clamp_starts<W: Weights + ?Sized>(
     starts: &mut [u32],
-    guide: &mut [u32],
+    mut guide: Option<&mut [u32]>,
     last: usize,
     weights: &W,
     factor: f64,
@@ -324,9 +429,13 @@ fn clamp_starts<W: Weights + ?Sized>(
             seen += (w > 0.0) as i64;
             total += units(w, factor);
         }
-        writer.add(guide, starts);
+        if let Some(guide) = guide.as_deref_mut() {
+            writer.add(guide, starts);
+        }
     }
-    writer.finish(guide, last);
+    if let Some(guide) = guide {
+        writer.finish(guide, last);
+    }
 }
 
 /// The first guide cell `a` whose first code point `c_a = ⌈a · 2³² / n⌉` a bin starting at

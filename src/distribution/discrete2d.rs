@@ -5,10 +5,10 @@ use glam::{UVec2, Vec2};
 
 use super::build;
 use super::discrete1d::{check_bins, words_for};
+use super::grid::{self, F32Grid, Grid};
 use super::storage::CdfStorage;
-use super::table::{self, ONE_FIXED, table_len};
+use super::table::{self, ONE_FIXED};
 use crate::Error;
-use crate::error::check_weight;
 use crate::fixed::{from_f32, to_f32};
 
 /// 2⁻⁶⁴ as `f64` (exact).
@@ -69,25 +69,16 @@ pub type Discrete2DOwned<const N: usize> = Discrete2DInner<heapless::Vec<u32, N>
 pub type Discrete2DView = Discrete2DInner<heapless::VecView<u32>>;
 
 /// Words of storage a `columns × rows` [`Discrete2D`] needs: `(2·rows + 2) + rows·(2·columns
-/// + 2)` (the marginal table and one conditional table per row). Saturates at `usize::MAX`.
+/// + 4)` (the marginal table, and per row its conditional table and its weight sum, so a row
+/// can be rebuilt alone). Saturates at `usize::MAX`.
 ///
 /// ```
-/// assert_eq!(vzorek::distribution::storage_words_2d(4, 2), 6 + 2 * 10);
+/// assert_eq!(vzorek::distribution::storage_words_2d(4, 2), 6 + 2 * 12);
 /// ```
 pub const fn storage_words_2d(columns: usize, rows: usize) -> usize {
-    match checked_words_2d(columns, rows) {
+    match grid::checked_words_2d(columns, rows) {
         Some(words) => words,
         None => usize::MAX,
-    }
-}
-
-const fn checked_words_2d(columns: usize, rows: usize) -> Option<usize> {
-    let (Some(marginal), Some(row)) = (table_len(rows), table_len(columns)) else {
-        return None;
-    };
-    match rows.checked_mul(row) {
-        Some(conditionals) => marginal.checked_add(conditionals),
-        None => None,
     }
 }
 
@@ -123,34 +114,28 @@ impl<S: CdfStorage> Discrete2DInner<S> {
     /// `weights.len() ≠ columns · rows`; [`Error::NonFinite`] / [`Error::Negative`] naming
     /// the first bad `weights[index]`; [`Error::ZeroTotal`]; [`Error::CapacityExceeded`] with
     /// the words needed ([`storage_words_2d`]) and available.
-    pub fn new_in(
-        columns: usize,
-        rows: usize,
-        weights: &[f32],
-        mut storage: S,
-    ) -> Result<Self, Error> {
-        let weight_sum = build_weights_into(&mut storage, columns, rows, weights)?;
-        Ok(Self {
+    pub fn new_in(columns: usize, rows: usize, weights: &[f32], storage: S) -> Result<Self, Error> {
+        validate_grid("weights", columns, rows, weights)?;
+        let grid = F32Grid {
+            values: weights,
             columns,
-            rows,
-            weight_sum,
-            storage,
-        })
+        };
+        Self::from_grid(columns, rows, storage, &grid, |_| 1.0)
     }
 
-    /// Builds from weights `w(c, r) = value(r · columns + c) · row_factor(r)` (validated by
-    /// the caller: finite, non-negative, one positive; `row_factor > 0`), e.g. luminance ×
-    /// the row's solid angle for an [`EnvMap`]. The factor cancels in the conditionals.
+    /// Builds from the validated `grid` (one positive value; `row_factor > 0`) with weights
+    /// `w(c, r) = value(c, r) · row_factor(r)`, e.g. luminance × the row's solid angle for an
+    /// [`EnvMap`]. The factor cancels in the conditionals.
     ///
     /// [`EnvMap`]: super::EnvMap
-    pub(crate) fn new_with(
+    pub(crate) fn from_grid<G: Grid>(
         columns: usize,
         rows: usize,
         mut storage: S,
-        value: impl Fn(usize) -> f64,
+        grid: &G,
         row_factor: impl Fn(usize) -> f64,
     ) -> Result<Self, Error> {
-        let weight_sum = build_2d(&mut storage, columns, rows, value, row_factor)?;
+        let weight_sum = write_grid_into(&mut storage, columns, rows, grid, row_factor)?;
         Ok(Self {
             columns,
             rows,
@@ -169,10 +154,116 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     /// Rebuilds in place from new weights (and possibly a new shape) without reallocating
     /// when the storage is large enough; on error the distribution is left as it was.
     pub fn rebuild(&mut self, columns: usize, rows: usize, weights: &[f32]) -> Result<(), Error> {
-        self.weight_sum = build_weights_into(&mut self.storage, columns, rows, weights)?;
+        validate_grid("weights", columns, rows, weights)?;
+        let grid = F32Grid {
+            values: weights,
+            columns,
+        };
+        self.rebuild_grid(columns, rows, &grid, |_| 1.0)
+    }
+
+    /// Rebuilds only the rows listed in `changed` (strictly increasing row indices) from the
+    /// full row-major `weights` of the same shape, then the marginal from every row's stored
+    /// sum: the other rows' tables and weights are not touched, so the cost is that of the
+    /// changed rows plus `O(rows)`. Gives the same table as [`rebuild`](Self::rebuild).
+    ///
+    /// Errors (nothing written): [`Error::SizeMismatch`] for a different shape,
+    /// [`Error::OutOfRange`] for a row index past the grid or out of order (`index` its
+    /// position in `changed`), [`Error::NonFinite`] / [`Error::Negative`] naming the first bad
+    /// `weights[index]` in a changed row, [`Error::ZeroTotal`] when no row would keep a
+    /// positive weight.
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete2D, storage_words_2d};
+    /// let mut weights = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0];
+    /// let mut buffer = [0u32; storage_words_2d(2, 3)];
+    /// let mut d = Discrete2D::new_in(2, 3, &weights, &mut buffer[..]).unwrap();
+    /// weights[2..4].copy_from_slice(&[0.0, 6.0]); // row 1 changes
+    /// d.rebuild_rows(&weights, [1]).unwrap();
+    /// assert_eq!((d.pmf(0, 1), d.pmf(1, 1)), (0.0, 0.6));
+    /// assert_eq!(d.pmf(0, 0), 0.1);
+    /// ```
+    pub fn rebuild_rows(
+        &mut self,
+        weights: &[f32],
+        changed: impl IntoIterator<Item = usize> + Clone,
+    ) -> Result<(), Error> {
+        let (columns, rows) = (self.columns, self.rows);
+        check_shape("weights", columns, rows, weights.len())?;
+        let grid = F32Grid {
+            values: weights,
+            columns,
+        };
+        self.rebuild_grid_rows(
+            &grid,
+            changed,
+            |_| 1.0,
+            |row| {
+                let base = row * columns;
+                build::validate_f32("weights", grid.row(row)).map_err(|e| offset_index(e, base))
+            },
+        )
+    }
+
+    /// Rebuilds every row and the marginal from the validated `grid` (one positive value),
+    /// shape `columns × rows`.
+    pub(crate) fn rebuild_grid<G: Grid>(
+        &mut self,
+        columns: usize,
+        rows: usize,
+        grid: &G,
+        row_factor: impl Fn(usize) -> f64,
+    ) -> Result<(), Error> {
+        self.weight_sum = write_grid_into(&mut self.storage, columns, rows, grid, row_factor)?;
         self.columns = columns;
         self.rows = rows;
         Ok(())
+    }
+
+    /// [`rebuild_rows`](Self::rebuild_rows) over `grid` (of this distribution's shape), with
+    /// `validate(row)` checking a changed row (`Ok(true)` when it has a positive value).
+    pub(crate) fn rebuild_grid_rows<G: Grid>(
+        &mut self,
+        grid: &G,
+        changed: impl IntoIterator<Item = usize> + Clone,
+        row_factor: impl Fn(usize) -> f64,
+        validate: impl Fn(usize) -> Result<bool, Error>,
+    ) -> Result<(), Error> {
+        let (columns, rows) = (self.columns, self.rows);
+        let mut stored_positive = 0usize;
+        for row in 0..rows {
+            stored_positive += (self.row_sum(row) > 0.0) as usize;
+        }
+        let mut previous = None;
+        for (position, row) in changed.clone().into_iter().enumerate() {
+            if row >= rows || previous.is_some_and(|p| row <= p) {
+                return Err(Error::OutOfRange {
+                    what: "changed rows",
+                    index: position,
+                    value: row as f32,
+                    min: previous.map_or(0.0, |p: usize| (p + 1) as f32),
+                    max: (rows - 1) as f32,
+                });
+            }
+            previous = Some(row);
+            stored_positive -= (self.row_sum(row) > 0.0) as usize;
+            stored_positive += validate(row)? as usize;
+        }
+        if stored_positive == 0 {
+            return Err(Error::ZeroTotal { what: "weights" });
+        }
+        let words = words_for(&mut self.storage, storage_words_2d(columns, rows))?;
+        self.weight_sum = grid::write_grid(words, grid, rows, changed, row_factor)?;
+        Ok(())
+    }
+
+    /// Row `row`'s weight sum, as stored next to its table.
+    fn row_sum(&self, row: usize) -> f64 {
+        grid::row_sum(
+            &self.storage.words()[2 * self.rows + 2..],
+            self.columns,
+            row,
+        )
     }
 
     /// Number of columns (the x extent).
@@ -200,9 +291,9 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
 
     /// The words of row `row`'s conditional table (`row < rows`).
     fn conditional(&self, row: usize) -> &[u32] {
-        let row_words = 2 * self.columns + 2;
-        let offset = 2 * self.rows + 2 + row * row_words;
-        &self.storage.words()[offset..offset + row_words]
+        let stride = 2 * self.columns + 4;
+        let offset = 2 * self.rows + 2 + row * stride;
+        &self.storage.words()[offset..offset + stride - 2]
     }
 
     /// Samples a cell: the row from `u.y`, the column from `u.x` (each clamped by
@@ -395,52 +486,51 @@ impl Discrete2DInner<alloc::vec::Vec<u32>> {
     }
 }
 
-/// Validates the row-major `weights`, then builds them; nothing is written on error.
-fn build_weights_into<S: CdfStorage + ?Sized>(
-    storage: &mut S,
+/// Checks the shape and the row-major `weights` (finite, non-negative, one positive).
+fn validate_grid(
+    what: &'static str,
     columns: usize,
     rows: usize,
     weights: &[f32],
-) -> Result<f64, Error> {
-    check_shape("weights", columns, rows, weights.len())?;
-    let mut any_positive = false;
-    for (index, &value) in weights.iter().enumerate() {
-        check_weight("weights", index, value)?;
-        any_positive |= value > 0.0;
+) -> Result<(), Error> {
+    check_shape(what, columns, rows, weights.len())?;
+    if build::validate_f32(what, weights)? {
+        Ok(())
+    } else {
+        Err(Error::ZeroTotal { what })
     }
-    if !any_positive {
-        return Err(Error::ZeroTotal { what: "weights" });
-    }
-    build_2d(storage, columns, rows, |i| weights[i] as f64, |_| 1.0)
 }
 
-/// Builds the conditional tables of `value`, then the marginal over `row_factor(r) · Σ_c
-/// value`. The caller has checked the shape and the values.
-fn build_2d<S: CdfStorage + ?Sized>(
+/// An error naming `what[index]` of a part that starts at `base`, renamed to the whole.
+pub(crate) fn offset_index(error: Error, base: usize) -> Error {
+    match error {
+        Error::NonFinite { what, index, value } => Error::NonFinite {
+            what,
+            index: base + index,
+            value,
+        },
+        Error::Negative { what, index, value } => Error::Negative {
+            what,
+            index: base + index,
+            value,
+        },
+        other => other,
+    }
+}
+
+/// Builds every row of the validated `grid`, then the marginal, into `storage`.
+fn write_grid_into<S: CdfStorage + ?Sized, G: Grid>(
     storage: &mut S,
     columns: usize,
     rows: usize,
-    value: impl Fn(usize) -> f64,
+    grid: &G,
     row_factor: impl Fn(usize) -> f64,
 ) -> Result<f64, Error> {
-    let needed = checked_words_2d(columns, rows).ok_or(Error::CapacityExceeded {
+    let needed = grid::checked_words_2d(columns, rows).ok_or(Error::CapacityExceeded {
         what: "cdf storage",
         needed: usize::MAX,
         capacity: 0,
     })?;
     let words = words_for(storage, needed)?;
-    let (marginal, conditionals) = words.split_at_mut(2 * rows + 2);
-    let row_words = 2 * columns + 2;
-    for (row, region) in conditionals.chunks_exact_mut(row_words).enumerate() {
-        let base = row * columns;
-        if build::build(region, columns, |c| value(base + c)).is_none() {
-            // Never chosen (the marginal gives the row no code points); uniform keeps it valid.
-            build::build(region, columns, |_| 1.0);
-        }
-    }
-    let row_weight = |row: usize| {
-        let base = row * columns;
-        row_factor(row) * (0..columns).map(|c| value(base + c)).sum::<f64>()
-    };
-    build::build(marginal, rows, row_weight).ok_or(Error::ZeroTotal { what: "weights" })
+    grid::write_grid(words, grid, rows, 0..rows, row_factor)
 }

@@ -6,17 +6,15 @@ use core::f64::consts::PI;
 
 use glam::{UVec2, Vec2, Vec3};
 
-use super::discrete2d::{Discrete2DInner, check_shape};
+use super::build;
+use super::discrete2d::{Discrete2DInner, check_shape, offset_index};
+use super::grid::{F32Grid, RgbGrid};
 use super::storage::CdfStorage;
 use crate::Error;
-use crate::error::check_weight;
 use crate::fixed::from_f32;
 
 /// 2⁻³² as `f64`.
 const INV_2_POW_32: f64 = 1.0 / 4_294_967_296.0;
-
-/// Rec. 709 luminance weights, `Y = 0.2126 R + 0.7152 G + 0.0722 B` (linear RGB).
-const LUMINANCE: [f64; 3] = [0.2126, 0.7152, 0.0722];
 
 /// What [`EnvMap::sample`] returns.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -94,23 +92,43 @@ fn boundary_cos(k: usize, height: usize) -> f64 {
     }
 }
 
-/// Checks the shape and that every value passes [`check_weight`] and one is positive.
+/// Checks the shape and the values (`channels` per pixel, flattened): finite, non-negative,
+/// one positive; a bad value is reported as `pixels[pixel]`.
 fn validate_pixels(
     width: usize,
     height: usize,
     pixels: usize,
-    check: impl Fn(usize) -> Result<bool, Error>,
+    values: &[f32],
+    channels: usize,
 ) -> Result<(), Error> {
     check_shape("pixels", width, height, pixels)?;
-    let mut any_positive = false;
-    for index in 0..pixels {
-        any_positive |= check(index)?;
+    match build::validate_f32("pixels", values) {
+        Ok(true) => Ok(()),
+        Ok(false) => Err(Error::ZeroTotal { what: "pixels" }),
+        Err(error) => Err(pixel_of_channel(error, channels)),
     }
-    if any_positive {
-        Ok(())
-    } else {
-        Err(Error::ZeroTotal { what: "pixels" })
+}
+
+/// An error naming channel `index` of flattened pixels, renamed to its pixel.
+fn pixel_of_channel(error: Error, channels: usize) -> Error {
+    match error {
+        Error::NonFinite { what, index, value } => Error::NonFinite {
+            what,
+            index: index / channels,
+            value,
+        },
+        Error::Negative { what, index, value } => Error::Negative {
+            what,
+            index: index / channels,
+            value,
+        },
+        other => other,
     }
+}
+
+/// `sin θ_centre(row)`, the row factor that makes luminance × it ∝ luminance × solid angle.
+fn row_factor(height: usize) -> impl Fn(usize) -> f64 {
+    move |row| libm::sin(PI * (row as f64 + 0.5) / height as f64)
 }
 
 impl<S: CdfStorage> EnvMapInner<S> {
@@ -125,14 +143,17 @@ impl<S: CdfStorage> EnvMapInner<S> {
         luminance: &[f32],
         storage: S,
     ) -> Result<Self, Error> {
-        validate_pixels(width, height, luminance.len(), |i| {
-            check_weight("pixels", i, luminance[i]).map(|_| luminance[i] > 0.0)
-        })?;
-        Self::build(width, height, storage, |i| luminance[i] as f64)
+        validate_pixels(width, height, luminance.len(), luminance, 1)?;
+        let grid = F32Grid {
+            values: luminance,
+            columns: width,
+        };
+        let cells = Discrete2DInner::from_grid(width, height, storage, &grid, row_factor(height))?;
+        Ok(Self { cells })
     }
 
     /// Builds from linear RGB pixels (row-major); the weight is the Rec. 709 luminance
-    /// `0.2126 R + 0.7152 G + 0.0722 B`, computed in `f64`. A bad channel is reported as
+    /// `0.2126 R + 0.7152 G + 0.0722 B`, computed in `f64` and rounded to `f32`. A bad channel is reported as
     /// `pixels[index]` with its value.
     pub fn from_rgb_in(
         width: usize,
@@ -140,26 +161,12 @@ impl<S: CdfStorage> EnvMapInner<S> {
         rgb: &[[f32; 3]],
         storage: S,
     ) -> Result<Self, Error> {
-        validate_pixels(width, height, rgb.len(), |i| {
-            for channel in rgb[i] {
-                check_weight("pixels", i, channel)?;
-            }
-            Ok(rgb[i].iter().any(|&c| c > 0.0))
-        })?;
-        Self::build(width, height, storage, |i| {
-            let [r, g, b] = rgb[i];
-            LUMINANCE[0] * r as f64 + LUMINANCE[1] * g as f64 + LUMINANCE[2] * b as f64
-        })
-    }
-
-    fn build(
-        width: usize,
-        height: usize,
-        storage: S,
-        luminance: impl Fn(usize) -> f64,
-    ) -> Result<Self, Error> {
-        let sin_centre = |row: usize| libm::sin(PI * (row as f64 + 0.5) / height as f64);
-        let cells = Discrete2DInner::new_with(width, height, storage, luminance, sin_centre)?;
+        validate_pixels(width, height, rgb.len(), rgb.as_flattened(), 3)?;
+        let grid = RgbGrid {
+            pixels: rgb,
+            columns: width,
+        };
+        let cells = Discrete2DInner::from_grid(width, height, storage, &grid, row_factor(height))?;
         Ok(Self { cells })
     }
 
@@ -183,6 +190,89 @@ impl EnvMapInner<alloc::vec::Vec<u32>> {
 }
 
 impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
+    /// Rebuilds from new luminances (and possibly a new shape) in the same storage, without
+    /// reallocating when it is large enough; errors as [`new_in`](EnvMapInner::new_in), and
+    /// then the map is left as it was.
+    pub fn rebuild(&mut self, width: usize, height: usize, luminance: &[f32]) -> Result<(), Error> {
+        validate_pixels(width, height, luminance.len(), luminance, 1)?;
+        let grid = F32Grid {
+            values: luminance,
+            columns: width,
+        };
+        self.cells
+            .rebuild_grid(width, height, &grid, row_factor(height))
+    }
+
+    /// Rebuilds from new linear RGB pixels; errors as [`from_rgb_in`](EnvMapInner::from_rgb_in).
+    pub fn rebuild_from_rgb(
+        &mut self,
+        width: usize,
+        height: usize,
+        rgb: &[[f32; 3]],
+    ) -> Result<(), Error> {
+        validate_pixels(width, height, rgb.len(), rgb.as_flattened(), 3)?;
+        let grid = RgbGrid {
+            pixels: rgb,
+            columns: width,
+        };
+        self.cells
+            .rebuild_grid(width, height, &grid, row_factor(height))
+    }
+
+    /// Rebuilds only the rows listed in `changed` (strictly increasing) from the full
+    /// row-major `luminance` of the same shape, then the marginal: the other rows are not
+    /// touched (see [`Discrete2DInner::rebuild_rows`], whose errors it shares; nothing is
+    /// written on error). The result is the map [`rebuild`](Self::rebuild) would give.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use vzorek::distribution::EnvMap;
+    /// let mut sky = vec![1.0f32; 8 * 4];
+    /// let mut env = EnvMap::from_luminance(8, 4, &sky).unwrap();
+    /// sky[8..16].fill(5.0); // the sun rises into row 1
+    /// env.rebuild_rows(&sky, [1]).unwrap();
+    /// let full = EnvMap::from_luminance(8, 4, &sky).unwrap();
+    /// assert_eq!(env.cells().pmf(3, 1), full.cells().pmf(3, 1));
+    /// # }
+    /// ```
+    pub fn rebuild_rows(
+        &mut self,
+        luminance: &[f32],
+        changed: impl IntoIterator<Item = usize> + Clone,
+    ) -> Result<(), Error> {
+        let (width, height) = (self.width(), self.height());
+        check_shape("pixels", width, height, luminance.len())?;
+        let grid = F32Grid {
+            values: luminance,
+            columns: width,
+        };
+        self.cells
+            .rebuild_grid_rows(&grid, changed, row_factor(height), |row| {
+                build::validate_f32("pixels", grid.row(row))
+                    .map_err(|e| offset_index(e, row * width))
+            })
+    }
+
+    /// [`rebuild_rows`](Self::rebuild_rows) from linear RGB pixels.
+    pub fn rebuild_rows_rgb(
+        &mut self,
+        rgb: &[[f32; 3]],
+        changed: impl IntoIterator<Item = usize> + Clone,
+    ) -> Result<(), Error> {
+        let (width, height) = (self.width(), self.height());
+        check_shape("pixels", width, height, rgb.len())?;
+        let grid = RgbGrid {
+            pixels: rgb,
+            columns: width,
+        };
+        self.cells
+            .rebuild_grid_rows(&grid, changed, row_factor(height), |row| {
+                let pixels = &rgb[row * width..(row + 1) * width];
+                build::validate_f32("pixels", pixels.as_flattened())
+                    .map_err(|e| offset_index(pixel_of_channel(e, 3), row * width))
+            })
+    }
+
     /// Width `W` (columns, along φ).
     pub fn width(&self) -> usize {
         self.cells.columns()

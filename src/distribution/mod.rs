@@ -31,6 +31,7 @@ mod build;
 mod discrete1d;
 mod discrete2d;
 mod envmap;
+mod grid;
 mod piecewise;
 mod storage;
 mod table;
