@@ -121,11 +121,14 @@ step "wasm32 (Node): golden vectors, and the C-ABI exports replayed from JS"
 build_wasm vzorek_golden.wasm "$wasm_dir/target" --features golden
 node "$wasm_dir/check-golden.mjs" "$root/target/targets/vzorek_golden.wasm"
 
-step "wasm32: the small module (Halton, Discrete1D, cosine hemisphere) within 10 KB"
+# 12 KB: the streaming table build of issue #23 (exact integer prefix sums, a fast path and
+# a clamp path, the guide written in the same pass) is 2.9 KB larger than the sequential f64
+# build it replaced (8.2 KB → 11.2 KB for this module).
+step "wasm32: the small module (Halton, Discrete1D, cosine hemisphere) within 12 KB"
 build_wasm vzorek.wasm "$wasm_dir/target"
 wasm_size=$(wc -c <"$root/target/targets/vzorek.wasm")
 echo "vzorek.wasm: $wasm_size bytes"
-[ "$wasm_size" -le 10240 ] || { echo "vzorek.wasm exceeds its 10 KB budget" >&2; exit 1; }
+[ "$wasm_size" -le 12288 ] || { echo "vzorek.wasm exceeds its 12 KB budget" >&2; exit 1; }
 node -e '
   const m = new WebAssembly.Module(require("fs").readFileSync(process.argv[1]));
   const imports = WebAssembly.Module.imports(m);

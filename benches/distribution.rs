@@ -75,6 +75,22 @@ fn build(c: &mut Criterion) {
     group.finish();
 }
 
+/// A 2048 × 1024 HDR-like RGB sky: log-normal channels.
+fn hdr_rgb(width: usize, height: usize) -> Vec<[f32; 3]> {
+    let mut rng = Pcg32::new(5, 6);
+    let mut channel = || (4.0 * (rng.next_f32() - 0.5)).exp();
+    (0..width * height)
+        .map(|_| [channel(), channel(), channel()])
+        .collect()
+}
+
+/// Rec. 709 luminance in f32, what `WeightedIndex` is given for the environment map.
+fn luminance_of(rgb: &[[f32; 3]]) -> Vec<f32> {
+    rgb.iter()
+        .map(|&[r, g, b]| 0.2126 * r + 0.7152 * g + 0.0722 * b)
+        .collect()
+}
+
 fn envmap(c: &mut Criterion) {
     let (width, height) = (2048, 1024);
     let mut rng = Pcg32::new(3, 4);
@@ -82,10 +98,33 @@ fn envmap(c: &mut Criterion) {
     let luminance: Vec<f32> = (0..width * height)
         .map(|_| (4.0 * (rng.next_f32() - 0.5)).exp())
         .collect();
+    let rgb = hdr_rgb(width, height);
+    let rgb_luminance = luminance_of(&rgb);
     let mut group = c.benchmark_group("envmap_2048x1024");
     group.sample_size(10);
     group.bench_function("build", |b| {
         b.iter(|| black_box(EnvMap::from_luminance(width, height, black_box(&luminance)).unwrap()))
+    });
+    group.bench_function("build_rgb", |b| {
+        b.iter(|| black_box(EnvMap::from_rgb(width, height, black_box(&rgb)).unwrap()))
+    });
+    let mut in_place = EnvMap::from_rgb(width, height, &rgb).unwrap();
+    group.bench_function("rebuild_rgb", |b| {
+        b.iter(|| {
+            in_place
+                .rebuild_from_rgb(width, height, black_box(&rgb))
+                .unwrap()
+        })
+    });
+    group.bench_function("rebuild_rows_rgb_64_of_1024", |b| {
+        b.iter(|| {
+            in_place
+                .rebuild_rows_rgb(black_box(&rgb), 480..544)
+                .unwrap()
+        })
+    });
+    group.bench_function("WeightedIndex_luminance", |b| {
+        b.iter(|| black_box(WeightedIndex::new(black_box(&rgb_luminance)).unwrap()))
     });
     let env = EnvMap::from_luminance(width, height, &luminance).unwrap();
     group.bench_function("sample", |b| {
@@ -148,6 +187,25 @@ fn counted_loop(spec: &str) {
             let mut env = EnvMap::from_luminance(2048, 1024, &luminance).unwrap();
             for _ in 1..builds {
                 env = black_box(EnvMap::from_luminance(2048, 1024, &luminance).unwrap());
+            }
+            for _ in 0..samples {
+                let s = env.sample_bits(UVec2::new(rng.next_u32(), rng.next_u32()));
+                checksum += black_box(s).pixel.x as usize;
+            }
+        }
+        "envmap_rgb" | "WeightedIndex_luminance" => {
+            let rgb = hdr_rgb(2048, 1024);
+            if name == "WeightedIndex_luminance" {
+                let luminance = luminance_of(&rgb);
+                for _ in 0..builds {
+                    black_box(WeightedIndex::new(black_box(&luminance)).unwrap());
+                }
+                println!("{spec}: done");
+                return;
+            }
+            let mut env = EnvMap::from_rgb(2048, 1024, &rgb).unwrap();
+            for _ in 1..builds {
+                env.rebuild_from_rgb(2048, 1024, black_box(&rgb)).unwrap();
             }
             for _ in 0..samples {
                 let s = env.sample_bits(UVec2::new(rng.next_u32(), rng.next_u32()));

@@ -271,14 +271,17 @@ fn safe_scale_factor(n: usize, summary: &Summary) -> f64 {
 pub(crate) fn write_table<W: Weights + ?Sized>(words: &mut [u32], weights: &W, summary: &Summary) {
     let n = weights.len();
     let (starts, guide) = words[..2 * n + 2].split_at_mut(n);
-    write_starts(starts, Some(guide), weights, summary);
+    write_starts::<true, W>(starts, guide, weights, summary);
 }
 
 /// [`write_table`] for `n` weights kept in the table's own guide words (`words[n..2n]`, as
 /// `f32` bits, summarised by `summary`): the starts first, then the guide over them.
 pub(crate) fn write_table_over_guide(words: &mut [u32], n: usize, summary: &Summary) {
     let (starts, guide) = words[..2 * n + 2].split_at_mut(n);
-    write_starts(starts, None, &F32Bits(&guide[..n]), summary);
+    let (weights, _) = guide.split_at(n);
+    let weights = F32Bits(weights);
+    // Read from the guide words, written only after the starts (the weights are then done).
+    write_starts::<false, F32Bits>(starts, &mut [], &weights, summary);
     let mut writer = GuideWriter::new(n);
     for block in starts[..=summary.last].chunks(BLOCK) {
         writer.add(guide, block);
@@ -304,10 +307,10 @@ impl Weights for F32Bits<'_> {
     }
 }
 
-/// The starts of the table (and its guide, when given one; see [`GuideWriter`]).
-fn write_starts<W: Weights + ?Sized>(
+/// The starts of the table (and, with `GUIDE`, its guide; see [`GuideWriter`]).
+fn write_starts<const GUIDE: bool, W: Weights + ?Sized>(
     starts: &mut [u32],
-    mut guide: Option<&mut [u32]>,
+    guide: &mut [u32],
     weights: &W,
     summary: &Summary,
 ) {
@@ -316,7 +319,7 @@ fn write_starts<W: Weights + ?Sized>(
     let mut factor = scale_factor(summary);
     let mut attempt = 0;
     loop {
-        let total = write_ideal_starts(starts, guide.as_deref_mut(), last, weights, factor);
+        let total = write_ideal_starts::<GUIDE, W>(starts, guide, last, weights, factor);
         if total >> UNIT_BITS <= ONE_FIXED {
             break;
         }
@@ -330,7 +333,7 @@ fn write_starts<W: Weights + ?Sized>(
     // A clamp may bind only when a positive weight scales below one code point (x ↦ x · F
     // is monotone, so the smallest one tells).
     if summary.least * factor < ONE_CODE_POINT {
-        clamp_starts(starts, guide, last, weights, factor);
+        clamp_starts::<GUIDE, W>(starts, guide, last, weights, factor);
     }
     // Bins past the last positive one start at 2³², stored as 2³² − 1; never read.
     starts[last + 1..].fill(u32::MAX);
@@ -347,9 +350,9 @@ fn units(w: f64, factor: f64) -> u64 {
 /// The start pass over bins `0 ..= last`: `starts[i] = ⌊E_i / 2²⁰⌋` (mod 2³²; below 2³²
 /// unless a clamp is needed, see [`clamp_starts`], which then rewrites them), and the guide of
 /// those starts. Returns `E` over those bins.
-fn write_ideal_starts<W: Weights + ?Sized>(
+fn write_ideal_starts<const GUIDE: bool, W: Weights + ?Sized>(
     starts: &mut [u32],
-    mut guide: Option<&mut [u32]>,
+    guide: &mut [u32],
     last: usize,
     weights: &W,
     factor: f64,
@@ -366,13 +369,13 @@ fn write_ideal_starts<W: Weights + ?Sized>(
         for (q, &w) in quanta.iter_mut().zip(values.iter()) {
             *q = units(w, factor);
         }
-        let Some(guide) = guide.as_deref_mut() else {
+        if !GUIDE {
             for (start, &q) in starts.iter_mut().zip(quanta.iter()) {
                 *start = (total >> UNIT_BITS) as u32;
                 total += q;
             }
             continue;
-        };
+        }
         // The block's last bin starts at most at the block's end, which bounds its cells.
         let end = total + quanta.iter().sum::<u64>();
         let highest = (end >> UNIT_BITS).min(u32::MAX as u64) as u32;
@@ -385,7 +388,7 @@ fn write_ideal_starts<W: Weights + ?Sized>(
         }
         writer.sum_to(guide, first_cell(starts[len - 1], n));
     }
-    if let Some(guide) = guide {
+    if GUIDE {
         writer.finish(guide, last);
     }
     total
@@ -401,9 +404,9 @@ fn write_ideal_starts<W: Weights + ?Sized>(
 /// each positive bin raises `ideal` by at least one, so `ideal_j − j` never falls, and the
 /// last positive bin starts below 2³², so with one code point per remaining positive bin
 /// `ideal_j ≤ 2³² − (P − j)`.
-fn clamp_starts<W: Weights + ?Sized>(
+fn clamp_starts<const GUIDE: bool, W: Weights + ?Sized>(
     starts: &mut [u32],
-    mut guide: Option<&mut [u32]>,
+    guide: &mut [u32],
     last: usize,
     weights: &W,
     factor: f64,
@@ -429,11 +432,11 @@ fn clamp_starts<W: Weights + ?Sized>(
             seen += (w > 0.0) as i64;
             total += units(w, factor);
         }
-        if let Some(guide) = guide.as_deref_mut() {
+        if GUIDE {
             writer.add(guide, starts);
         }
     }
-    if let Some(guide) = guide {
+    if GUIDE {
         writer.finish(guide, last);
     }
 }

@@ -201,6 +201,12 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
     /// Samples the bin owning code point `u` (a 0.32 fraction): the largest `i` with
     /// `cdf(i − 1) ≤ u`, among bins with positive weight.
     ///
+    /// **Cost.** The lookup, then the exact `reused` fraction (one `f64` division) and the
+    /// pmf. When a caller needs only the bin (light selection, say), or the pmf only for some
+    /// samples (multiple importance sampling), [`sample_index_bits`](Self::sample_index_bits)
+    /// with [`pmf`](Self::pmf)`(index)` on demand skips that work: about half the time of a
+    /// full sample (see `BENCHMARKS.md`), and the same index.
+    ///
     /// ```
     /// use vzorek::distribution::{Discrete1D, storage_words};
     /// // A weight of 10⁻³⁰ next to 1 owns one code point: only `sample_bits` can reach it.
@@ -221,7 +227,16 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
     }
 
     /// Only the bin owning `u` (what `sample_bits(u).index` returns, without the pmf and the
-    /// reused fraction).
+    /// reused fraction): the cheap path. Ask [`pmf`](Self::pmf)`(index)` later if needed.
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete1D, storage_words};
+    /// let mut buffer = [0u32; storage_words(3)];
+    /// let lights = Discrete1D::new_in(&[1.0, 2.0, 1.0], &mut buffer[..]).unwrap();
+    /// let light = lights.sample_index_bits(0x9000_0000);
+    /// assert_eq!(light, lights.sample_bits(0x9000_0000).index);
+    /// assert_eq!(lights.pmf(light), 0.5);
+    /// ```
     #[inline]
     pub fn sample_index_bits(&self, u: u32) -> usize {
         table::find_index_with(self.storage.words(), self.len, self.header, u)

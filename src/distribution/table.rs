@@ -167,12 +167,14 @@ pub(crate) fn find_with(words: &[u32], n: usize, header: Header, u: u32) -> Foun
 
 /// The index of the bin owning code point `u`, with the table's header already at hand.
 ///
-/// Binary lifting from `base = guide[⌊u · n / 2³²⌋]` (a bin with `starts[base] ≤ u`) in the
-/// table's fixed number of steps, so the loop branch is always predicted;
-/// `select_unpredictable` keeps each step a conditional move (a branch would be mispredicted
-/// half the time). Probes are clamped to `last`, where the bins stop; a probe past the
-/// cell's last bin `guide[cell + 1]` fails by itself (that bin's successor starts after
-/// `u`).
+/// From `base = guide[⌊u · n / 2³²⌋]` (a bin with `starts[base] ≤ u`): two branch-free
+/// linear steps, which end the search in most cells (a cell spans one or two bins on
+/// average), then, only when the next bin still starts at or before `u`, binary lifting in
+/// the table's fixed number of steps. `select_unpredictable` keeps each step a conditional
+/// move (a branch would be mispredicted half the time); the one branch, "found within two
+/// steps", is taken as often as cells hold their sample in their first three bins. Probes
+/// are clamped to `last`, where the bins stop; a probe past the cell's last bin
+/// `guide[cell + 1]` fails by itself (that bin's successor starts after `u`).
 #[inline(always)]
 pub(crate) fn find_index_with(words: &[u32], n: usize, header: Header, u: u32) -> usize {
     let (starts, guide) = words.split_at(n);
@@ -181,6 +183,14 @@ pub(crate) fn find_index_with(words: &[u32], n: usize, header: Header, u: u32) -
     assert!(last < starts.len());
     let cell = ((u as u64 * n as u64) >> 32) as usize;
     let mut base = (guide[cell] as usize).min(last);
+    for _ in 0..2 {
+        let next = (base + 1).min(last);
+        base = select_unpredictable(starts[next] <= u, next, base);
+    }
+    let next = (base + 1).min(last);
+    if next == base || starts[next] > u {
+        return base;
+    }
     // `half ≥ 1` (see `first_step`), so the loop runs at least once and needs no entry test.
     let mut half = header.half;
     loop {

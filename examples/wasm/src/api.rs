@@ -21,7 +21,7 @@ pub extern "C" fn vzorek_out() -> *const f32 {
 }
 
 /// How many Halton dimensions `vzorek_halton` serves. The first 64 primes cost 256 bytes;
-/// all of `vzorek::qmc::PRIMES` would add 4 KB to a module whose budget is 10 KB.
+/// all of `vzorek::qmc::PRIMES` would add 4 KB to a module whose budget is 12 KB.
 const HALTON_DIMENSIONS: usize = 64;
 /// `PRIMES[..HALTON_DIMENSIONS]`, copied at compile time.
 static HALTON_BASES: [u32; HALTON_DIMENSIONS] = {
