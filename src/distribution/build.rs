@@ -567,6 +567,22 @@ pub(crate) fn build(words: &mut [u32], n: usize, weight: impl Fn(usize) -> f64) 
     Some(summary.sum)
 }
 
+/// [`build`] for callers that summed the weights themselves (`total`, and `positives` of them
+/// positive): `None` (nothing written) when none is positive, else the table, and `total`
+/// back. The table is the same as [`build`]'s: it sums the weights its own way.
+pub(crate) fn build_with_total(
+    words: &mut [u32],
+    n: usize,
+    total: f64,
+    positives: u64,
+    weight: impl Fn(usize) -> f64,
+) -> Option<f64> {
+    if positives == 0 || !(total > 0.0 && total.is_finite()) {
+        return None;
+    }
+    build(words, n, weight).map(|_| total)
+}
+
 #[cfg(test)]
 mod tests {
     extern crate std;

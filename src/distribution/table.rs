@@ -24,6 +24,8 @@
 
 use core::hint::select_unpredictable;
 
+pub(crate) use super::build::build_with_total;
+
 /// 2³² as `u64`: the end of the last positive bin.
 pub(crate) const ONE_FIXED: u64 = 1 << 32;
 
