@@ -136,7 +136,7 @@ fn finish_lanes(s: &[f64; LANES]) -> f64 {
 }
 
 /// The summary of validated weights; `None` when none is positive.
-pub(crate) fn summarise<W: Weights + ?Sized>(weights: &W) -> Option<Summary> {
+pub(crate) fn summarise(weights: &dyn Weights) -> Option<Summary> {
     let n = weights.len();
     let mut lanes = [0.0f64; LANES];
     let mut block = [0.0f64; BLOCK];
@@ -268,10 +268,13 @@ fn safe_scale_factor(n: usize, summary: &Summary) -> f64 {
 
 /// Builds the table of `n = weights.len() ≥ 1` weights with summary `summary` (from
 /// [`summarise`] or [`summarise_f32`] of the same weights) into `words[..2n + 2]`.
-pub(crate) fn write_table<W: Weights + ?Sized>(words: &mut [u32], weights: &W, summary: &Summary) {
+///
+/// The weights are read through `dyn Weights`, one call per block of [`BLOCK`]: the passes are
+/// compiled once, not once per kind of weights (which matters on a Cortex-M0's flash).
+pub(crate) fn write_table(words: &mut [u32], weights: &dyn Weights, summary: &Summary) {
     let n = weights.len();
     let (starts, guide) = words[..2 * n + 2].split_at_mut(n);
-    write_starts::<true, W>(starts, guide, weights, summary);
+    write_starts::<true>(starts, guide, weights, summary);
 }
 
 /// [`write_table`] for `n` weights kept in the table's own guide words (`words[n..2n]`, as
@@ -281,7 +284,7 @@ pub(crate) fn write_table_over_guide(words: &mut [u32], n: usize, summary: &Summ
     let (weights, _) = guide.split_at(n);
     let weights = F32Bits(weights);
     // Read from the guide words, written only after the starts (the weights are then done).
-    write_starts::<false, F32Bits>(starts, &mut [], &weights, summary);
+    write_starts::<false>(starts, &mut [], &weights, summary);
     let mut writer = GuideWriter::new(n);
     for block in starts[..=summary.last].chunks(BLOCK) {
         writer.add(guide, block);
@@ -308,10 +311,10 @@ impl Weights for F32Bits<'_> {
 }
 
 /// The starts of the table (and, with `GUIDE`, its guide; see [`GuideWriter`]).
-fn write_starts<const GUIDE: bool, W: Weights + ?Sized>(
+fn write_starts<const GUIDE: bool>(
     starts: &mut [u32],
     guide: &mut [u32],
-    weights: &W,
+    weights: &dyn Weights,
     summary: &Summary,
 ) {
     let n = weights.len();
@@ -319,7 +322,7 @@ fn write_starts<const GUIDE: bool, W: Weights + ?Sized>(
     let mut factor = scale_factor(summary);
     let mut attempt = 0;
     loop {
-        let total = write_ideal_starts::<GUIDE, W>(starts, guide, last, weights, factor);
+        let total = write_ideal_starts::<GUIDE>(starts, guide, last, weights, factor);
         if total >> UNIT_BITS <= ONE_FIXED {
             break;
         }
@@ -333,7 +336,7 @@ fn write_starts<const GUIDE: bool, W: Weights + ?Sized>(
     // A clamp may bind only when a positive weight scales below one code point (x ↦ x · F
     // is monotone, so the smallest one tells).
     if summary.least * factor < ONE_CODE_POINT {
-        clamp_starts::<GUIDE, W>(starts, guide, last, weights, factor);
+        clamp_starts::<GUIDE>(starts, guide, last, weights, factor);
     }
     // Bins past the last positive one start at 2³², stored as 2³² − 1; never read.
     starts[last + 1..].fill(u32::MAX);
@@ -350,11 +353,11 @@ fn units(w: f64, factor: f64) -> u64 {
 /// The start pass over bins `0 ..= last`: `starts[i] = ⌊E_i / 2²⁰⌋` (mod 2³²; below 2³²
 /// unless a clamp is needed, see [`clamp_starts`], which then rewrites them), and the guide of
 /// those starts. Returns `E` over those bins.
-fn write_ideal_starts<const GUIDE: bool, W: Weights + ?Sized>(
+fn write_ideal_starts<const GUIDE: bool>(
     starts: &mut [u32],
     guide: &mut [u32],
     last: usize,
-    weights: &W,
+    weights: &dyn Weights,
     factor: f64,
 ) -> u64 {
     let n = starts.len();
@@ -404,11 +407,11 @@ fn write_ideal_starts<const GUIDE: bool, W: Weights + ?Sized>(
 /// each positive bin raises `ideal` by at least one, so `ideal_j − j` never falls, and the
 /// last positive bin starts below 2³², so with one code point per remaining positive bin
 /// `ideal_j ≤ 2³² − (P − j)`.
-fn clamp_starts<const GUIDE: bool, W: Weights + ?Sized>(
+fn clamp_starts<const GUIDE: bool>(
     starts: &mut [u32],
     guide: &mut [u32],
     last: usize,
-    weights: &W,
+    weights: &dyn Weights,
     factor: f64,
 ) {
     let n = starts.len();

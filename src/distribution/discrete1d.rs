@@ -361,6 +361,6 @@ fn build_into<S: CdfStorage + ?Sized>(
     let summary = build::summarise_f32("weights", weights)?;
     let n = weights.len();
     let words = words_for(storage, storage_words(n))?;
-    build::write_table(words, weights, &summary);
+    build::write_table(words, &weights, &summary);
     Ok((summary.sum, table::Header::read(words, n)))
 }

@@ -83,7 +83,7 @@ impl Grid for F32Grid<'_> {
         let weights = self.row(row);
         match build::summary_f32(weights) {
             Some(summary) => {
-                build::write_table(table, weights, &summary);
+                build::write_table(table, &weights, &summary);
                 summary.sum
             }
             None => {
