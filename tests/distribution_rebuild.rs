@@ -104,3 +104,15 @@ fn a_bad_row_rebuild_is_an_error_and_changes_nothing() {
     ));
     assert_eq!(d.into_storage(), before);
 }
+
+/// A fuzzer finding: a pixel lit only by the smallest subnormal red (its luminance, 3·10⁻⁴⁶,
+/// rounds to 0 in f32) must still make a map, and be the pixel sampled.
+#[test]
+fn a_pixel_with_a_luminance_below_the_smallest_f32_stays_reachable() {
+    let mut rgb = vec![[0.0f32; 3]; 6 * 4];
+    rgb[0] = [f32::from_bits(1), 0.0, 0.0];
+    let env = EnvMap::from_rgb(6, 4, &rgb).unwrap();
+    let s = env.sample_bits(glam::UVec2::new(0x1234_5678, 0x9ABC_DEF0));
+    assert_eq!(s.pixel, glam::UVec2::ZERO);
+    assert!(s.pdf > 0.0);
+}

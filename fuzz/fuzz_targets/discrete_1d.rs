@@ -102,7 +102,14 @@ fn check_verdict<S: vzorek::distribution::CdfStorage>(
 /// Every bin: positive weight ⇔ positive pmf, the code points tile [0, 2³²) exactly, each
 /// bin's first and last code point sample it, and the pmf tracks weight / sum.
 fn check_table<S: vzorek::distribution::CdfStorage + ?Sized>(d: &Discrete1D<S>, weights: &[f32]) {
-    let sum: f64 = weights.iter().map(|&w| f64::from(w)).sum();
+    // `weight_sum` is the f64 sum over eight interleaved lanes (weight i in lane i mod 8),
+    // the lanes added pairwise.
+    let mut lanes = [0.0f64; 8];
+    for (i, &w) in weights.iter().enumerate() {
+        lanes[i % 8] += f64::from(w);
+    }
+    let sum = ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3]))
+        + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
     assert_eq!(d.weight_sum(), sum);
     let positives = weights.iter().filter(|&&w| w > 0.0).count() as f64;
     let mut start = 0u64;

@@ -211,7 +211,9 @@ impl<S: CdfStorage> EnvMapInner<S> {
     }
 
     /// Builds from linear RGB pixels (row-major); the weight is the Rec. 709 luminance
-    /// `0.2126 R + 0.7152 G + 0.0722 B`, computed in `f64` and rounded to `f32`. A bad channel is reported as
+    /// `0.2126 R + 0.7152 G + 0.0722 B`, computed in `f64` and rounded to `f32` (a positive
+    /// luminance below the smallest `f32` becomes it, so every lit pixel stays reachable). A
+    /// bad channel is reported as
     /// `pixels[index]` with its value.
     pub fn from_rgb_in(
         width: usize,

@@ -95,7 +95,8 @@ impl Grid for F32Grid<'_> {
 }
 
 /// Row-major linear RGB pixels (validated by the caller), weighted by their Rec. 709
-/// luminance `Y = 0.2126 R + 0.7152 G + 0.0722 B`, computed in `f64` and rounded to `f32`.
+/// luminance `Y = 0.2126 R + 0.7152 G + 0.0722 B`, computed in `f64` and rounded to `f32`
+/// (up to the smallest positive `f32` when it would round to 0).
 pub(crate) struct RgbGrid<'a> {
     pub pixels: &'a [[f32; 3]],
     pub columns: usize,
@@ -114,7 +115,10 @@ impl Grid for RgbGrid<'_> {
         let luminance = &mut table[columns..2 * columns];
         for (slot, &[r, g, b]) in luminance.iter_mut().zip(pixels) {
             let y = LUMINANCE[0] * r as f64 + LUMINANCE[1] * g as f64 + LUMINANCE[2] * b as f64;
-            *slot = (y as f32).to_bits();
+            // A positive luminance below the smallest f32 stays positive (the pixel stays
+            // reachable): it becomes that smallest f32.
+            let bits = (y as f32).to_bits();
+            *slot = bits | (bits == 0 && y > 0.0) as u32;
         }
         match build::summary_f32(&*luminance) {
             Some(summary) => {
