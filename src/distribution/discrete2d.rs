@@ -531,6 +531,7 @@ fn write_grid_into<S: CdfStorage + ?Sized, G: Grid>(
         needed: usize::MAX,
         capacity: 0,
     })?;
-    let words = words_for(storage, needed)?;
+    // Exactly the words the tables use: a larger buffer's tail is not a further row.
+    let words = &mut words_for(storage, needed)?[..needed];
     grid::write_grid(words, grid, rows, 0..rows, row_factor)
 }
