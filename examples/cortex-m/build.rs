@@ -44,6 +44,10 @@ fn write_stored_vectors(out: &std::path::Path) {
     let mut names: Vec<&str> = Vec::new();
     let (mut name_index, mut bits) = (String::new(), String::new());
     let (mut first_line, mut count) = (0, 0);
+    // Feature `microfacet-part`: only the values from the first `microfacet.` name on (the
+    // golden crate's `Part::Microfacet`); otherwise only those before it (`Part::Core`).
+    let microfacet_part = env::var_os("CARGO_FEATURE_MICROFACET_PART").is_some();
+    let mut in_microfacet = false;
     for (i, line) in text.lines().enumerate() {
         let line = line.trim();
         if line.is_empty() || line.starts_with('#') {
@@ -59,6 +63,10 @@ fn write_stored_vectors(out: &std::path::Path) {
             Some((name, value))
         });
         let (name, value) = parsed.unwrap_or_else(|| panic!("vectors.txt:{}: `{line}`", i + 1));
+        in_microfacet |= name.starts_with("microfacet.");
+        if in_microfacet != microfacet_part {
+            continue;
+        }
         let index = names.iter().position(|&n| n == name).unwrap_or_else(|| {
             names.push(name);
             names.len() - 1

@@ -116,7 +116,7 @@ fn parse_line(line: usize, text: &str) -> Result<(usize, &str, u32), CheckError<
 /// assert!(vzorek_golden::check("").is_err());
 /// ```
 pub fn check(expected: &str) -> Result<usize, CheckError<'_>> {
-    compare(stored_values(expected))
+    compare(stored_values(expected), None)
 }
 
 /// [`check`] for stored values already parsed (e.g. compiled into a table, as the Cortex-M
@@ -132,15 +132,25 @@ pub fn check(expected: &str) -> Result<usize, CheckError<'_>> {
 pub fn check_values<'a>(
     stored: impl IntoIterator<Item = (usize, &'a str, u32)>,
 ) -> Result<usize, CheckError<'a>> {
-    compare(stored.into_iter().map(Ok))
+    compare(stored.into_iter().map(Ok), None)
+}
+
+/// [`check_values`] for one [`crate::Part`] of the values, against the stored values of that
+/// part only.
+pub fn check_values_of<'a>(
+    part: crate::Part,
+    stored: impl IntoIterator<Item = (usize, &'a str, u32)>,
+) -> Result<usize, CheckError<'a>> {
+    compare(stored.into_iter().map(Ok), Some(part))
 }
 
 fn compare<'a>(
     mut stored: impl Iterator<Item = Result<(usize, &'a str, u32), CheckError<'a>>>,
+    part: Option<crate::Part>,
 ) -> Result<usize, CheckError<'a>> {
     let mut first_error = None;
     let mut index = 0;
-    crate::for_each_value(|name, actual| {
+    let mut each = |name: &'static str, actual: u32| {
         if first_error.is_none() {
             first_error = match stored.next() {
                 None => Some(CheckError::Missing {
@@ -163,7 +173,11 @@ fn compare<'a>(
             };
         }
         index += 1;
-    });
+    };
+    match part {
+        None => crate::for_each_value(&mut each),
+        Some(part) => crate::for_each_value_of(part, &mut each),
+    }
     if let Some(error) = first_error {
         return Err(error);
     }
