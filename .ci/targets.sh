@@ -121,11 +121,14 @@ step "wasm32 (Node): golden vectors, and the C-ABI exports replayed from JS"
 build_wasm vzorek_golden.wasm "$wasm_dir/target" --features golden
 node "$wasm_dir/check-golden.mjs" "$root/target/targets/vzorek_golden.wasm"
 
-step "wasm32: the small module (Halton, Discrete1D, cosine hemisphere) within 10 KB"
+# 12 KB: the streaming table build of issue #23 (exact integer prefix sums, a fast path and
+# a clamp path, the guide written in the same pass) is 2.9 KB larger than the sequential f64
+# build it replaced (8.2 KB → 11.2 KB for this module).
+step "wasm32: the small module (Halton, Discrete1D, cosine hemisphere) within 12 KB"
 build_wasm vzorek.wasm "$wasm_dir/target"
 wasm_size=$(wc -c <"$root/target/targets/vzorek.wasm")
 echo "vzorek.wasm: $wasm_size bytes"
-[ "$wasm_size" -le 10240 ] || { echo "vzorek.wasm exceeds its 10 KB budget" >&2; exit 1; }
+[ "$wasm_size" -le 12288 ] || { echo "vzorek.wasm exceeds its 12 KB budget" >&2; exit 1; }
 node -e '
   const m = new WebAssembly.Module(require("fs").readFileSync(process.argv[1]));
   const imports = WebAssembly.Module.imports(m);
@@ -148,6 +151,10 @@ for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
   # check's. The timeout turns a hang (e.g. a HardFault loop) into a failure.
   (cd "$root/examples/cortex-m" &&
     timeout 600 cargo run --release --target "$target" --bin vzorek-cortex-m)
+  # The microfacet part (GGX, rough conductor, spherical warps) in an image of its own: the
+  # micro:bit's flash holds one part's code and table at a time.
+  (cd "$root/examples/cortex-m" &&
+    timeout 600 cargo run --release --target "$target" --bin vzorek-cortex-m --features microfacet-part)
 done
 if $long; then
   step "Cortex-M with other code generation: opt-level s (both), dev profile (M4F only)"
