@@ -69,7 +69,9 @@ const fn scale(x: u32, n: u32) -> u32 {
 /// `w_j = (M·v_j + ⌊u_j·B'/2³²⌋) mod B'` with `u_j = t_{j+1} ⊕ (t_{j+1} >> 16)`; the
 /// scrambled digit string is the digit reversal of each `w_j`, blocks in order, read as the
 /// integer `N < b^K`; the result is the midpoint of its cell, `⌊(2N + 1)·2³¹ / b^K⌋`, which
-/// lies strictly inside `[N/b^K, (N+1)/b^K)` (cells hold at least two fractions). Digits past
+/// lies strictly inside `[N/b^K, (N+1)/b^K)` when cells hold at least two fractions
+/// (`b^K ≤ 2³¹`, every base up to 2³¹); for a base above 2³¹ (`K = 1`, cells of one or two
+/// fractions) it is the middle one of the fractions `⌈N·2³²/b⌉ … ⌈(N+1)·2³²/b⌉ − 1`. Digits past
 /// the `K`-th do not change the value. Base 2 is `x ↦ x ⊕ hash` of the bit reversal, bases 0 and
 /// 1 give 0.
 ///
@@ -196,7 +198,7 @@ fn affine_in_base(base: u32, digits: u32, block: u32, table: &[u8], index: u64, 
     if rest != 0 {
         step(&mut low, base.pow(rest), block - rest);
     }
-    (((2 * numerator as u64 + 1) << 31) / cell_count) as u32
+    place_in_cell(numerator as u64, cell_count)
 }
 
 /// [`affine_in_base`] with blocks of one digit for a base only known at run time: the same
@@ -237,7 +239,20 @@ fn affine_in_runtime_base(base: u32, index: u64, seed: u32) -> u32 {
         };
         numerator = numerator * base as u64 + scrambled as u64;
     }
-    (((2 * numerator + 1) << 31) / cell_count) as u32
+    place_in_cell(numerator, cell_count)
+}
+
+/// The midpoint of cell `n` of `cells` in 0.32 fixed point (see [`radical_inverse_affine`]).
+#[inline(always)]
+fn place_in_cell(n: u64, cells: u64) -> u32 {
+    if cells <= 1 << 31 {
+        (((2 * n + 1) << 31) / cells) as u32
+    } else {
+        // Fewer than two fractions per cell: the midpoint could round below the cell.
+        let first = (n << 32).div_ceil(cells);
+        let end = ((n + 1) << 32).div_ceil(cells);
+        (first + (end - first - 1) / 2) as u32
+    }
 }
 
 /// `M = m₀ + b·⌊rotl(seed, 16)·(B/b)/2³²⌋` with `m₀ = 1 + ⌊seed·(b−1)/2³²⌋`; for a composite
@@ -282,6 +297,33 @@ const fn greatest_common_divisor(mut a: u32, mut b: u32) -> u32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn values_stay_in_their_cell_for_bases_above_two_to_the_31() {
+        // Fuzzer finding: with b = 3593077564 (K = 1, 1.2 fractions per cell) the midpoint
+        // formula put index 14123287388461749773 into the cell of its neighbour.
+        for base in [3_593_077_564u32, (1 << 31) + 1, u32::MAX] {
+            for index in [
+                0u64,
+                1,
+                14_123_287_388_461_749_772,
+                14_123_287_388_461_749_773,
+            ] {
+                for seed in [0u32, u32::MAX] {
+                    let x = radical_inverse_affine(base, index, seed);
+                    let cell = (x as u64 * base as u64) >> 32;
+                    let multiplier = block_multiplier(base, base, seed) as u64;
+                    let mut state = seed
+                        .wrapping_mul(LCG_MULTIPLIER)
+                        .wrapping_add(LCG_INCREMENT);
+                    state ^= state >> 16;
+                    let expected = (multiplier * (index % base as u64) + scale(state, base) as u64)
+                        % base as u64;
+                    assert_eq!(cell, expected, "base {base} index {index} seed {seed}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn the_runtime_base_path_equals_the_literal_one() {
