@@ -1,5 +1,6 @@
 //! Warps from the unit interval and square to disks, hemispheres, spheres, cones, triangles
-//! and lobes, and the analytic 1D/2D densities a renderer meets next.
+//! and lobes, the solid angles of spherical triangles and rectangles, and the analytic 1D/2D
+//! densities a renderer meets next.
 //!
 //! Every warp is a trio, side by side in one file: `sample_X(u)` maps a point of the unit
 //! interval or square to the domain, `pdf_X(x)` is the density of the result in the measure the caller
@@ -14,6 +15,8 @@
 //! | [`cone`] | [`sample_uniform_cone`] | solid angle |
 //! | [`phong_lobe`] | [`sample_phong_lobe`] | solid angle |
 //! | [`triangle`] | [`sample_uniform_triangle`] | area of the reference triangle |
+//! | [`spherical_triangle`] | [`sample_spherical_triangle`] (Arvo 1995) | solid angle, `1/Ω` |
+//! | [`spherical_rectangle`] | [`sample_spherical_rectangle`] (Ureña et al. 2013) | solid angle, `1/Ω` |
 //! | [`henyey_greenstein`] | [`sample_henyey_greenstein`] (phase function about `+z`) | solid angle |
 //! | [`von_mises_fisher`] | [`sample_von_mises_fisher`] (spherical Gaussian about `+z`) | solid angle |
 //! | [`linear`] | [`sample_linear`] on `[0, 1]`, [`sample_bilinear`] on `[0, 1]²` | length, area |
@@ -75,6 +78,8 @@ mod parameter;
 pub mod phong_lobe;
 pub mod smoothstep;
 pub mod sphere;
+pub mod spherical_rectangle;
+pub mod spherical_triangle;
 pub mod tent;
 pub mod triangle;
 pub mod von_mises_fisher;
@@ -109,6 +114,16 @@ pub use parameter::{BOUND_MAX, SCALE_MAX, SCALE_MIN};
 pub use phong_lobe::{PHONG_EXPONENT_MAX, invert_phong_lobe, pdf_phong_lobe, sample_phong_lobe};
 pub use smoothstep::{invert_smoothstep, pdf_smoothstep, sample_smoothstep};
 pub use sphere::{invert_uniform_sphere, pdf_uniform_sphere, sample_uniform_sphere};
+pub use spherical_rectangle::{
+    SPHERICAL_RECTANGLE_MAX_SOLID_ANGLE, SPHERICAL_RECTANGLE_MIN_SOLID_ANGLE,
+    SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE, invert_spherical_rectangle,
+    pdf_spherical_rectangle, sample_spherical_rectangle,
+};
+pub use spherical_triangle::{
+    SPHERICAL_TRIANGLE_MAX_SOLID_ANGLE, SPHERICAL_TRIANGLE_MIN_SOLID_ANGLE, SphericalSample,
+    invert_spherical_triangle, pdf_spherical_triangle, sample_spherical_triangle,
+    spherical_triangle_solid_angle,
+};
 pub use tent::{invert_tent, pdf_tent, sample_tent};
 pub use triangle::{invert_uniform_triangle, pdf_uniform_triangle, sample_uniform_triangle};
 pub use von_mises_fisher::{
