@@ -266,11 +266,21 @@ impl RejectionSampler {
         })
     }
 
-    /// Proposes `x = a + (b − a)u₁` and accepts it when `u₂ · bound ≤ p(x)`, at most
-    /// `max_tries` times; `None` if none was accepted.
+    /// Proposes `x = a + (b − a)u₁` and accepts it with probability exactly
+    /// `min(p(x) / bound, 1)`, at most `max_tries` times; `None` if none was accepted.
+    ///
+    /// The acceptance test is `u₂ < p(x) / bound` with `u₂` a uniform real in [0, 1) whose
+    /// binary digits are drawn 32 at a time only as far as the comparison needs them, and
+    /// `p / bound` compared exactly as the rational `m_p·2^(e_p) / (m_b·2^(e_b))` of the two
+    /// `f32`s' integer mantissas (no division is rounded). The first 32 bits decide unless
+    /// they equal those of `p / bound` (probability 2⁻³²); a proposal still undecided after
+    /// 8 rounds (probability 2⁻²⁵⁶) is rejected. So `p(x) = 0` is never accepted and
+    /// `p = bound/3` is accepted with probability 1/3 (a comparison `u₂ · bound ≤ p` with a
+    /// 24-bit `u₂` accepts with probability `(⌊2²⁴ p/bound⌋ + 1)/2²⁴`: 2⁻²⁴ where p = 0).
+    /// Each round takes one [`RandomBits::next_bits`].
     ///
     /// A `density` above `bound` somewhere makes the samples follow `min(p, bound)` instead
-    /// of `p`; a NaN density rejects.
+    /// of `p`; a NaN or negative density rejects.
     ///
     /// ```
     /// use vzorek::{continuous::RejectionSampler, rng::Pcg32};
@@ -290,8 +300,7 @@ impl RejectionSampler {
         let width = self.b - self.a;
         for tries in 1..=self.max_tries {
             let x = (self.a + width * rng.next_unit_f32()).min(self.b);
-            let height = rng.next_unit_f32() * self.bound;
-            if height <= density(x) {
+            if accept_below_ratio(rng, density(x), self.bound) {
                 return Some(RejectionSample { x, tries });
             }
         }
@@ -321,6 +330,68 @@ impl RejectionSampler {
     pub fn max_tries(&self) -> u32 {
         self.max_tries
     }
+}
+
+/// The integer mantissa and exponent of a positive finite `f32`: `v = m · 2^e`, `m < 2²⁴`.
+fn mantissa_exponent(v: f32) -> (u128, i32) {
+    let bits = v.to_bits();
+    let exponent = ((bits >> 23) & 0xFF) as i32;
+    let fraction = (bits & 0x7F_FFFF) as u128;
+    if exponent == 0 {
+        (fraction, -126 - 23)
+    } else {
+        (fraction | 0x80_0000, exponent - 127 - 23)
+    }
+}
+
+/// Whether a uniform real `U ∈ [0, 1)`, drawn 32 bits at a time from `rng`, is below
+/// `p / bound` (`bound` positive and finite), decided exactly: with `p / bound = N / (D·2^k)`
+/// in integers, each round compares the next 32 bits of `U` with the integer part of
+/// `2³² · N / (D·2^k)` and goes on with the fractional part only on a tie.
+fn accept_below_ratio<R: RandomBits + ?Sized>(rng: &mut R, p: f32, bound: f32) -> bool {
+    if p.is_nan() || p <= 0.0 {
+        return false;
+    }
+    if p >= bound {
+        return true;
+    }
+    let (mp, ep) = mantissa_exponent(p);
+    let (denominator, eb) = mantissa_exponent(bound);
+    // p / bound = mp · 2^(ep − eb) / denominator < 1, so the shifted numerator stays below
+    // denominator < 2²⁴ when ep ≥ eb.
+    let shift = ep - eb;
+    let (mut numerator, mut k) = if shift >= 0 {
+        (mp << shift, 0u32)
+    } else {
+        (mp, (-shift) as u32)
+    };
+    for _ in 0..8 {
+        let bits = rng.next_bits() as u128;
+        // 2³² · N / (D · 2^k): integer part and remainder, the remainder over D · 2^(k−32).
+        let (whole, rest) = if k >= 32 {
+            k -= 32;
+            // N < D·2^k' with D < 2²⁴: once k' ≥ 24 + 32 the integer part is certainly 0.
+            if k >= 80 {
+                (0, numerator)
+            } else {
+                let scaled = denominator << k;
+                (numerator / scaled, numerator % scaled)
+            }
+        } else {
+            let scaled = numerator << (32 - k);
+            k = 0;
+            (scaled / denominator, scaled % denominator)
+        };
+        if bits != whole {
+            return bits < whole;
+        }
+        numerator = rest;
+        if numerator == 0 {
+            // U's remaining digits are ≥ 0 = the ratio's: U ≥ p / bound.
+            return false;
+        }
+    }
+    false
 }
 
 /// Counts accepted samples and proposals, to measure a [`RejectionSampler`]'s efficiency.

@@ -1,7 +1,7 @@
 //! CDF inversion and rejection sampling: accuracy, bounds, efficiency, and χ² fits.
 
 use vzorek::continuous::{CdfInversion, RejectionSampler, RejectionTally};
-use vzorek::rng::Pcg32;
+use vzorek::rng::{Pcg32, RandomBits};
 
 fn exponential_cdf(x: f64) -> f64 {
     1.0 - libm::exp(-x)
@@ -95,17 +95,81 @@ fn inversion_of_a_degenerate_cdf_is_finite_and_reported_unconverged() {
     );
 }
 
+/// Replays fixed words, then zeros: a source whose 24-bit heights can be exactly 0.
+struct Words(Vec<u32>, usize);
+
+impl RandomBits for Words {
+    fn next_bits(&mut self) -> u32 {
+        let word = self.0.get(self.1).copied().unwrap_or(0);
+        self.1 += 1;
+        word
+    }
+}
+
 #[test]
-fn rejection_accepts_below_the_density_and_reports_tries() {
-    let sampler = RejectionSampler::new(0.0, 1.0, 1.0, 1_000).unwrap();
+fn rejection_never_accepts_where_the_density_is_zero() {
+    // The review's witness: Pcg32::new(75_848_062, 0) gave a height of exactly 0 on the first
+    // proposal, and `0 <= p(x) = 0` accepted x ≈ 0.1127 for p ≡ 0.
+    let sampler = RejectionSampler::new(0.0, 1.0, 1.0, 1).unwrap();
+    assert_eq!(
+        sampler.sample(&mut Pcg32::new(75_848_062, 0), |_| 0.0),
+        None
+    );
+    // Every word 0: the proposal is x = 0 and every height bit is 0, where p is 0.
+    let many = RejectionSampler::new(0.0, 1.0, 1.0, 1_000).unwrap();
+    let zero = |x: f32| if x < 0.5 { 0.0 } else { 1.0 };
+    assert_eq!(many.sample(&mut Words(vec![], 0), zero), None);
+    // With a real generator every accepted sample lies where p > 0.
     let mut rng = Pcg32::new(11, 0);
-    // Density 0 on [0, 0.5): every accepted sample must be in [0.5, 1].
     for _ in 0..10_000 {
-        let s = sampler
-            .sample(&mut rng, |x| if x < 0.5 { 0.0 } else { 1.0 })
-            .unwrap();
+        let s = many.sample(&mut rng, zero).unwrap();
         assert!(s.x >= 0.5 && s.tries >= 1);
     }
+}
+
+#[test]
+fn rejection_accepts_with_probability_exactly_p_over_bound() {
+    // p / bound = 1/3 = 0.0101…₂: the first 32 bits of U decide unless they equal
+    // ⌊2³²/3⌋ = 0x5555_5555; then the next 32 bits are compared with 0x5555_5555 again.
+    let sampler = RejectionSampler::new(0.0, 1.0, 3.0, 1).unwrap();
+    let accepts = |words: &[u32]| {
+        // Word 0 is the proposal; the rest are the bits of the height U.
+        let mut all = vec![0u32];
+        all.extend_from_slice(words);
+        sampler.sample(&mut Words(all, 0), |_| 1.0).is_some()
+    };
+    assert!(accepts(&[0x5555_5554]));
+    assert!(!accepts(&[0x5555_5556]));
+    assert!(accepts(&[0x5555_5555, 0x5555_5554]));
+    assert!(!accepts(&[0x5555_5555, 0x5555_5556]));
+    assert!(accepts(&[0x5555_5555, 0x5555_5555, 0x0000_0000]));
+    // A density 2⁻³⁰ of the bound is accepted for exactly the heights below 2⁻³⁰: the first
+    // word 0, 1 or 2 (and 3 never), however the following bits fall.
+    let tiny = RejectionSampler::new(0.0, 1.0, 1.0, 1).unwrap();
+    let tiny_accepts = |first: u32| {
+        let words = vec![0, first, u32::MAX];
+        tiny.sample(&mut Words(words, 0), |_| 1.0 / 1_073_741_824.0)
+            .is_some()
+    };
+    assert!(tiny_accepts(0) && tiny_accepts(3) && !tiny_accepts(4));
+    // A density below 2⁻³² of the bound needs more than the first word: accepted only when
+    // the first word is 0 and the second is below 2³²·(p/bound·2³²).
+    let tinier = |words: Vec<u32>| {
+        tiny.sample(&mut Words(words, 0), |_| 2f32.powi(-40))
+            .is_some()
+    };
+    assert!(tinier(vec![0, 0, 0x00FF_FFFF]));
+    assert!(!tinier(vec![0, 0, 0x0100_0000]));
+    assert!(!tinier(vec![0, 1, 0]));
+    // Over 10⁶ proposals of a real generator, the acceptance rate of p/bound = 1/3 is 1/3
+    // within 5 standard errors (α ≈ 6·10⁻⁷).
+    let mut rng = Pcg32::new(19, 0);
+    let n = 1_000_000u32;
+    let hits = (0..n)
+        .filter(|_| sampler.sample(&mut rng, |_| 1.0).is_some())
+        .count() as f64;
+    let sigma = (n as f64 * (1.0 / 3.0) * (2.0 / 3.0)).sqrt();
+    assert!((hits - n as f64 / 3.0).abs() < 5.0 * sigma, "{hits}");
 }
 
 #[test]
