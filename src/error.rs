@@ -89,6 +89,18 @@ pub enum Error {
         /// ρ_s in that channel.
         specular: f32,
     },
+    /// `what[index]` holds `count` samples where an estimate needs at least `needed` (a
+    /// stratum with one sample has no sample variance).
+    TooFewSamples {
+        /// The argument, e.g. `"stratum"`.
+        what: &'static str,
+        /// Position of the offending element.
+        index: usize,
+        /// How many samples it holds.
+        count: u64,
+        /// How many the estimate needs.
+        needed: u64,
+    },
     /// An argument is invalid for a reason the other variants do not cover.
     Invalid {
         /// The argument.
@@ -129,6 +141,15 @@ impl fmt::Display for Error {
                 min,
                 max,
             } => write!(f, "{what}[{index}] = {value} is outside [{min}, {max}]"),
+            Error::TooFewSamples {
+                what,
+                index,
+                count,
+                needed,
+            } => write!(
+                f,
+                "{what}[{index}] holds {count} samples, at least {needed} are needed"
+            ),
             Error::EnergyNotConserved {
                 channel,
                 diffuse,

@@ -1,9 +1,10 @@
 //! Estimators: Welford statistics, stratified vs plain MC, control variates, MIS weights.
 
 use proptest::prelude::*;
+use vzorek::Error;
 use vzorek::estimate::{
     ControlVariate, RunningStats, balance_heuristic, balance_heuristic_n, importance_weight,
-    monte_carlo, power_heuristic, power_heuristic_n, stratified,
+    power_heuristic, power_heuristic_n, stratified, stratified_value,
 };
 use vzorek::rng::Pcg32;
 
@@ -94,7 +95,7 @@ fn mc_and_stratified_variance(
             })
             .collect();
         mc.push(plain.mean());
-        strat.push(stratified(&cells).unwrap().value);
+        strat.push(stratified_value(&cells).unwrap());
     }
     (mc.variance(), strat.variance())
 }
@@ -132,8 +133,54 @@ fn stratified_estimator_combines_strata_by_volume() {
     assert!((est.value - (0.25 * 2.0 + 0.75 * 12.0)).abs() < 1e-12);
     let var = 0.25f64.powi(2) * 2.0 / 2.0 + 0.75f64.powi(2) * 8.0 / 2.0;
     assert!((est.standard_error - var.sqrt()).abs() < 1e-12);
-    assert!(stratified(&[]).is_none());
-    assert!(stratified(&[(1.0, RunningStats::new())]).is_none());
+    assert_eq!(stratified(&[]), Err(Error::Empty { what: "strata" }));
+    assert_eq!(
+        stratified(&[(1.0, RunningStats::new())]),
+        Err(Error::TooFewSamples {
+            what: "stratum",
+            index: 0,
+            count: 0,
+            needed: 2
+        })
+    );
+}
+
+#[test]
+fn stratified_refuses_a_standard_error_when_a_stratum_holds_one_sample() {
+    // Strata of one sample have no sample variance; summing them as 0 reported a standard
+    // error too small. Here 15 strata of 4 samples and one stratum of 1: the naive error
+    // leaves out the lone stratum's share (the review's case). It must be an error naming
+    // stratum 15, while the value alone stays available.
+    let mut rng = Pcg32::from_seed(77);
+    let mut strata: Vec<(f64, RunningStats)> = (0..15)
+        .map(|k| {
+            let stats: RunningStats = (0..4)
+                .map(|_| ((k as f64 + rng.next_f64()) / 16.0).powi(2))
+                .collect();
+            (1.0 / 16.0, stats)
+        })
+        .collect();
+    strata.push((1.0 / 16.0, [0.9].into_iter().collect()));
+    assert_eq!(
+        stratified(&strata),
+        Err(Error::TooFewSamples {
+            what: "stratum",
+            index: 15,
+            count: 1,
+            needed: 2
+        })
+    );
+    let value = stratified_value(&strata).unwrap();
+    assert!((value - 1.0 / 3.0).abs() < 0.02, "{value}");
+    assert_eq!(
+        stratified_value(&[(1.0, RunningStats::new())]),
+        Err(Error::TooFewSamples {
+            what: "stratum",
+            index: 0,
+            count: 0,
+            needed: 1
+        })
+    );
 }
 
 #[test]
@@ -263,24 +310,72 @@ fn mis_weights_never_return_nan_for_any_input() {
     }
 }
 
-#[test]
-fn mis_with_the_power_heuristic_is_unbiased() {
-    // ∫₀¹ f with f(x) = 3x², two techniques: uniform (p = 1) and linear (p = 2x, x = √u),
-    // one sample each, weighted by the power heuristic. 200 000 fixed-seed samples; the
-    // estimate must be within 4 standard errors of 1 (a missing weight would give ~2).
+/// `∫₀¹ w(x) f(x) dx` by Simpson's rule on 20 000 intervals (exact to ~1e-15 here).
+fn simpson(g: impl Fn(f64) -> f64) -> f64 {
+    let n = 20_000;
+    let h = 1.0 / n as f64;
+    let mut sum = g(0.0) + g(1.0);
+    for i in 1..n {
+        sum += g(i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+    }
+    sum * h / 3.0
+}
+
+/// One-sample-each MIS of `∫₀¹ 3x² dx = 1` with a uniform technique (p_u = 1) and a linear
+/// one (p_l = 2x, x = √u), weighted by `weight(p_chosen, p_other)`: the two techniques'
+/// contributions, as running statistics over `n` fixed-seed samples.
+fn mis_contributions(weight: impl Fn(f32, f32) -> f32, n: usize) -> (RunningStats, RunningStats) {
     let mut rng = Pcg32::from_seed(21);
     let f = |x: f64| 3.0 * x * x;
-    let est = monte_carlo((0..200_000).map(|_| {
+    let (pu, pl) = (|_x: f64| 1.0, |x: f64| 2.0 * x);
+    let (mut uniform, mut linear) = (RunningStats::new(), RunningStats::new());
+    for _ in 0..n {
         let xu = rng.next_f64();
         let xl = rng.next_f64().sqrt();
-        let (pu, pl) = (|_x: f64| 1.0, |x: f64| 2.0 * x);
-        let wu = power_heuristic(pu(xu) as f32, pl(xu) as f32) as f64;
-        let wl = power_heuristic(pl(xl) as f32, pu(xl) as f32) as f64;
-        wu * importance_weight(f(xu), pu(xu)) + wl * importance_weight(f(xl), pl(xl))
-    }));
+        let wu = weight(pu(xu) as f32, pl(xu) as f32) as f64;
+        let wl = weight(pl(xl) as f32, pu(xl) as f32) as f64;
+        uniform.push(wu * importance_weight(f(xu), pu(xu)));
+        linear.push(wl * importance_weight(f(xl), pl(xl)));
+    }
+    (uniform, linear)
+}
+
+#[test]
+fn mis_with_the_power_heuristic_splits_the_integral_as_its_weights_say() {
+    // Any weights that sum to one give an unbiased total, so the total alone cannot tell the
+    // power heuristic from another: the share of each technique can. With
+    // w_u = p_u²/(p_u² + p_l²), the uniform technique's expected contribution is
+    // ∫ 3x² /(1 + 4x²) dx = 3(¼ − atan(2)/8) = 0.33482 and the linear one's the rest
+    // (balance weights would give 3(ln 3)/8 = 0.41198). 200 000 fixed-seed samples; each
+    // share and the total within 4 standard errors (α ≈ 6·10⁻⁵ each).
+    let f = |x: f64| 3.0 * x * x;
+    let power_share = simpson(|x| f(x) / (1.0 + 4.0 * x * x));
+    assert!((power_share - 3.0 * (0.25 - 2f64.atan() / 8.0)).abs() < 1e-12);
+    let (uniform, linear) = mis_contributions(power_heuristic, 200_000);
+    let total = uniform.mean() + linear.mean();
+    let total_se = (uniform.standard_error().powi(2) + linear.standard_error().powi(2)).sqrt();
     assert!(
-        (est.value - 1.0).abs() < 4.0 * est.standard_error,
-        "{est:?}"
+        (total - 1.0).abs() < 4.0 * total_se,
+        "total {total} ± {total_se}"
+    );
+    for (name, stats, expected) in [
+        ("uniform", &uniform, power_share),
+        ("linear", &linear, 1.0 - power_share),
+    ] {
+        assert!(
+            (stats.mean() - expected).abs() < 4.0 * stats.standard_error(),
+            "{name}: {} ± {} vs {expected}",
+            stats.mean(),
+            stats.standard_error()
+        );
+    }
+    // The check tells weights apart: the balance heuristic's uniform share sits hundreds of
+    // standard errors away from the power heuristic's.
+    let (balance_uniform, _) = mis_contributions(balance_heuristic, 200_000);
+    let miss = (balance_uniform.mean() - power_share).abs() / balance_uniform.standard_error();
+    assert!(
+        miss > 50.0,
+        "balance weights only {miss} standard errors off"
     );
 }
 

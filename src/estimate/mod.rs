@@ -23,4 +23,4 @@ mod stratified;
 pub use control_variate::ControlVariate;
 pub use mis::{balance_heuristic, balance_heuristic_n, power_heuristic, power_heuristic_n};
 pub use running::{Estimate, RunningStats, importance_weight, monte_carlo};
-pub use stratified::stratified;
+pub use stratified::{stratified, stratified_value};
