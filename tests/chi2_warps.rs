@@ -13,7 +13,7 @@ use vzorek::rng::Pcg32;
 use vzorek::warp::*;
 
 /// How many χ² runs in this file are expected to pass (the Šidák test count).
-const PASSING_TESTS: usize = 19;
+const PASSING_TESTS: usize = 23;
 
 fn protocol(seed: u64) -> Chi2Test {
     Chi2Test {
@@ -141,6 +141,95 @@ fn cones_follow_their_pdf() {
             |w| pdf_uniform_cone(w, c),
         );
         assert_passes(&report, &format!("cone cos θ_max = {c}"));
+    }
+}
+
+/// A cap of height `h = 1 − cos θ_max` around +z gridded in `((1 − z)/h, φ/2π)`, with
+/// `1 − z = (x² + y²)/(1 + z)` in `f64`: cells of equal solid angle however small the cap
+/// (`SphericalZone` grids in `z`, which an `f32` cannot resolve below about 0.1°).
+struct SmallCap {
+    height: f64,
+}
+
+impl Domain for SmallCap {
+    type Point = Vec3;
+    fn resolution(&self) -> (usize, usize) {
+        (51, 101)
+    }
+    fn locate(&self, w: Vec3) -> Option<(f64, f64)> {
+        let (x, y, z) = (w.x as f64, w.y as f64, w.z as f64);
+        let length = (x * x + y * y + z * z).sqrt();
+        if length.is_nan() || (length - 1.0).abs() > 1e-5 || z <= 0.0 {
+            return None;
+        }
+        let s = (x * x + y * y) / (length * length) / (1.0 + z / length) / self.height;
+        if s.is_nan() || s > 1.0 + 1e-5 {
+            return None;
+        }
+        let t = y.atan2(x) / std::f64::consts::TAU;
+        Some((s.min(1.0), if t < 0.0 { (t + 1.0).min(1.0) } else { t }))
+    }
+    fn point_at(&self, s: f64, t: f64) -> (Vec3, f64) {
+        let a = s * self.height; // 1 − cos θ
+        let r = (a * (2.0 - a)).max(0.0).sqrt();
+        let (sin, cos) = (std::f64::consts::TAU * t).sin_cos();
+        let w = Vec3::new((r * cos) as f32, (r * sin) as f32, (1.0 - a) as f32);
+        (w, std::f64::consts::TAU * self.height)
+    }
+}
+
+/// The exact cap height of a half-angle in degrees, `2 sin²(θ/2)` in `f64`.
+fn exact_cap_height(degrees: f64) -> f64 {
+    let half = (degrees.to_radians() / 2.0).sin();
+    2.0 * half * half
+}
+
+#[test]
+fn small_caps_given_by_their_height_follow_their_pdf() {
+    // 10⁻⁴°, 0.02°, 0.05° and the Sun's 0.267°: the heights come from the angle in f32,
+    // the domain is the exact cap, so a wrong solid angle shows as a χ² or ∫pdf failure.
+    for (k, degrees) in [1e-4f64, 0.02, 0.05, 0.267].into_iter().enumerate() {
+        let h = cap_height_from_angle((degrees as f32).to_radians());
+        assert!(
+            (h as f64 / exact_cap_height(degrees) - 1.0).abs() < 1e-5,
+            "{degrees}°: height {h} vs {}",
+            exact_cap_height(degrees)
+        );
+        let cap = SmallCap {
+            height: exact_cap_height(degrees),
+        };
+        let report = run(
+            60 + k as u64,
+            &cap,
+            |u| sample_uniform_cap(u, h),
+            |w| pdf_uniform_cap(w, h),
+        );
+        assert_passes(&report, &format!("cap of {degrees}°"));
+    }
+}
+
+#[test]
+fn small_cones_given_by_an_f32_cosine_are_rejected() {
+    // The review's finding, kept as a fixture: with cos θ_max in f32 the 0.05° cone's cap is
+    // 6 % too small (its pdf 6 % too large), and the 10⁻⁴° cone collapses to cos θ_max =
+    // ONE_MINUS_EPSILON, a cap 39 000 times too large in solid angle.
+    for (seed, degrees) in [(70u64, 0.05f64), (71, 1e-4)] {
+        let cos_max = (degrees as f32).to_radians().cos();
+        let cap = SmallCap {
+            height: exact_cap_height(degrees),
+        };
+        let report = run(
+            seed,
+            &cap,
+            |u| sample_uniform_cone(u, cos_max),
+            |w| pdf_uniform_cone(w, cos_max),
+        );
+        assert!(report.verdict.is_err(), "{degrees}°: {:?}", report.verdict);
+        // The density on the axis against the exact cap's 1/(2π h).
+        let ratio = pdf_uniform_cone(Vec3::Z, cos_max) as f64
+            * std::f64::consts::TAU
+            * exact_cap_height(degrees);
+        assert!((ratio - 1.0).abs() > 0.05, "{degrees}°: pdf ratio {ratio}");
     }
 }
 

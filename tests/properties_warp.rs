@@ -104,6 +104,10 @@ fn direction_warps_return_unit_directions_with_positive_pdf_for_every_special_pa
             assert_unit_length(w, 2e-6, "cone");
             assert_positive_density(pdf_uniform_cone(w, parameter), "cone pdf");
             assert_unit_square(invert_uniform_cone(w, parameter), "cone invert");
+            let w = sample_uniform_cap(u, parameter);
+            assert_unit_length(w, 2e-6, "cap");
+            assert_positive_density(pdf_uniform_cap(w, parameter), "cap pdf");
+            assert_unit_square(invert_uniform_cap(w, parameter), "cap invert");
         }
     }
 }
@@ -155,6 +159,8 @@ fn pdfs_and_inverses_accept_every_special_vector() {
             assert_unit_square(invert_phong_lobe(w, parameter), "phong lobe invert");
             assert_density(pdf_uniform_cone(w, parameter), "cone pdf");
             assert_unit_square(invert_uniform_cone(w, parameter), "cone invert");
+            assert_density(pdf_uniform_cap(w, parameter), "cap pdf");
+            assert_unit_square(invert_uniform_cap(w, parameter), "cap invert");
         }
         assert_density(pdf_uniform_triangle(w), "triangle pdf");
         assert_unit_square(invert_uniform_triangle(w), "triangle invert");
@@ -197,6 +203,8 @@ proptest! {
         assert_positive_density(pdf_phong_lobe(w, parameter), "phong lobe");
         let w = sample_uniform_cone(u, parameter);
         assert_positive_density(pdf_uniform_cone(w, parameter), "cone");
+        let w = sample_uniform_cap(u, parameter);
+        assert_positive_density(pdf_uniform_cap(w, parameter), "cap");
     }
 
     #[test]
@@ -248,6 +256,20 @@ proptest! {
         prop_assert!((back.x - u.x).abs() <= 1e-5 && periodic_distance(back.y, u.y) <= 1e-5, "{u}, n = {exponent} -> {back}");
         let back = invert_uniform_cone(sample_uniform_cone(u, cos_max), cos_max);
         prop_assert!((back.x - u.x).abs() <= 1e-5 && periodic_distance(back.y, u.y) <= 1e-5, "{u}, cos = {cos_max} -> {back}");
+    }
+
+    #[test]
+    fn caps_of_any_size_invert_within_1e5_away_from_the_axis(
+        u in unit_vec2(),
+        log_height in -60.0f32..1.0,
+    ) {
+        // Heights from e⁻⁶⁰ ≈ 10⁻²⁶ (θ_max ≈ 10⁻¹³ rad) up to 2 (the whole sphere).
+        prop_assume!(u.x <= 1.0 - 1e-4 && u.x >= 1e-4);
+        let h = log_height.exp().min(2.0);
+        let w = sample_uniform_cap(u, h);
+        prop_assert!(pdf_uniform_cap(w, h) > 0.0);
+        let back = invert_uniform_cap(w, h);
+        prop_assert!((back.x - u.x).abs() <= 1e-5 && periodic_distance(back.y, u.y) <= 1e-5, "{u}, h = {h} -> {back}");
     }
 
     #[test]

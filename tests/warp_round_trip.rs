@@ -133,6 +133,15 @@ fn cones_and_triangles_invert_their_samples() {
             |w| invert_uniform_cone(w, c),
         );
     }
+    for (k, &h) in [1.5e-12f32, 1e-7, 4e-5, 0.3, 2.0].iter().enumerate() {
+        check_u_round_trip(
+            &format!("cap {h}"),
+            35 + k as u64,
+            away_from_polar_seams,
+            |u| sample_uniform_cap(u, h),
+            |w| invert_uniform_cap(w, h),
+        );
+    }
     check_u_round_trip(
         "triangle",
         30,

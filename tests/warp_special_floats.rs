@@ -129,6 +129,24 @@ fn phong_lobe_stays_in_the_upper_hemisphere_with_positive_finite_pdf_for_special
 }
 
 #[test]
+fn cap_stays_inside_with_positive_finite_pdf_for_special_inputs_and_tiny_heights() {
+    for u in special_pairs() {
+        for &h in SPECIAL.iter().chain(&[1e-12, 1e-30, 1e-45, 0.3, 2.5]) {
+            let w = sample_uniform_cap(u, h);
+            assert_unit_direction(w, "cap");
+            let pdf = pdf_uniform_cap(w, h);
+            assert!(pdf > 0.0 && pdf.is_finite(), "h={h} u={u} -> {w}, {pdf}");
+            assert_unit_square(invert_uniform_cap(w, h), "invert cap");
+        }
+    }
+    for x in SPECIAL {
+        for value in [cap_height_from_angle(x), cap_height_from_sin_squared(x)] {
+            assert!((0.0..=2.0).contains(&value), "{x} -> {value}");
+        }
+    }
+}
+
+#[test]
 fn cone_stays_inside_its_cap_with_positive_finite_pdf_for_special_inputs() {
     for u in special_pairs() {
         for &c in SPECIAL.iter().chain(&[0.9, 0.999_999, -0.5]) {

@@ -1,4 +1,5 @@
-//! The uniform sphere and the uniform cone (any cos θ_max): sample / pdf / invert.
+//! The uniform sphere, the uniform cone (any cos θ_max) and the uniform cap (any height
+//! 1 − cos θ_max, down to 10⁻³⁰ and below): sample / pdf / invert.
 #![no_main]
 
 use arbitrary::{Result, Unstructured};
@@ -49,6 +50,30 @@ fn run(u: &mut Unstructured) -> Result<()> {
             invert: &invert,
             in_domain: &in_cap,
             // The apex (u₁ → 0) loses φ.
+            invertible_at: &|u: Vec2| u.x >= 1.0e-4,
+            periodic: [false, true],
+        },
+        any_u,
+        unit_u,
+        any_w,
+    );
+    // The cap by its height: any f32 (clamped into [2⁻⁹⁰, 2], NaN → 2), or a tiny positive
+    // one (10⁻³⁰ … 1, log-uniform), where the cone by cos θ_max could not go.
+    let height = match u.int_in_range(0u8..=2)? {
+        0 => any_f32(u)?,
+        _ => libm::exp10f(-30.0 * vzorek::fixed::to_f32(u.arbitrary()?)),
+    };
+    let sample = |u: Vec2| sample_uniform_cap(u, height);
+    let pdf = |w: Vec3| pdf_uniform_cap(w, height);
+    let invert = |w: Vec3| invert_uniform_cap(w, height);
+    let in_cap = |w: Vec3| pdf_uniform_cap(w, height) > 0.0;
+    check_direction_warp(
+        &DirectionWarp {
+            name: "uniform cap",
+            sample: &sample,
+            pdf: &pdf,
+            invert: &invert,
+            in_domain: &in_cap,
             invertible_at: &|u: Vec2| u.x >= 1.0e-4,
             periodic: [false, true],
         },

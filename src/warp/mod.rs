@@ -10,7 +10,7 @@
 //! | [`disk`] | [`sample_uniform_disk_polar`], [`sample_uniform_disk_concentric`] | area |
 //! | [`hemisphere`] | [`sample_uniform_hemisphere`], [`sample_cosine_hemisphere`], [`sample_cosine_hemisphere_polar`] | solid angle |
 //! | [`sphere`] | [`sample_uniform_sphere`] | solid angle |
-//! | [`cone`] | [`sample_uniform_cone`] | solid angle |
+//! | [`cone`] | [`sample_uniform_cap`] (by `1 − cos θ_max`), [`sample_uniform_cone`] | solid angle |
 //! | [`phong_lobe`] | [`sample_phong_lobe`] | solid angle |
 //! | [`triangle`] | [`sample_uniform_triangle`] | area of the reference triangle |
 //!
@@ -45,7 +45,10 @@ pub mod phong_lobe;
 pub mod sphere;
 pub mod triangle;
 
-pub use cone::{invert_uniform_cone, pdf_uniform_cone, sample_uniform_cone};
+pub use cone::{
+    cap_height_from_angle, cap_height_from_sin_squared, invert_uniform_cap, invert_uniform_cone,
+    pdf_uniform_cap, pdf_uniform_cone, sample_uniform_cap, sample_uniform_cone,
+};
 pub use disk::{
     invert_uniform_disk_concentric, invert_uniform_disk_polar, pdf_uniform_disk,
     sample_uniform_disk_concentric, sample_uniform_disk_polar,

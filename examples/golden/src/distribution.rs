@@ -3,7 +3,7 @@
 
 use crate::Out;
 use crate::inputs::{UNIT_BITS, UNIT_F32, unit_pairs};
-use glam::{UVec2, Vec3};
+use glam::{UVec2, Vec2, Vec3};
 use vzorek::distribution::{
     Discrete1DOwned, Discrete2DOwned, EnvMap, PiecewiseConstant1D, PiecewiseConstant2D,
     storage_words, storage_words_2d,
@@ -156,5 +156,11 @@ fn emit_envmap(out: &mut Out<'_>) {
         out.u32("envmap.pixel", pixel.x);
         out.u32("envmap.pixel", pixel.y);
         out.vec2("envmap.invert.fixed_direction", env.invert(direction));
+        let texel = env.texel_position(direction).unwrap_or(Vec2::splat(-1.0));
+        out.vec2("envmap.texel_position", texel);
+    }
+    for u in unit_pairs() {
+        let texel = u * Vec2::new(ENV_WIDTH as f32, ENV_HEIGHT as f32);
+        out.vec3("envmap.texel_direction", env.texel_direction(texel));
     }
 }

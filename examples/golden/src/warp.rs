@@ -13,6 +13,12 @@ const PHONG_EXPONENTS: [f32; 6] = [1.0, 20.0, 1000.0, -3.0, f32::NAN, f32::INFIN
 /// Cone half-angle cosines: a wide cone, a narrow one, the degenerate full-sphere and
 /// single-direction cones.
 const CONE_COS_THETA_MAX: [f32; 4] = [0.5, 0.999, -1.0, 1.0];
+/// Cap heights `1 − cos θ_max`: the hemisphere, the Sun's 0.267° (2 sin²(θ/2) = 1.086e-5), a
+/// 10⁻⁴° cone (1.523e-12), and the clamped extremes (0 → 2⁻⁹⁰, NaN → the whole sphere).
+const CAP_HEIGHTS: [f32; 5] = [1.0, 1.085_8e-5, 1.523e-12, 0.0, f32::NAN];
+/// Angles (radians) and sin² θ_max for the cap-height helpers.
+const CAP_ANGLES: [f32; 4] = [1.745_329_3e-6, 4.66e-3, 1.0, core::f32::consts::PI];
+const CAP_SIN_SQUARED: [f32; 4] = [2.17e-5, 6.0e-4, 0.25, 1.0];
 
 pub(crate) fn emit(out: &mut Out<'_>) {
     for u in unit_pairs() {
@@ -40,7 +46,28 @@ pub(crate) fn emit(out: &mut Out<'_>) {
                 warp::invert_uniform_cone(w, cos_theta_max),
             );
         }
+        for height in CAP_HEIGHTS {
+            let w = warp::sample_uniform_cap(u, height);
+            out.vec3("warp.sample_uniform_cap", w);
+            out.f32("warp.pdf_uniform_cap", warp::pdf_uniform_cap(w, height));
+            out.vec2(
+                "warp.invert_uniform_cap",
+                warp::invert_uniform_cap(w, height),
+            );
+        }
         emit_frame(out, u);
+    }
+    for theta in CAP_ANGLES {
+        out.f32(
+            "warp.cap_height_from_angle",
+            warp::cap_height_from_angle(theta),
+        );
+    }
+    for s in CAP_SIN_SQUARED {
+        out.f32(
+            "warp.cap_height_from_sin_squared",
+            warp::cap_height_from_sin_squared(s),
+        );
     }
 }
 
