@@ -135,46 +135,116 @@ fn chi2_accepts_env_map_directions_binned_over_phi_and_cos_theta() {
     assert!(chi2_p_value(&observed, &wrong) < ALPHA);
 }
 
-/// 2048 × 1024, log-normal texels (six decades) under a sky ten times brighter near the
-/// zenith, so that an error in the rows' solid angles shows in the integral.
-fn hdr_map() -> (usize, usize, Vec<f32>) {
-    let (width, height) = (2048, 1024);
+/// `∫ h dω` over texel `(c, r)` of a `width × height` map for `h = 1 + a·x + b·z`, exactly:
+/// `Ω + a [∫ √(1 − z²) dz][sin φ₁ − sin φ₀] + b Δφ (z_top² − z_bottom²)/2`.
+fn texel_integral_of_linear(
+    (width, height): (usize, usize),
+    (c, r): (usize, usize),
+    (a, b): (f64, f64),
+) -> f64 {
+    let (phi0, phi1) = (
+        2.0 * PI * c as f64 / width as f64,
+        2.0 * PI * (c + 1) as f64 / width as f64,
+    );
+    let z = |k: usize| (PI * k as f64 / height as f64).cos();
+    let (top, bottom) = (z(r), z(r + 1));
+    let ring = |z: f64| 0.5 * (z * (1.0 - z * z).max(0.0).sqrt() + z.asin());
+    let omega = (phi1 - phi0) * (top - bottom);
+    omega
+        + a * (ring(top) - ring(bottom)) * (phi1.sin() - phi0.sin())
+        + b * (phi1 - phi0) * (top * top - bottom * bottom) / 2.0
+}
+
+/// The Monte Carlo estimate `mean(L·h / pdf)` of `∫ L h dω` from `samples` directions drawn
+/// by `draw`, with its standard error.
+fn estimate_lh(
+    samples: usize,
+    mut draw: impl FnMut() -> (Vec3, UVec2, f32),
+    luminance: &[f32],
+    width: usize,
+    (a, b): (f64, f64),
+) -> (f64, f64) {
+    let (mut sum, mut sum_sq) = (0.0, 0.0);
+    for _ in 0..samples {
+        let (direction, pixel, pdf) = draw();
+        let l = luminance[pixel.y as usize * width + pixel.x as usize] as f64;
+        let w = Wide::of(direction);
+        let h = 1.0 + a * w.x / w.length() + b * w.z / w.length();
+        let value = l * h / pdf as f64;
+        sum += value;
+        sum_sq += value * value;
+    }
+    let n = samples as f64;
+    let mean = sum / n;
+    (mean, ((sum_sq / n - mean * mean).max(0.0) / n).sqrt())
+}
+
+/// `∫ L·h dω` with `h = 1 + 0.6x + 0.3z` not proportional to the map, so `L·h/pdf` is not a
+/// constant and the estimate is right only if the directions really follow `pdf`. (The
+/// identity `∫ L dω`, which this replaces, is estimated exactly by *any* sampler whose
+/// reported pdf ∝ L·Ω, uniform texel picking included.) 64 × 32 log-normal map brighter
+/// toward +z, 2¹⁸ samples (seed 61), within 4 standard errors (α ≈ 6·10⁻⁵); the reference
+/// is the exact texel-by-texel integral. A sampler that picks texels uniformly but reports
+/// `EnvMap::pdf` is rejected by far more.
+#[test]
+fn monte_carlo_estimate_of_a_function_not_proportional_to_the_map_is_unbiased() {
+    let (width, height) = (64, 32);
     let mut luminance = log_normal_weights(width * height, 77);
     for (i, l) in luminance.iter_mut().enumerate() {
         let theta = PI * ((i / width) as f64 + 0.5) / height as f64;
         *l *= (1.0 + 9.0 * theta.cos().max(0.0)) as f32;
     }
-    (width, height, luminance)
-}
-
-/// 2¹⁶ samples (seed 61): the estimate of ∫ L dω matches Σ L · Ω over pixels within 0.5 %.
-#[test]
-fn monte_carlo_integral_matches_the_pixel_sum_within_half_a_percent() {
-    let (width, height, luminance) = hdr_map();
     let env = EnvMap::from_luminance(width, height, &luminance).unwrap();
+    let h = (0.6, 0.3);
     let reference: f64 = (0..width * height)
-        .map(|i| luminance[i] as f64 * env.pixel_solid_angle(i / width))
+        .map(|i| {
+            let texel = (i % width, i / width);
+            luminance[i] as f64 * texel_integral_of_linear((width, height), texel, h)
+        })
         .sum();
-    let analytic_sphere: f64 = (0..height)
-        .map(|r| env.pixel_solid_angle(r) * width as f64)
-        .sum();
-    assert!((analytic_sphere - 4.0 * PI).abs() < 1e-9);
+    let samples = 1 << 18;
     let mut rng = Pcg32::new(61, 0);
-    let samples = 1 << 16;
-    let mut sum = 0.0;
-    for _ in 0..samples {
-        let s = env.sample_bits(UVec2::new(rng.next_u32(), rng.next_u32()));
-        let pixel = env.pixel(s.direction).unwrap();
-        let l = luminance[pixel.y as usize * width + pixel.x as usize] as f64;
-        sum += l / env.pdf(s.direction) as f64;
-    }
-    let estimate = sum / samples as f64;
-    let error = (estimate - reference).abs() / reference;
-    println!("relative error of the estimate: {error:e}");
-    assert!(
-        error < 0.005,
-        "estimate {estimate}, reference {reference}, error {error}"
+    let (estimate, se) = estimate_lh(
+        samples,
+        || {
+            let s = env.sample_bits(UVec2::new(rng.next_u32(), rng.next_u32()));
+            (s.direction, s.pixel, s.pdf)
+        },
+        &luminance,
+        width,
+        h,
     );
+    println!("EnvMap: {estimate} ± {se} vs {reference}");
+    assert!(
+        (estimate - reference).abs() < 4.0 * se,
+        "estimate {estimate} ± {se}, reference {reference}"
+    );
+    // The impostor: a uniformly chosen texel, uniform in solid angle inside it, reporting
+    // the map's pdf.
+    let mut rng = Pcg32::new(62, 0);
+    let (wrong, wrong_se) = estimate_lh(
+        samples,
+        || {
+            let (c, r) = (
+                rng.next_u32() as usize % width,
+                rng.next_u32() as usize % height,
+            );
+            let phi = 2.0 * PI * (c as f64 + rng.next_f64()) / width as f64;
+            let (top, bottom) = (
+                (PI * r as f64 / height as f64).cos(),
+                (PI * (r + 1) as f64 / height as f64).cos(),
+            );
+            let d = direction(phi, top + rng.next_f64() * (bottom - top));
+            let pixel = env.pixel(d).unwrap();
+            (d, pixel, env.pdf(d))
+        },
+        &luminance,
+        width,
+        h,
+    );
+    let miss = (wrong - reference).abs() / wrong_se;
+    println!("uniform texels: {wrong} ± {wrong_se}: {miss} standard errors off");
+    assert!(miss > 20.0, "uniform texel sampling passes: {miss} se");
 }
 
 /// ∫ pdf dω over the sphere by a 1024 × 1024 midpoint rule in (φ, z), and exactly as
