@@ -1,5 +1,6 @@
-//! Scrambling: permutations are bijections, scrambles keep elementary intervals, and
-//! scrambled points are uniform over seeds.
+//! Scrambling: permutations are bijections, scrambles keep elementary intervals, scrambled
+//! points are uniform over seeds, and Owen scrambling is nested (the last section: a test
+//! that a digital shift and a position-only permutation fail).
 
 use vzorek::chi2::pearson_test;
 use vzorek::qmc::{
@@ -240,4 +241,162 @@ fn cranley_patterson_rotation_wraps_around_one() {
     assert_eq!(cranley_patterson(u32::MAX, 1), 0);
     assert_eq!(cranley_patterson(0x8000_0000, 0x8000_0000), 0);
     assert_eq!(cranley_patterson(0x1000_0000, 0x2000_0000), 0x3000_0000);
+}
+
+// ---------------------------------------------------------------------------------------
+// Nesting.
+//
+// Owen scrambling is *nested*: the permutation applied to a digit is chosen afresh for every
+// prefix of the digits before it. The prefix-preservation and uniformity tests in
+// `qmc_scramble.rs` also pass for two impostors: in base 2 a digital shift (XOR with one
+// seed-dependent word: every prefix gets the same flip), and in bases ≥ 3 a scramble keyed by
+// the digit's position only (`radical_inverse_permuted`: every prefix gets the same
+// permutation). This test measures nesting itself.
+//
+// Statistic: at depth d, take two inputs whose digit d is the same but whose d leading
+// digits (the prefix) differ, and record whether their scrambled digit d agrees. Under Owen
+// scrambling the two permutations are independent and uniform, so over seeds the two agree
+// with probability exactly 1/b (base 2: the two flips agree with probability ½). Under
+// either impostor they always agree. The count of agreements over N trials is compared with
+// its binomial expectation: |K − N/b| ≤ 5 σ, σ = √(N (1/b)(1 − 1/b)); α ≈ 5.7·10⁻⁷ per
+// check (normal approximation, N ≥ 6 000 here). A scramble keyed by the previous digit only
+// (a partly nested one) agrees for the pairs whose prefixes end alike, and fails too.
+//
+// The checks are written against the public functions (`owen_scramble_base2`,
+// `radical_inverse_owen`), so they keep holding whatever implements them.
+
+/// Agreements, trials and the z-score of the agreement count against probability `p`.
+struct Agreement {
+    agreements: u64,
+    trials: u64,
+    z: f64,
+}
+
+fn z_score(agreements: u64, trials: u64, p: f64) -> Agreement {
+    let n = trials as f64;
+    let z = (agreements as f64 - n * p) / (n * p * (1.0 - p)).sqrt();
+    Agreement {
+        agreements,
+        trials,
+        z,
+    }
+}
+
+/// Base 2 on 0.32 fractions: for depths 1..=16, pairs `(x, y)` with the same bit d (from the
+/// top) and different d-bit prefixes; `flip(v) = bit d of scramble(v) XOR bit d of v`.
+fn base2_nesting(scramble: impl Fn(u32, u32) -> u32, seeds: u32) -> Agreement {
+    let mut rng = Pcg32::new(2026, 13);
+    let (mut agreements, mut trials) = (0u64, 0u64);
+    for depth in 1..=16u32 {
+        let bit = 1u32 << (31 - depth);
+        for _ in 0..25 {
+            let x = rng.next_u32();
+            // A different prefix: flip one random bit above `depth`, keep bit `depth`.
+            let y = x ^ (1u32 << (31 - rng.next_u32() % depth));
+            for seed in 0..seeds {
+                let seed = seed.wrapping_mul(0x9E37_79B9) ^ rng.next_u32();
+                let flip = |v: u32| ((scramble(v, seed) ^ v) & bit) != 0;
+                agreements += (flip(x) == flip(y)) as u64;
+                trials += 1;
+            }
+        }
+    }
+    z_score(agreements, trials, 0.5)
+}
+
+/// Base b ≥ 3 on radical inverses: index digit d (the d-th lowest, the fraction's digit d
+/// after the point) kept, one lower digit changed; compare the fractions' digit d.
+fn base_b_nesting(base: u32, scramble: impl Fn(u32, u64, u32) -> u32, seeds: u32) -> Agreement {
+    let mut rng = Pcg32::new(2027, base as u64);
+    let b = base as u64;
+    let (mut agreements, mut trials) = (0u64, 0u64);
+    let digit_of = |fraction: u32, depth: u32| {
+        ((fraction as u128 * (b as u128).pow(depth + 1)) >> 32) as u64 % b
+    };
+    for depth in 1..=4u32 {
+        for _ in 0..25 {
+            let a = rng.next_u64() % b.pow(depth + 3);
+            // Change digit `position < depth` of the index to another value.
+            let position = rng.next_u32() % depth;
+            let weight = b.pow(position);
+            let old = (a / weight) % b;
+            let new = (old + 1 + rng.next_u64() % (b - 1)) % b;
+            let c = a - old * weight + new * weight;
+            for _ in 0..seeds {
+                let seed = rng.next_u32();
+                let (sa, sc) = (scramble(base, a, seed), scramble(base, c, seed));
+                agreements += (digit_of(sa, depth) == digit_of(sc, depth)) as u64;
+                trials += 1;
+            }
+        }
+    }
+    z_score(agreements, trials, 1.0 / base as f64)
+}
+
+/// The limit of |z|: α ≈ 5.7·10⁻⁷ two-sided per check.
+const Z_LIMIT: f64 = 5.0;
+
+#[test]
+fn owen_base2_flips_of_different_prefixes_are_independent_across_seeds() {
+    // 16 depths × 25 pairs × 64 seeds = 25 600 trials.
+    let owen = base2_nesting(owen_scramble_base2, 64);
+    assert!(
+        owen.z.abs() <= Z_LIMIT,
+        "Owen base 2: {} of {} agree, z = {:.2}",
+        owen.agreements,
+        owen.trials,
+        owen.z
+    );
+}
+
+#[test]
+fn owen_base_b_permutations_of_different_prefixes_are_independent_across_seeds() {
+    // 4 depths × 25 pairs × 64 seeds = 6 400 trials per base.
+    for base in [3u32, 5, 7, 13] {
+        let owen = base_b_nesting(base, radical_inverse_owen, 64);
+        assert!(
+            owen.z.abs() <= Z_LIMIT,
+            "Owen base {base}: {} of {} agree, z = {:.2}",
+            owen.agreements,
+            owen.trials,
+            owen.z
+        );
+    }
+}
+
+/// The same statistics reject the impostors that pass the prefix and uniformity tests.
+#[test]
+fn nesting_statistic_rejects_a_digital_shift_and_position_only_permutations() {
+    let hash = |seed: u32| {
+        let mut z = seed.wrapping_mul(0x7FEB_352D);
+        z ^= z >> 15;
+        z.wrapping_mul(0x846C_A68B) ^ (z >> 13)
+    };
+    let shift = base2_nesting(|x, seed| x ^ hash(seed), 64);
+    assert!(shift.z > Z_LIMIT, "digital shift: z = {:.2}", shift.z);
+    // Base 2 keyed by the previous bit only (partly nested): the flip of bit d depends on
+    // (seed, d, bit d − 1).
+    let previous_bit_only = |x: u32, seed: u32| {
+        let mut out = x ^ (hash(seed) & 0x8000_0000);
+        for d in 1..32u32 {
+            let previous = (x >> (32 - d)) & 1;
+            let key = hash(seed ^ hash(d * 2 + previous));
+            out ^= key & (1u32 << (31 - d));
+        }
+        out
+    };
+    let partial = base2_nesting(previous_bit_only, 64);
+    assert!(
+        partial.z > Z_LIMIT,
+        "previous-bit keyed: z = {:.2}",
+        partial.z
+    );
+    for base in [3u32, 5, 7, 13] {
+        let by_position = base_b_nesting(base, radical_inverse_permuted, 64);
+        assert!(
+            by_position.z > Z_LIMIT,
+            "position-only permutation, base {base}: z = {:.2}",
+            by_position.z
+        );
+    }
 }
