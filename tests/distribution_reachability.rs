@@ -112,3 +112,41 @@ fn weighted_index_f32_leaves_bins_unreachable_with_uniform_weights_too() {
     let d = Discrete1D::from_weights(&weights).unwrap();
     assert_eq!(unreachable_bins_1d(&weights, &d), 0);
 }
+
+/// Positive bins that `Discrete1D::sample(f32)` cannot reach: its `u` has 24 significant
+/// bits, i.e. selects the code points `k · 2⁸`, so a bin is reachable from an `f32` exactly
+/// when its interval of code points holds a multiple of 256.
+fn unreachable_bins_from_f32(weights: &[f32], d: &Discrete1D<Vec<u32>>) -> usize {
+    let mut start = 0u64;
+    let mut unreachable = 0;
+    for (i, &w) in weights.iter().enumerate() {
+        let end = d.cdf_bits(i);
+        let first_grid_point = start.div_ceil(256) * 256;
+        if w > 0.0 && first_grid_point >= end {
+            unreachable += 1;
+        }
+        start = end;
+    }
+    unreachable
+}
+
+/// `count` weights `10^(6u)`, u uniform: six decades of light power.
+fn six_decades(count: usize, seed: u64) -> Vec<f32> {
+    let mut rng = vzorek::rng::Pcg32::new(seed, 0);
+    (0..count)
+        .map(|_| 10f32.powf(6.0 * rng.next_f32()))
+        .collect()
+}
+
+#[test]
+fn sample_f32_loses_lights_over_six_decades_that_sample_bits_reaches() {
+    // The figures quoted in `Discrete1D::sample`'s documentation (seed 2026).
+    for (count, documented) in [(100_000usize, 36_659usize), (1_000_000, 533_600)] {
+        let weights = six_decades(count, 2026);
+        let d = Discrete1D::from_weights(&weights).unwrap();
+        assert_eq!(unreachable_bins_1d(&weights, &d), 0, "{count}: bits");
+        let lost = unreachable_bins_from_f32(&weights, &d);
+        eprintln!("{count} lights: {lost} unreachable from an f32");
+        assert_eq!(lost, documented, "{count} lights");
+    }
+}

@@ -208,8 +208,18 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
 
     /// Samples a bin with the 24 significant bits of `u` (clamped by
     /// [`clamp_unit`](crate::fixed::clamp_unit): NaN → 0, `u ≥ 1` → `1 − 2⁻²⁴`); the same as
-    /// `sample_bits(from_f32(u))`. Use [`sample_bits`](Self::sample_bits) to reach bins that
-    /// own fewer code points than the `f32` spacing.
+    /// `sample_bits(from_f32(u))`.
+    ///
+    /// **What 24 bits cost:** an `f32` in [0, 1) selects only every 256th code point, so a
+    /// bin owning less than 2⁻²⁴ of the total is reachable only if its interval happens to
+    /// hold one of them; the others can never be chosen, which is the flaw of
+    /// `WeightedIndex<f32>` this table exists to avoid. With light powers spread over six
+    /// decades (`10^(6u)`, u uniform; seed 2026 in `tests/distribution_reachability.rs`),
+    /// **36 659 of 10⁵ lights and 533 600 of 10⁶ are unreachable through `sample`**, and
+    /// none through [`sample_bits`](Self::sample_bits). Rescaling `u` first (e.g.
+    /// `(u − p)/(1 − p)` after another choice) loses more bits still. Pass the sampler's
+    /// bits (`Sampler::next_bits`, `RandomBits::next_bits`) to `sample_bits` whenever small
+    /// bins matter; `sample` is for few bins of similar weight.
     #[inline]
     pub fn sample(&self, u: f32) -> DiscreteSample {
         self.sample_bits(from_f32(u))

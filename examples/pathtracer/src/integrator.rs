@@ -92,7 +92,8 @@ pub fn trace_path<S: Sampler>(
             selection: settings.selection,
         };
 
-        let u_light = sampler.next_1d();
+        // The light choice takes the dimension's 32 bits whole (`Discrete1D::sample_bits`).
+        let u_light = sampler.next_bits();
         let u_point = sampler.next_2d();
         radiance += throughput * direct_light(world, &shading, u_light, u_point);
 
@@ -107,7 +108,9 @@ pub fn trace_path<S: Sampler>(
         if cos_in <= 0.0 {
             break;
         }
-        throughput *= scattered.value * (cos_in / scattered.pdf);
+        // `BrdfSample::weight`'s (value · cos) / pdf: a subnormal pdf cannot turn a zero
+        // channel into 0 · ∞ = NaN.
+        throughput *= scattered.weight;
         if depth >= settings.rr_depth {
             let survival = throughput.max_element().min(0.95);
             if u_roulette >= survival || survival.is_nan() {
@@ -168,7 +171,7 @@ fn emitted_radiance(world: &World, light: u32, t: f32, cos_out: f32, brdf_pdf: f
 
 /// Next-event estimation: one light sample, shadow-tested, MIS-weighted against the BRDF.
 #[inline]
-fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec3 {
+fn direct_light(world: &World, at: &Shading, u_light: u32, u_point: Vec2) -> Vec3 {
     let Some(ls) = sample_light(world, at.origin, u_light, u_point) else {
         return Vec3::ZERO;
     };
@@ -193,31 +196,34 @@ fn area_light_pdf(world: &World, light: u32, distance: f32, cos_light: f32) -> f
         return 0.0;
     };
     let area = world.lights[light as usize].area;
-    (1.0 - world.environment_probability) * distribution.pmf(light as usize) / area
-        * distance
-        * distance
-        / cos_light
+    distribution.pmf(light as usize) / area * distance * distance / cos_light
 }
 
-/// Chooses the environment with its probability, else an area light ∝ power and a uniform
-/// point on it; the density is converted to solid angle at `origin`.
+/// The entry of [`World::light_distribution`] that next-event estimation takes for the
+/// sampler's 32 bits `u_light` (an area light's index, or [`World::environment_entry`]),
+/// with its pmf: `Discrete1D::sample_bits`, every bit used, no rescaling in `f32`.
 #[inline]
-fn sample_light(world: &World, origin: Vec3, u_light: f32, u_point: Vec2) -> Option<LightSample> {
-    let p_env = world.environment_probability;
-    if u_light < p_env {
+pub fn choose_light(world: &World, u_light: u32) -> Option<vzorek::distribution::DiscreteSample> {
+    Some(world.light_distribution.as_ref()?.sample_bits(u_light))
+}
+
+/// Chooses the environment or an area light ∝ power from one table with the sampler's 32
+/// bits `u_light`, then a direction toward the environment or a uniform point on the light;
+/// the density is the table's pmf times that of the point, converted to solid angle at
+/// `origin`.
+#[inline]
+fn sample_light(world: &World, origin: Vec3, u_light: u32, u_point: Vec2) -> Option<LightSample> {
+    let chosen = choose_light(world, u_light)?;
+    if chosen.index == world.environment_entry() {
         let env = world.environment.as_ref()?;
         let s = env.sample(u_point)?;
         return Some(LightSample {
             wi: s.direction,
             distance: f32::INFINITY,
             radiance: s.radiance,
-            pdf: p_env * s.pdf,
+            pdf: chosen.pmf * s.pdf,
         });
     }
-    let distribution = world.light_distribution.as_ref()?;
-    // Stretch the remaining part of u back to [0, 1) for the discrete choice.
-    let u = ((u_light - p_env) / (1.0 - p_env)).clamp(0.0, vzorek::ONE_MINUS_EPSILON);
-    let chosen = distribution.sample(u);
     let light = &world.lights[chosen.index];
     let prim = &world.bvh.primitives()[light.primitive as usize];
     let point = match &prim.shape {
@@ -238,7 +244,7 @@ fn sample_light(world: &World, origin: Vec3, u_light: f32, u_point: Vec2) -> Opt
     if cos_light <= 0.0 || distance_squared <= 0.0 {
         return None;
     }
-    let pdf = (1.0 - p_env) * chosen.pmf / light.area * distance_squared / cos_light;
+    let pdf = chosen.pmf / light.area * distance_squared / cos_light;
     (pdf.is_finite() && pdf > 0.0).then_some(LightSample {
         wi,
         distance,

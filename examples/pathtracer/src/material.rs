@@ -31,6 +31,10 @@ pub struct Scattered {
     pub pdf: f32,
     /// The BRDF value f(wo, wi) (not multiplied by the cosine).
     pub value: Vec3,
+    /// The path-throughput factor `value · cos θ / pdf`, taken as `vzorek`'s
+    /// `BrdfSample::weight` does ((value · cos) / pdf, 0 for a pdf that is not positive), so
+    /// a subnormal pdf cannot make a zero channel 0 · ∞ = NaN.
+    pub weight: Vec3,
     /// The density to use in MIS weights: [`Material::pdf`] of `wi`. It equals `pdf` except
     /// under `Selection::Value`, whose per-sample `pdf` is a resampling weight, not a density
     /// (see `vzorek::brdf::Selection::Value`).
@@ -69,10 +73,12 @@ impl Material {
                     return None;
                 }
                 let wi = Frame::from_normal(n).to_world(local);
+                let value = *albedo * std::f32::consts::FRAC_1_PI;
                 Some(Scattered {
                     wi,
                     pdf,
-                    value: *albedo * std::f32::consts::FRAC_1_PI,
+                    value,
+                    weight: value * local.z / pdf,
                     mis_pdf: pdf,
                 })
             }
@@ -86,6 +92,7 @@ impl Material {
                     wi: s.wi,
                     pdf: s.pdf,
                     value: s.value,
+                    weight: s.weight(),
                     mis_pdf,
                 })
             }
@@ -121,5 +128,50 @@ impl Material {
             }
             Material::Phong(phong) => phong.pdf(wo, wi, n, selection),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn throughput_weight_stays_finite_when_the_pdf_is_subnormal() {
+        // ρd = (10⁻⁴⁰, 0, 0) with absorption selection: the pdf is ρd,max · cos θ/π, a
+        // subnormal, so `cos / pdf` overflows to ∞ and `value · (cos / pdf)`, the
+        // integrator's old expression, is (finite, NaN, NaN). The weight is ρd/ρd,max = (1, 0, 0).
+        let phong = Phong::new(Vec3::new(1e-40, 0.0, 0.0), Vec3::ZERO, 1.0).unwrap();
+        let material = Material::Phong(phong);
+        let s = material
+            .sample(
+                Vec3::Z,
+                Vec3::Z,
+                0.0,
+                Vec2::new(0.3, 0.6),
+                Selection::ReflectanceWithAbsorption,
+            )
+            .unwrap();
+        let old = s.value * (s.wi.dot(Vec3::Z) / s.pdf);
+        assert!(old.is_nan(), "the old expression gave {old}");
+        assert!(s.weight.is_finite(), "{}", s.weight);
+        assert!(
+            (s.weight - Vec3::X).abs().max_element() < 1e-3,
+            "{}",
+            s.weight
+        );
+        // The Lambertian path has the same form: exactly the albedo.
+        let diffuse = Material::Diffuse {
+            albedo: Vec3::new(0.5, 0.0, 0.25),
+        };
+        let s = diffuse
+            .sample(
+                Vec3::Z,
+                Vec3::Z,
+                0.0,
+                Vec2::new(0.3, 0.6),
+                Selection::Reflectance,
+            )
+            .unwrap();
+        assert!((s.weight - Vec3::new(0.5, 0.0, 0.25)).abs().max_element() < 1e-6);
     }
 }

@@ -39,13 +39,19 @@ pub struct World {
     pub materials: Vec<Material>,
     /// Indexed by [`Primitive::light`].
     pub lights: Vec<AreaLight>,
-    /// Chooses among `lights` ∝ area × luminance of the emission (power).
+    /// What next-event estimation samples, in one table: entry `i < lights.len()` is area
+    /// light `i`, chosen ∝ area × luminance of its emission (power); when the environment is
+    /// light-sampled, one more entry, [`World::environment_entry`], with probability
+    /// [`World::environment_probability`]. The integrator samples it with the sampler's 32
+    /// bits (`Discrete1D::sample_bits`), so no light of positive power is unreachable, and
+    /// every density uses the table's own pmf. `None` when nothing is light-sampled.
     pub light_distribution: Option<Discrete1D<Vec<u32>>>,
     /// Light from infinity.
     pub environment: Option<EnvLight>,
     /// The probability of choosing the environment (rather than an area light) for
-    /// next-event estimation: 0 or 1 when only one kind exists, ½ when both do; 0 for a
-    /// constant environment, which next-event estimation skips.
+    /// next-event estimation, as the table holds it: 0 or 1 when only one kind exists, ½ (to
+    /// 2⁻³²) when both do; 0 for a constant environment, which next-event estimation skips.
+    /// Change it with [`World::set_environment_probability`], which rebuilds the table.
     pub environment_probability: f32,
     /// A length that scales ray offsets: the scene's bounding-box diagonal.
     pub scale: f32,
@@ -109,18 +115,6 @@ impl World {
                 });
             }
         }
-        let light_distribution = if lights.is_empty() {
-            None
-        } else {
-            let weights: Vec<f32> = lights
-                .iter()
-                .map(|l| l.area * luminance(l.emission).max(1e-6))
-                .collect();
-            Some(
-                Discrete1D::from_weights(&weights)
-                    .map_err(|e| invalid(path, "shapes".into(), e.to_string()))?,
-            )
-        };
         let environment = match &scene.environment {
             None => None,
             Some(env) => Some(
@@ -130,7 +124,7 @@ impl World {
         // A constant environment is never light-sampled (see `integrator`): its escapes get
         // MIS weight 1 because the light-sampling density toward it is 0.
         let sampled_environment = environment.as_ref().is_some_and(|e| !e.is_constant());
-        let environment_probability = match (sampled_environment, light_distribution.is_some()) {
+        let environment_probability = match (sampled_environment, !lights.is_empty()) {
             (true, true) => 0.5,
             (true, false) => 1.0,
             _ => 0.0,
@@ -147,15 +141,62 @@ impl World {
         } else {
             (scale.1 - scale.0).length().max(1e-3)
         };
-        Ok(World {
+        let mut world = World {
             bvh,
             materials,
             lights,
-            light_distribution,
+            light_distribution: None,
             environment,
-            environment_probability,
+            environment_probability: 0.0,
             scale,
-        })
+        };
+        world
+            .set_environment_probability(environment_probability)
+            .map_err(|e| invalid(path, "shapes".into(), e))?;
+        Ok(world)
+    }
+
+    /// The index of the environment's entry in [`World::light_distribution`] (after the
+    /// area lights).
+    pub fn environment_entry(&self) -> usize {
+        self.lights.len()
+    }
+
+    /// Rebuilds [`World::light_distribution`] so that next-event estimation picks the
+    /// environment with probability `p` (clamped into [0, 1]; 0 without an environment) and
+    /// the area lights ∝ power with the rest (all of it without an environment). The table's
+    /// weights are the lights' powers `Wᵢ` and, for the environment, `p/(1 − p) · Σ Wᵢ`
+    /// (just 1, with the lights' weights 0, when `p = 1` or there are no lights).
+    pub fn set_environment_probability(&mut self, p: f32) -> Result<(), String> {
+        let p = if self.environment.is_some() {
+            p.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let mut weights: Vec<f32> = self
+            .lights
+            .iter()
+            .map(|l| l.area * luminance(l.emission).max(1e-6))
+            .collect();
+        if p > 0.0 {
+            let total: f64 = weights.iter().map(|&w| w as f64).sum();
+            if p >= 1.0 || total <= 0.0 {
+                weights.iter_mut().for_each(|w| *w = 0.0);
+                weights.push(1.0);
+            } else {
+                weights.push((total * p as f64 / (1.0 - p as f64)) as f32);
+            }
+        }
+        self.light_distribution = if weights.is_empty() {
+            None
+        } else {
+            Some(Discrete1D::from_weights(&weights).map_err(|e| e.to_string())?)
+        };
+        self.environment_probability = match &self.light_distribution {
+            Some(d) if p > 0.0 => d.pmf(self.environment_entry()),
+            _ => 0.0,
+        };
+        Ok(())
     }
 }
 

@@ -63,7 +63,7 @@ fn furnace_with_forced_env_sampling_has_mean_one_and_error_falling_as_spp_grows(
     // error must fall with spp. Independent samples, seed 3, 576 pixels; 16× the samples
     // give ~4× less RMS error, at least 2.5× is required.
     let mut job = job("furnace.json", 24, 24);
-    job.world.environment_probability = 1.0;
+    job.world.set_environment_probability(1.0).unwrap();
     let mean = render_job(&job, 64, SamplerKind::Independent, 3)
         .image
         .mean();
