@@ -1,8 +1,12 @@
-//! Environment lighting against an independent quadrature: one diffuse sphere under the
-//! procedural sky. The sphere is convex, so its radiance is single-bounce,
-//! `L(x) = ρ/π ∫ L_env(ω) max(0, n·ω) dω`, computed here by a deterministic sum over the map's
-//! texels (each split 3 × 3 in φ and cos θ), with the ray–sphere hit and the lat-long lookup
-//! written out from the documented conventions (not through the renderer's or EnvMap's code).
+//! Environment lighting against an independent quadrature: one sphere, diffuse or Phong,
+//! under the procedural sky. The sphere is convex, so its radiance is single-bounce,
+//! `L(x, ω_o) = ∫ L_env(ω) f(ω_o, ω) max(0, n·ω) dω`, computed here by a deterministic sum
+//! over the map's texels (each split 3 × 3 in φ and cos θ), with the ray–sphere hit, the
+//! lat-long lookup and the BRDF (Lambert; the physically plausible Phong
+//! `ρd/π + ρs (n+2)/(2π) max(0, ω_o·ω_r)ⁿ`, ω_r the mirror of ω about the normal) written
+//! out from the documented conventions, not through the renderer's or the library's code.
+//! This is the absolute check of the Phong material (Mitsuba 3 has no Phong BRDF to compare
+//! with) and of environment next-event estimation with MIS.
 
 use glam::{Vec2, Vec3};
 use pathtracer::integrator::PathSettings;
@@ -11,8 +15,9 @@ use pathtracer::world::World;
 use pathtracer::{RenderOptions, SamplerKind, render};
 use std::f64::consts::PI;
 use std::path::Path;
+use vzorek::brdf::Selection;
 
-const SCENE: &str = r#"{
+const DIFFUSE_SCENE: &str = r#"{
   "camera": {
     "to_world": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -2.7], [0, 0, 0, 1]],
     "fov_degrees": 45, "width": 24, "height": 24
@@ -46,10 +51,14 @@ fn texel_of(d: Vec3, w: u32, h: u32) -> usize {
     (row * w + column) as usize
 }
 
-#[test]
-fn envmap_render_mean_matches_the_quadrature_expectation_for_a_diffuse_sphere() {
+/// The sphere's BRDF `f(ω_o, ω_i)` at normal `n` (world space, unit vectors), per channel.
+type Brdf = dyn Fn([f64; 3], [f64; 3], [f64; 3]) -> [f64; 3];
+
+/// The image mean the renderer should converge to: 24 × 24 pixels, 4 × 4 film points each,
+/// single-bounce radiance on the sphere by texel quadrature, the map where rays miss.
+fn quadrature_mean(scene: &str, brdf: &Brdf) -> [f64; 3] {
     let path = Path::new("inline-envmap-test.json");
-    let desc = parse_scene(SCENE, path).unwrap();
+    let desc = parse_scene(scene, path).unwrap();
     let world = World::build(&desc, path).unwrap();
     let camera = pathtracer::camera::Camera::new(&desc.camera, 24, 24);
     let env = world.environment.as_ref().unwrap().image().clone();
@@ -77,7 +86,6 @@ fn envmap_render_mean_matches_the_quadrature_expectation_for_a_diffuse_sphere() 
             }
         }
     }
-    let albedo = [0.8, 0.6, 0.4];
     let mut expected = [0.0f64; 3];
     const FILM: u32 = 4;
     for py in 0..24 {
@@ -91,18 +99,17 @@ fn envmap_render_mean_matches_the_quadrature_expectation_for_a_diffuse_sphere() 
                     let ray = camera.ray(film);
                     let radiance = match hit_unit_sphere(ray.origin, ray.direction) {
                         Some(n) => {
+                            let d = ray.direction.as_dvec3_array();
+                            let wo = [-d[0], -d[1], -d[2]];
                             let mut e = [0.0f64; 3];
-                            for (d, lw) in &nodes {
-                                let cos = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+                            for (wi, lw) in &nodes {
+                                let cos = n[0] * wi[0] + n[1] * wi[1] + n[2] * wi[2];
                                 if cos > 0.0 {
-                                    (0..3).for_each(|c| e[c] += lw[c] * cos);
+                                    let f = brdf(wo, *wi, n);
+                                    (0..3).for_each(|c| e[c] += lw[c] * f[c] * cos);
                                 }
                             }
-                            [
-                                albedo[0] / PI * e[0],
-                                albedo[1] / PI * e[1],
-                                albedo[2] / PI * e[2],
-                            ]
+                            e
                         }
                         None => env.pixels[texel_of(ray.direction, w, h)].as_dvec3_array(),
                     };
@@ -112,6 +119,16 @@ fn envmap_render_mean_matches_the_quadrature_expectation_for_a_diffuse_sphere() 
             }
         }
     }
+    expected
+}
+
+/// Renders the scene (Halton, 256 spp, max depth 8) and checks its mean against the
+/// quadrature's `expected` within `tolerance` per channel.
+fn assert_render_matches(scene: &str, expected: [f64; 3], selection: Selection, tolerance: f64) {
+    let path = Path::new("inline-envmap-test.json");
+    let desc = parse_scene(scene, path).unwrap();
+    let world = World::build(&desc, path).unwrap();
+    let camera = pathtracer::camera::Camera::new(&desc.camera, 24, 24);
     let options = RenderOptions {
         spp: 256,
         sampler: SamplerKind::Halton,
@@ -119,7 +136,7 @@ fn envmap_render_mean_matches_the_quadrature_expectation_for_a_diffuse_sphere() 
         path: PathSettings {
             max_depth: 8,
             rr_depth: 5,
-            selection: vzorek::brdf::Selection::Reflectance,
+            selection,
         },
         time_budget: None,
         progress: false,
@@ -130,11 +147,56 @@ fn envmap_render_mean_matches_the_quadrature_expectation_for_a_diffuse_sphere() 
     for c in 0..3 {
         let relative = (mean[c] as f64 - expected[c]).abs() / expected[c];
         assert!(
-            relative < 0.01,
+            relative < tolerance,
             "channel {c}: render {} vs quadrature {} ({relative})",
             mean[c],
             expected[c]
         );
+    }
+}
+
+#[test]
+fn envmap_render_mean_matches_the_quadrature_expectation_for_a_diffuse_sphere() {
+    let albedo = [0.8, 0.6, 0.4];
+    let lambert = move |_wo: [f64; 3], _wi: [f64; 3], _n: [f64; 3]| albedo.map(|a| a / PI);
+    let expected = quadrature_mean(DIFFUSE_SCENE, &lambert);
+    assert_render_matches(DIFFUSE_SCENE, expected, Selection::Reflectance, 0.01);
+}
+
+/// The same sphere with the Phong material ρd = (0.3, 0.25, 0.2), ρs = 0.5, n = 20.
+const PHONG_SCENE: &str = r#"{
+  "camera": {
+    "to_world": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -2.7], [0, 0, 0, 1]],
+    "fov_degrees": 45, "width": 24, "height": 24
+  },
+  "integrator": { "max_depth": 8 },
+  "materials": { "glossy": { "type": "phong", "diffuse": [0.3, 0.25, 0.2], "specular": [0.5, 0.5, 0.5], "exponent": 20 } },
+  "shapes": [ { "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "glossy" } ],
+  "environment": { "type": "sky", "width": 64, "height": 32, "sun_direction": [-0.3, 0.8, -0.5],
+                   "sun_angular_radius_degrees": 6, "sun_radiance": [150, 130, 110],
+                   "zenith": [0.2, 0.3, 0.7], "horizon": [0.8, 0.8, 0.9], "ground": [0.3, 0.25, 0.2] }
+}"#;
+
+/// ρd/π + ρs (n+2)/(2π) max(0, ω_o·ω_r)ⁿ with ω_r = 2(ω_i·n)n − ω_i.
+fn phong_brdf(wo: [f64; 3], wi: [f64; 3], n: [f64; 3]) -> [f64; 3] {
+    let (diffuse, specular, exponent) = ([0.3, 0.25, 0.2], 0.5, 20.0);
+    let cos_i = wi[0] * n[0] + wi[1] * n[1] + wi[2] * n[2];
+    let mirror = [0, 1, 2].map(|k| 2.0 * cos_i * n[k] - wi[k]);
+    let cos_r = (wo[0] * mirror[0] + wo[1] * mirror[1] + wo[2] * mirror[2]).max(0.0);
+    let lobe = specular * (exponent + 2.0) / (2.0 * PI) * cos_r.powf(exponent);
+    diffuse.map(|d| d / PI + lobe)
+}
+
+#[test]
+fn envmap_render_mean_matches_the_quadrature_expectation_for_a_phong_sphere() {
+    // Every selection strategy of vzorek's Phong must converge to the same quadrature value.
+    let expected = quadrature_mean(PHONG_SCENE, &phong_brdf);
+    for selection in [
+        Selection::Reflectance,
+        Selection::ReflectanceWithAbsorption,
+        Selection::Value,
+    ] {
+        assert_render_matches(PHONG_SCENE, expected, selection, 0.01);
     }
 }
 
