@@ -333,10 +333,10 @@ impl RejectionSampler {
 }
 
 /// The integer mantissa and exponent of a positive finite `f32`: `v = m · 2^e`, `m < 2²⁴`.
-fn mantissa_exponent(v: f32) -> (u128, i32) {
+fn mantissa_exponent(v: f32) -> (u64, i32) {
     let bits = v.to_bits();
     let exponent = ((bits >> 23) & 0xFF) as i32;
-    let fraction = (bits & 0x7F_FFFF) as u128;
+    let fraction = (bits & 0x7F_FFFF) as u64;
     if exponent == 0 {
         (fraction, -126 - 23)
     } else {
@@ -348,6 +348,9 @@ fn mantissa_exponent(v: f32) -> (u128, i32) {
 /// `p / bound` (`bound` positive and finite), decided exactly: with `p / bound = N / (D·2^k)`
 /// in integers, each round compares the next 32 bits of `U` with the integer part of
 /// `2³² · N / (D·2^k)` and goes on with the fractional part only on a tie.
+///
+/// All in `u64`: `D < 2²⁴` and `N < 2²⁴` throughout (`N` starts as a mantissa, or below `D`,
+/// and is afterwards a remainder), so `N · 2³²⁻ᵏ < 2⁵⁶` and `D · 2ᵏ < 2⁴⁸` for `k < 24`.
 fn accept_below_ratio<R: RandomBits + ?Sized>(rng: &mut R, p: f32, bound: f32) -> bool {
     if p.is_nan() || p <= 0.0 {
         return false;
@@ -363,15 +366,15 @@ fn accept_below_ratio<R: RandomBits + ?Sized>(rng: &mut R, p: f32, bound: f32) -
     let (mut numerator, mut k) = if shift >= 0 {
         (mp << shift, 0u32)
     } else {
-        (mp, (-shift) as u32)
+        (mp, shift.unsigned_abs())
     };
     for _ in 0..8 {
-        let bits = rng.next_bits() as u128;
-        // 2³² · N / (D · 2^k): integer part and remainder, the remainder over D · 2^(k−32).
+        let bits = rng.next_bits() as u64;
+        // 2³² · N / (D · 2^k): its integer part, and the remainder that is the next N.
         let (whole, rest) = if k >= 32 {
             k -= 32;
-            // N < D·2^k' with D < 2²⁴: once k' ≥ 24 + 32 the integer part is certainly 0.
-            if k >= 80 {
+            if k >= 24 {
+                // D · 2^k ≥ 2²⁴ > N: the integer part is 0.
                 (0, numerator)
             } else {
                 let scaled = denominator << k;
