@@ -159,7 +159,7 @@ fn emit_envmap(out: &mut Out<'_>) {
         let texel = env.texel_position(direction).unwrap_or(Vec2::splat(-1.0));
         out.vec2("envmap.texel_position", texel);
     }
-    for u in unit_pairs() {
+    for u in unit_pairs().take(4) {
         let texel = u * Vec2::new(ENV_WIDTH as f32, ENV_HEIGHT as f32);
         out.vec3("envmap.texel_direction", env.texel_direction(texel));
     }

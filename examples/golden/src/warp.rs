@@ -13,9 +13,11 @@ const PHONG_EXPONENTS: [f32; 6] = [1.0, 20.0, 1000.0, -3.0, f32::NAN, f32::INFIN
 /// Cone half-angle cosines: a wide cone, a narrow one, the degenerate full-sphere and
 /// single-direction cones.
 const CONE_COS_THETA_MAX: [f32; 4] = [0.5, 0.999, -1.0, 1.0];
-/// Cap heights `1 − cos θ_max`: the hemisphere, the Sun's 0.267° (2 sin²(θ/2) = 1.086e-5), a
-/// 10⁻⁴° cone (1.523e-12), and the clamped extremes (0 → 2⁻⁹⁰, NaN → the whole sphere).
-const CAP_HEIGHTS: [f32; 5] = [1.0, 1.085_8e-5, 1.523e-12, 0.0, f32::NAN];
+/// Cap heights `1 − cos θ_max`: the Sun's 0.267° (2 sin²(θ/2) = 1.086e-5) and a 10⁻⁴° cone
+/// (1.523e-12), over the first `CAP_PAIRS` sample pairs (the Cortex-M0 image has little flash
+/// to spare); the clamped extremes (0 → 2⁻⁹⁰, NaN → the whole sphere) at one pair.
+const CAP_HEIGHTS: [f32; 2] = [1.085_8e-5, 1.523e-12];
+const CAP_PAIRS: usize = 6;
 /// Angles (radians) and sin² θ_max for the cap-height helpers.
 const CAP_ANGLES: [f32; 4] = [1.745_329_3e-6, 4.66e-3, 1.0, core::f32::consts::PI];
 const CAP_SIN_SQUARED: [f32; 4] = [2.17e-5, 6.0e-4, 0.25, 1.0];
@@ -46,16 +48,15 @@ pub(crate) fn emit(out: &mut Out<'_>) {
                 warp::invert_uniform_cone(w, cos_theta_max),
             );
         }
-        for height in CAP_HEIGHTS {
-            let w = warp::sample_uniform_cap(u, height);
-            out.vec3("warp.sample_uniform_cap", w);
-            out.f32("warp.pdf_uniform_cap", warp::pdf_uniform_cap(w, height));
-            out.vec2(
-                "warp.invert_uniform_cap",
-                warp::invert_uniform_cap(w, height),
-            );
-        }
         emit_frame(out, u);
+    }
+    for u in unit_pairs().take(CAP_PAIRS) {
+        for height in CAP_HEIGHTS {
+            emit_cap(out, u, height);
+        }
+    }
+    for height in [0.0, f32::NAN] {
+        emit_cap(out, Vec2::new(0.3, 0.7), height);
     }
     for theta in CAP_ANGLES {
         out.f32(
@@ -138,4 +139,14 @@ fn emit_frame(out: &mut Out<'_>, u: Vec2) {
     let world = frame.to_world(local);
     out.vec3("frame.to_world", world);
     out.vec3("frame.to_local", frame.to_local(world));
+}
+
+fn emit_cap(out: &mut Out<'_>, u: Vec2, height: f32) {
+    let w = warp::sample_uniform_cap(u, height);
+    out.vec3("warp.sample_uniform_cap", w);
+    out.f32("warp.pdf_uniform_cap", warp::pdf_uniform_cap(w, height));
+    out.vec2(
+        "warp.invert_uniform_cap",
+        warp::invert_uniform_cap(w, height),
+    );
 }
