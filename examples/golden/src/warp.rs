@@ -17,7 +17,7 @@ const CONE_COS_THETA_MAX: [f32; 4] = [0.5, 0.999, -1.0, 1.0];
 /// (1.523e-12), over the first `CAP_PAIRS` sample pairs (the Cortex-M0 image has little flash
 /// to spare); the clamped extremes (0 → 2⁻⁹⁰, NaN → the whole sphere) at one pair.
 const CAP_HEIGHTS: [f32; 2] = [1.085_8e-5, 1.523e-12];
-const CAP_PAIRS: usize = 6;
+const CAP_PAIRS: usize = 4;
 /// Angles (radians) and sin² θ_max for the cap-height helpers.
 const CAP_ANGLES: [f32; 4] = [1.745_329_3e-6, 4.66e-3, 1.0, core::f32::consts::PI];
 const CAP_SIN_SQUARED: [f32; 4] = [2.17e-5, 6.0e-4, 0.25, 1.0];
