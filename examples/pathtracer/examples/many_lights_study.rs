@@ -42,6 +42,9 @@ fn render_with(
             max_depth: job.integrator.max_depth,
             rr_depth: job.integrator.rr_depth,
             selection: Selection::Reflectance,
+            // The study compares light selection; the point on a light is drawn by area as
+            // when it was measured.
+            light_sampling: pathtracer::lights::LightSampling::Area,
         },
         time_budget: budget,
         progress: false,
