@@ -157,18 +157,22 @@ fn stratified_candidate(u_light: f32, u_point: Vec2, m: u32, total: u32) -> (f32
 }
 
 /// The PCG32 of the reservoir's `u`s, seeded by the vertex's light samples.
-fn candidate_rng(u_light: f32, u_point: Vec2) -> Pcg32 {
-    let seed = (u64::from(from_f32(u_light)) << 32) | u64::from(from_f32(u_point.x));
+fn candidate_rng(u_light: u32, u_point: Vec2) -> Pcg32 {
+    let seed = (u64::from(u_light) << 32) | u64::from(from_f32(u_point.x));
     Pcg32::new(seed, u64::from(from_f32(u_point.y)))
 }
 
-/// RIS next-event estimation on the area lights for `u_light ≥ p_env` (the environment
-/// branch is the integrator's): `M` candidates, one shadow ray, MIS-weighted against the
-/// BRDF as the module docs say.
+/// RIS next-event estimation on the area lights when the light table's choice for the
+/// sampler's bits `u_light` is an area light (the environment branch is the integrator's):
+/// `M` candidates, one shadow ray, MIS-weighted against the BRDF as the module docs say.
+/// The area lights own the table's codes `[0, A)`, `A = 2³² − pmf_bits(environment)`, so
+/// `u_light · 2³²/A` (in integers) is uniform on [0, 1) given that branch, and a power
+/// candidate `u` maps to the code `⌊u · A⌋`, an area light with probability
+/// `pmf_bits(i)/A`.
 pub(crate) fn direct_light_ris(
     world: &World,
     at: &Shading,
-    u_light: f32,
+    u_light: u32,
     u_point: Vec2,
     candidates: u32,
     source: CandidateSource,
@@ -177,7 +181,9 @@ pub(crate) fn direct_light_ris(
         return Vec3::ZERO;
     };
     let p_env = world.environment_probability;
-    let u_first = ((u_light - p_env) / (1.0 - p_env)).clamp(0.0, vzorek::ONE_MINUS_EPSILON);
+    let area_codes = (1u64 << 32) - distribution.pmf_bits(world.environment_entry());
+    let u_first =
+        vzorek::fixed::to_f32((((u_light as u64) << 32) / area_codes).min(u32::MAX as u64) as u32);
     let mut rng = candidate_rng(u_light, u_point);
     let mut reservoir = Reservoir::new();
     let m_total = candidates.max(1);
@@ -187,8 +193,10 @@ pub(crate) fn direct_light_ris(
         let (u_choice, u_on_light) = stratified_candidate(u_first, u_point, m, m_total);
         let (index, pmf) = match source {
             CandidateSource::Power => {
-                let chosen = distribution.sample(u_choice);
-                (chosen.index, chosen.pmf)
+                let code = ((from_f32(u_choice) as u64 * area_codes) >> 32) as u32;
+                let index = distribution.sample_index_bits(code);
+                let pmf = distribution.pmf_bits(index) as f64 / area_codes as f64;
+                (index, pmf as f32)
             }
             CandidateSource::Uniform => {
                 let n = world.lights.len() as u32;
