@@ -1,0 +1,135 @@
+#!/usr/bin/env bash
+# Mutation testing with cargo-mutants (TESTING.md, "Mutation testing").
+#
+#   bash .ci/mutants.sh              the smoke shard: a fixed handful of mutants (.ci/mutants-smoke.txt), ~2-3 min;
+#                                    fails if any is missed (or if a pattern no longer matches one mutant)
+#   bash .ci/mutants.sh --full       the seeded, file-stratified sample of TESTING.md (300 mutants, seed 13)
+#   bash .ci/mutants.sh --full GROUP ...   only these groups of the sample (names below)
+#   bash .ci/mutants.sh --list       the sample, without running it
+#
+# Each group of source files is tested only with the test targets that cover it (GROUP_TESTS), in
+# the `mutants` profile of Cargo.toml, so a mutant costs seconds instead of the whole suite's 45 s.
+# Results: target/mutants-out/GROUP/mutants.out/{caught,missed,timeout,unviable}.txt.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+set -f # the globs below are cargo-mutants', not the shell's
+
+CARGO_MUTANTS_VERSION=27.1.0
+if ! cargo mutants --version 2>/dev/null | grep -q "$CARGO_MUTANTS_VERSION"; then
+  cargo install cargo-mutants --locked --version "$CARGO_MUTANTS_VERSION"
+fi
+
+# cargo-mutants builds in a copy of the tree; one shared target directory keeps the
+# dependencies warm across mutants and groups (only vzorek recompiles).
+export CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-$PWD/target}
+
+SIZE=${MUTANTS_SAMPLE_SIZE:-300}
+SEED=${MUTANTS_SEED:-13}
+GROUPS_ALL=(table envmap warp phong qmc scramble sampler)
+
+declare -A GROUP_FILES=(
+  [table]="src/distribution/table.rs"
+  [envmap]="src/distribution/envmap.rs"
+  [warp]="src/warp/disk.rs src/warp/hemisphere.rs src/warp/sphere.rs src/warp/cone.rs src/warp/triangle.rs src/warp/phong_lobe.rs src/warp/mod.rs"
+  [phong]="src/brdf/phong.rs"
+  [qmc]="src/qmc/mod.rs src/qmc/radical_inverse.rs src/qmc/primes.rs src/qmc/points.rs"
+  [scramble]="src/qmc/scramble.rs"
+  [sampler]="src/sampler/**"
+)
+declare -A GROUP_TESTS=(
+  [table]="--lib --test distribution_discrete --test distribution_reachability --test distribution_continuous --test distribution_piecewise_linear --test properties_distribution"
+  [envmap]="--test distribution_envmap --test properties_distribution --test regressions"
+  [warp]="--lib --test chi2_warps --test warp_round_trip --test warp_special_floats --test warp_pdf_integral --test warp_golden --test properties_warp"
+  [phong]="--test brdf_chi2 --test brdf_edge_cases --test brdf_unbiased --test brdf_albedo --test properties_sampler_brdf"
+  [qmc]="--lib --test qmc_radical_inverse --test qmc_fast_paths --test qmc_points --test properties_qmc"
+  [scramble]="--lib --test qmc_scramble --test qmc_fast_paths --test properties_qmc --test sampler"
+  [sampler]="--lib --test sampler --test properties_sampler_brdf --test convergence --test discrepancy --test qmc_fast_paths"
+)
+
+file_args() { # GROUP... -> -f FILE ...
+  local g f
+  for g in "$@"; do for f in ${GROUP_FILES[$g]}; do printf -- '-f\n%s\n' "$f"; done; done
+}
+
+# A regex matching exactly the given mutant names (one a line on stdin), for --re.
+names_regex() {
+  python3 -c '
+import re, sys
+meta = set("\\.+*?()|[]{}^$")
+esc = lambda s: "".join("\\" + c if c in meta else c for c in s)
+print("^(" + "|".join(esc(l.rstrip("\n")) for l in sys.stdin if l.strip()) + ")$")'
+}
+
+# run GROUP OUT_NAME REGEX EXPECTED: cargo mutants over GROUP's files and tests; prints the counts.
+run_group() {
+  local group=$1 out=target/mutants-out/$2 regex=$3
+  mapfile -t files < <(file_args "$group")
+  mkdir -p "$out"
+  # No baseline run: the tests are the green ones of main; the timeout is fixed instead of
+  # measured (a test run here takes 5-25 s on the shared 2-core VM).
+  nice cargo mutants --no-shuffle --baseline skip --timeout 120 --build-timeout 300 \
+    "${files[@]}" --re "$regex" -o "$out" -- ${GROUP_TESTS[$group]} || true
+  local o=$out/mutants.out
+  printf '%-9s caught %3d  missed %3d  timeout %3d  unviable %3d\n' "$group" \
+    "$(wc -l < "$o/caught.txt")" "$(wc -l < "$o/missed.txt")" \
+    "$(wc -l < "$o/timeout.txt")" "$(wc -l < "$o/unviable.txt")"
+}
+
+sample() { # the seeded sample over every group's files, one name a line
+  mapfile -t files < <(file_args "${GROUPS_ALL[@]}")
+  cargo mutants --list --json "${files[@]}" | python3 .ci/mutants_sample.py "$SIZE" "$SEED"
+}
+
+group_names() { # GROUP: the names of the sample (stdin) in GROUP's files
+  local f pat=""
+  for f in ${GROUP_FILES[$1]}; do pat+="${pat:+|}^${f//\*\*/[^:]*}:"; done
+  grep -E "$pat" || true
+}
+
+case "${1:-}" in
+  --list)
+    sample
+    ;;
+  --full)
+    shift
+    groups=("$@")
+    ((${#groups[@]})) || groups=("${GROUPS_ALL[@]}")
+    mkdir -p target/mutants-out
+    sample > target/mutants-out/sample.txt
+    echo "sample: $(wc -l < target/mutants-out/sample.txt) mutants (seed $SEED), target/mutants-out/sample.txt"
+    for g in "${groups[@]}"; do
+      names=$(group_names "$g" < target/mutants-out/sample.txt)
+      [[ -n $names ]] || continue
+      run_group "$g" "$g" "$(names_regex <<< "$names")"
+    done
+    ;;
+  "")
+    # The smoke shard: one line per mutant, "GROUP<TAB>regex" (function and replacement, no line
+    # number, so the shard survives edits elsewhere in the file). Each regex must match exactly
+    # one mutant and every mutant must be caught.
+    status=0
+    while IFS=$'\t' read -r g regex; do
+      [[ -z $g || $g == \#* ]] && continue
+      mapfile -t files < <(file_args "$g")
+      n=$(cargo mutants --list "${files[@]}" --re "$regex" | wc -l)
+      if [[ $n != 1 ]]; then
+        echo "mutants smoke: '$regex' matches $n mutants in group $g, not 1: update .ci/mutants-smoke.txt" >&2
+        status=1
+        continue
+      fi
+      out=target/mutants-out/smoke
+      rm -rf "$out"
+      line=$(run_group "$g" smoke "$regex" | tail -1)
+      echo "$line  ($regex)"
+      if [[ ! -s $out/mutants.out/caught.txt && ! -s $out/mutants.out/timeout.txt ]]; then
+        echo "mutants smoke: NOT caught: $(cat "$out"/mutants.out/missed.txt "$out"/mutants.out/unviable.txt)" >&2
+        status=1
+      fi
+    done < .ci/mutants-smoke.txt
+    exit $status
+    ;;
+  *)
+    echo "usage: $0 [--full [GROUP...] | --list]" >&2
+    exit 2
+    ;;
+esac
