@@ -5,7 +5,7 @@ use glam::UVec2;
 use vzorek::qmc;
 use vzorek::sampler::{
     Halton, HaltonScramble, Hammersley, Independent, LatinHypercube, Sampler, Sobol, Stratified,
-    sobol_2d,
+    sobol_2d, sobol_4d,
 };
 
 const SAMPLES_PER_PIXEL: u32 = 16;
@@ -46,7 +46,7 @@ pub(crate) fn emit(out: &mut Out<'_>) {
     match Halton::new(spp, SEED) {
         Ok(s) => {
             emit_stream(out, "sampler.halton", &mut s.clone());
-            let mut plain = s.clone().with_scramble(HaltonScramble::None);
+            let mut plain = s.with_scramble(HaltonScramble::None);
             emit_stream(out, "sampler.halton.unscrambled", &mut plain);
             let mut permuted = s.with_scramble(HaltonScramble::DigitPermutation);
             emit_stream(out, "sampler.halton.digit_permutation", &mut permuted);
@@ -58,7 +58,10 @@ pub(crate) fn emit(out: &mut Out<'_>) {
         Err(_) => out.u32("sampler.hammersley.new_failed", u32::MAX),
     }
     match Sobol::new(spp, SEED) {
-        Ok(mut s) => emit_stream(out, "sampler.sobol", &mut s),
+        Ok(mut s) => {
+            emit_stream(out, "sampler.sobol", &mut s);
+            emit_4d(out, "sampler.sobol.4d", &mut s);
+        }
         Err(_) => out.u32("sampler.sobol.new_failed", u32::MAX),
     }
 }
@@ -75,6 +78,23 @@ fn emit_stream(out: &mut Out<'_>, name: &'static str, sampler: &mut dyn Sampler)
             out.f32(name, sampler.next_1d());
             out.vec2(name, sampler.next_2d());
             out.u32(name, sampler.next_bits());
+        }
+    }
+}
+
+/// Sobol's own 4D request (the other samplers' is two 2D requests, pinned above): per pixel
+/// and index, a 4D value as `f32`s after a 2D one, then the raw bits of the next.
+fn emit_4d(out: &mut Out<'_>, name: &'static str, sampler: &mut dyn Sampler) {
+    for pixel in PIXELS {
+        for index in [0, 15, 1000] {
+            sampler.start_pixel_sample(pixel, index);
+            let _ = sampler.next_2d_bits();
+            let v = sampler.next_4d();
+            out.vec2(name, glam::Vec2::new(v.x, v.y));
+            out.vec2(name, glam::Vec2::new(v.z, v.w));
+            for word in sampler.next_4d_bits().to_array() {
+                out.u32(name, word);
+            }
         }
     }
 }
@@ -107,5 +127,8 @@ fn emit_points(out: &mut Out<'_>) {
         let p = sobol_2d(index);
         out.u32("sampler.sobol_2d", p.x);
         out.u32("sampler.sobol_2d", p.y);
+        for word in sobol_4d(index).to_array() {
+            out.u32("sampler.sobol_4d", word);
+        }
     }
 }
