@@ -33,7 +33,7 @@ declare -A GROUP_FILES=(
   [warp]="src/warp/disk.rs src/warp/hemisphere.rs src/warp/sphere.rs src/warp/cone.rs src/warp/triangle.rs src/warp/phong_lobe.rs src/warp/mod.rs"
   [phong]="src/brdf/phong.rs"
   [qmc]="src/qmc/mod.rs src/qmc/radical_inverse.rs src/qmc/primes.rs src/qmc/points.rs"
-  [scramble]="src/qmc/scramble.rs"
+  [scramble]="src/qmc/scramble.rs src/qmc/affine.rs"
   [sampler]="src/sampler/**"
 )
 declare -A GROUP_TESTS=(
@@ -42,7 +42,7 @@ declare -A GROUP_TESTS=(
   [warp]="--lib --test chi2_warps --test warp_round_trip --test warp_special_floats --test warp_pdf_integral --test warp_golden --test properties_warp"
   [phong]="--test brdf_chi2 --test brdf_edge_cases --test brdf_unbiased --test brdf_albedo --test properties_sampler_brdf"
   [qmc]="--lib --test qmc_radical_inverse --test qmc_fast_paths --test qmc_points --test properties_qmc"
-  [scramble]="--lib --test qmc_scramble --test qmc_fast_paths --test properties_qmc --test sampler"
+  [scramble]="--lib --test qmc_scramble --test qmc_owen_nesting --test qmc_fast_paths --test properties_qmc --test sampler"
   [sampler]="--lib --test sampler --test properties_sampler_brdf --test convergence --test discrepancy --test qmc_fast_paths"
 )
 
@@ -67,8 +67,12 @@ run_group() {
   mkdir -p "$out"
   # No baseline run: the tests are the green ones of main; the timeout is fixed instead of
   # measured (a test run here takes 5-25 s on the shared 2-core VM).
+  # The test selection goes to every cargo call (-C), so the build step builds only those
+  # test targets too (arguments after `--` reach only `cargo test`'s run, not its build).
+  local cargo_args=() a
+  for a in ${GROUP_TESTS[$group]}; do cargo_args+=(-C "$a"); done
   nice cargo mutants --no-shuffle --baseline skip --timeout 120 --build-timeout 300 \
-    "${files[@]}" --re "$regex" -o "$out" -- ${GROUP_TESTS[$group]} || true
+    "${files[@]}" --re "$regex" -o "$out" "${cargo_args[@]}" || true
   local o=$out/mutants.out
   printf '%-9s caught %3d  missed %3d  timeout %3d  unviable %3d\n' "$group" \
     "$(wc -l < "$o/caught.txt")" "$(wc -l < "$o/missed.txt")" \
