@@ -225,6 +225,66 @@ fn invert_maps_back_to_the_bin_and_the_fraction() {
     }
 }
 
+/// `invert(i, 0)` is the first `f32` of bin `i`: the nearest `f32` to the bin's start when
+/// that float lies in the bin, else the next one up. For weights [0.7, 0.3] and [1, 3] the
+/// start is itself a float and must be returned as is; random weights give starts that are
+/// not, and about half of them round *down* out of the bin (e.g. 0x12f9_9d25, where floats
+/// are 32 code points apart), which needs the step up. Kills the mutants of `table.rs`'s
+/// `fixed_to_f32_in` that skip, misdirect or always take that step.
+#[test]
+fn invert_at_a_bin_start_is_the_first_float_of_the_bin() {
+    use vzorek::fixed::from_f32;
+    let check = |weights: &[f32]| {
+        let d = Discrete1D::from_weights(weights).unwrap();
+        for index in 1..weights.len() {
+            let (lo, hi) = (d.cdf_bits(index - 1), d.cdf_bits(index));
+            if hi - lo < 1 << 9 {
+                continue; // too narrow to be sure of holding a float
+            }
+            let u = d.invert(index, 0.0);
+            let below = f32::from_bits(u.to_bits() - 1);
+            assert!(
+                u64::from(from_f32(u)) >= lo && u64::from(from_f32(below)) < lo,
+                "bin {index} of {weights:?} starts at {lo:#x}: invert gave {u} (code {:#x})",
+                from_f32(u)
+            );
+            assert_eq!(d.sample(u).index, index);
+            // The bin's end: the nearest float to `end − ε` may round up into the next bin,
+            // and must then step down.
+            let u = d.invert(index, vzorek::ONE_MINUS_EPSILON);
+            assert_eq!(
+                d.sample(u).index,
+                index,
+                "end of bin {index} of {weights:?}"
+            );
+        }
+    };
+    check(&[0.7, 0.3]);
+    check(&[1.0, 3.0]);
+    let d = Discrete1D::from_weights(&[1.0, 3.0]).unwrap();
+    assert_eq!(d.invert(1, 0.0), 0.25);
+    let mut rng = Pcg32::new(13, 7);
+    for _ in 0..200 {
+        let weights: Vec<f32> = (0..16).map(|_| 0.01 + rng.next_f32()).collect();
+        check(&weights);
+    }
+}
+
+/// `invert` and `invert_bits` clamp an index past the end to the last bin, as documented
+/// (kills `table.rs`'s `bin_range` clamping to `n` instead of `n − 1`).
+#[test]
+fn invert_clamps_an_index_past_the_end_to_the_last_bin() {
+    let d = Discrete1D::from_weights(&[1.0, 2.0, 3.0, 4.0]).unwrap();
+    for within in [0, 0x8000_0000, u32::MAX] {
+        for index in [4, 5, usize::MAX] {
+            assert_eq!(d.invert_bits(index, within), d.invert_bits(3, within));
+            let w = vzorek::fixed::to_f32(within);
+            assert_eq!(d.invert(index, w), d.invert(3, w));
+        }
+    }
+    assert_eq!(d.sample(d.invert(usize::MAX, 0.5)).index, 3);
+}
+
 #[test]
 fn cdf_len_and_weight_sum_describe_the_table() {
     let d = Discrete1D::from_weights(&[1.0, 0.0, 3.0]).unwrap();
