@@ -330,3 +330,86 @@ fn bad_pixels_are_errors_naming_index_and_value() {
     let env = EnvMap::from_luminance(2, 1, &[f32::MAX, f32::MAX]).unwrap();
     assert!(env.sample(Vec2::new(0.7, 0.2)).pdf > 0.0);
 }
+
+/// An RGB map with no positive channel is rejected as a zero total, like a black luminance
+/// map (kills `from_rgb_in` counting a zero channel as positive).
+#[test]
+fn an_all_black_rgb_map_is_a_zero_total_error() {
+    assert_eq!(
+        EnvMap::from_rgb(4, 2, &[[0.0f32; 3]; 8]).unwrap_err(),
+        Error::ZeroTotal { what: "pixels" }
+    );
+    let mut rgb = [[0.0f32; 3]; 8];
+    rgb[3][2] = 0.5;
+    assert!(EnvMap::from_rgb(4, 2, &rgb).is_ok());
+}
+
+/// `latlong_texel_position` inverts `latlong_texel_direction` (to f32 rounding) over the whole
+/// map, for maps with different widths and heights, so both texel coordinates are checked.
+#[test]
+fn latlong_texel_position_inverts_latlong_texel_direction() {
+    use vzorek::distribution::{latlong_texel_direction, latlong_texel_position};
+    for (width, height) in [(8usize, 4usize), (64, 32), (5, 3), (3, 7)] {
+        let env = EnvMap::from_luminance(width, height, &vec![1.0; width * height]).unwrap();
+        for i in 0..=20 {
+            for j in 1..20 {
+                let texel = Vec2::new(
+                    width as f32 * i as f32 / 21.0,
+                    height as f32 * j as f32 / 20.0,
+                );
+                let d = latlong_texel_direction(texel, width, height);
+                let back = latlong_texel_position(d, width, height).unwrap();
+                let tolerance = 1e-4 * width.max(height) as f32;
+                assert!(
+                    (back - texel).abs().max_element() < tolerance,
+                    "{width}x{height}: {texel} -> {d} -> {back}"
+                );
+                assert_eq!(env.texel_direction(texel), d);
+                assert_eq!(env.texel_position(d), Some(back));
+            }
+        }
+    }
+}
+
+/// A sample drawn at a texel's corner (reused fraction 0 or 1 − 2⁻³² in either axis) lands,
+/// once rounded to an `f32` direction, in the texel it reports, with that texel's density: the
+/// pull towards the centre that `sample_bits` applies when rounding carries a point over an
+/// edge (or onto a pole) must move it inwards, not across the centre.
+#[test]
+fn samples_at_texel_corners_stay_in_their_texel() {
+    let (width, height) = (16usize, 8usize);
+    let lum: Vec<f32> = (0..width * height).map(|i| 1.0 + (i % 7) as f32).collect();
+    let env = EnvMap::from_luminance(width, height, &lum).unwrap();
+    for row in 0..height {
+        for column in 0..width {
+            for within in [
+                UVec2::new(0, 0),
+                UVec2::new(u32::MAX, 0),
+                UVec2::new(0, u32::MAX),
+                UVec2::new(u32::MAX, u32::MAX),
+            ] {
+                let u = env.cells().invert_bits(column, row, within);
+                let s = env.sample_bits(u);
+                let texel = UVec2::new(column as u32, row as u32);
+                assert_eq!(s.pixel, texel, "{u} within {within}");
+                assert_eq!(env.pixel(s.direction), Some(texel), "{u}: {}", s.direction);
+                assert_eq!(env.pdf(s.direction), s.pdf);
+                // ... and near the corner asked for: the warp stays monotone in `u`, so
+                // strata of `u` stay strata of directions (a pull through the centre would
+                // send it to the opposite corner).
+                let at = env.texel_position(s.direction).unwrap() - texel.as_vec2();
+                let corner = Vec2::new(
+                    if within.x == 0 { 0.0 } else { 1.0 },
+                    if within.y == 0 { 0.0 } else { 1.0 },
+                );
+                // (On a pole the azimuth, so x, means nothing.)
+                let off = (at - corner).abs();
+                let pole = s.direction.z.abs() == 1.0;
+                assert!(
+                    off.y < 0.25 && (pole || off.x < 0.25),
+                    "{u} within {within}: at {at} in the texel"
+                );
+            }
+        }
+    }
+}
