@@ -108,29 +108,37 @@ case "${1:-}" in
     done
     ;;
   "")
-    # The smoke shard: one line per mutant, "GROUP<TAB>regex" (function and replacement, no line
-    # number, so the shard survives edits elsewhere in the file). Each regex must match exactly
-    # one mutant and every mutant must be caught.
-    status=0
-    while IFS=$'\t' read -r g regex; do
-      [[ -z $g || $g == \#* ]] && continue
-      mapfile -t files < <(file_args "$g")
-      n=$(cargo mutants --list "${files[@]}" --re "$regex" | wc -l)
+    # The smoke shard: one cargo-mutants run over the mutants of .ci/mutants-smoke.txt (one
+    # "GROUP<TAB>FILE<TAB>regex" a line; function and replacement, no line numbers, so the shard
+    # survives edits elsewhere in a file), with the union of their groups' tests. Fails if a
+    # regex does not match exactly one mutant or if any mutant is not caught.
+    mapfile -t smoke < <(grep -v '^#' .ci/mutants-smoke.txt | grep .)
+    smoke_groups=() smoke_files=() regexes=()
+    for line in "${smoke[@]}"; do
+      IFS=$'\t' read -r g file regex <<< "$line"
+      # (cargo-mutants 27.1 lists "delete field" mutants whatever --re says: hence one file
+      # per line, and none of those files has such mutants.)
+      n=$(cargo mutants --list -f "$file" --re "$regex" | wc -l)
       if [[ $n != 1 ]]; then
         echo "mutants smoke: '$regex' matches $n mutants in group $g, not 1: update .ci/mutants-smoke.txt" >&2
-        status=1
-        continue
+        exit 1
       fi
-      out=target/mutants-out/smoke
-      rm -rf "$out"
-      line=$(run_group "$g" smoke "$regex" | tail -1)
-      echo "$line  ($regex)"
-      if [[ ! -s $out/mutants.out/caught.txt && ! -s $out/mutants.out/timeout.txt ]]; then
-        echo "mutants smoke: NOT caught: $(cat "$out"/mutants.out/missed.txt "$out"/mutants.out/unviable.txt)" >&2
-        status=1
-      fi
-    done < .ci/mutants-smoke.txt
-    exit $status
+      smoke_groups+=("$g") smoke_files+=("$file") regexes+=("$regex")
+    done
+    GROUP_FILES[smoke]="${smoke_files[*]}"
+    GROUP_TESTS[smoke]="--lib $(for g in "${smoke_groups[@]}"; do
+      grep -oE -- '--test [a-z0-9_]+' <<< "${GROUP_TESTS[$g]}"; done | sort -u | tr '\n' ' ')"
+    union=$(IFS='|'; echo "${regexes[*]}")
+    rm -rf target/mutants-out/smoke
+    run_group smoke smoke "$union"
+    o=target/mutants-out/smoke/mutants.out
+    caught=$(cat "$o/caught.txt" "$o/timeout.txt" | wc -l)
+    if [[ $caught != "${#smoke[@]}" ]]; then
+      echo "mutants smoke: $caught of ${#smoke[@]} caught; not caught:" >&2
+      cat "$o/missed.txt" "$o/unviable.txt" >&2
+      exit 1
+    fi
+    echo "mutants smoke: all ${#smoke[@]} caught"
     ;;
   *)
     echo "usage: $0 [--full [GROUP...] | --list]" >&2
