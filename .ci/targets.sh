@@ -148,6 +148,10 @@ for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
   # check's. The timeout turns a hang (e.g. a HardFault loop) into a failure.
   (cd "$root/examples/cortex-m" &&
     timeout 600 cargo run --release --target "$target" --bin vzorek-cortex-m)
+  # The microfacet part (GGX, rough conductor, spherical warps) in an image of its own: the
+  # micro:bit's flash holds one part's code and table at a time.
+  (cd "$root/examples/cortex-m" &&
+    timeout 600 cargo run --release --target "$target" --bin vzorek-cortex-m --features microfacet-part)
 done
 if $long; then
   step "Cortex-M with other code generation: opt-level s (both), dev profile (M4F only)"

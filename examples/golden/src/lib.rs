@@ -39,13 +39,14 @@ mod distribution;
 mod estimation;
 mod foundation;
 mod inputs;
+mod microfacet;
 mod piecewise_linear;
 mod qmc;
 mod sampler;
 mod warp;
 mod warp_family;
 
-pub use check::{CheckError, check, check_values};
+pub use check::{CheckError, check, check_values, check_values_of};
 pub use inputs::{UNIT_BITS, UNIT_F32, unit_pairs};
 
 /// Runs every golden computation and hands each output to `sink` as `(name, bits)`, in a
@@ -58,16 +59,38 @@ pub use inputs::{UNIT_BITS, UNIT_F32, unit_pairs};
 /// assert!(count > 100);
 /// ```
 pub fn for_each_value(mut sink: impl FnMut(&'static str, u32)) {
+    for_each_value_of(Part::Core, &mut sink);
+    for_each_value_of(Part::Microfacet, &mut sink);
+}
+
+/// The two parts of [`for_each_value`], in its order: the Cortex-M0's 256 KiB of flash holds
+/// the code and table of one at a time, so its image checks each in a run of its own.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    /// Everything but the microfacet part.
+    Core,
+    /// GGX, the rough conductor and the spherical light warps (names `microfacet.*`,
+    /// `brdf.rough_conductor.*`, `warp.*spherical*`); it starts at the first `microfacet.` name.
+    Microfacet,
+}
+
+/// The values of one [`Part`], as [`for_each_value`] produces them.
+pub fn for_each_value_of(part: Part, mut sink: impl FnMut(&'static str, u32)) {
     let mut out = Out { sink: &mut sink };
-    foundation::emit(&mut out);
-    qmc::emit(&mut out);
-    warp::emit(&mut out);
-    warp_family::emit(&mut out);
-    distribution::emit(&mut out);
-    piecewise_linear::emit(&mut out);
-    sampler::emit(&mut out);
-    brdf::emit(&mut out);
-    estimation::emit(&mut out);
+    match part {
+        Part::Core => {
+            foundation::emit(&mut out);
+            qmc::emit(&mut out);
+            warp::emit(&mut out);
+            warp_family::emit(&mut out);
+            distribution::emit(&mut out);
+            piecewise_linear::emit(&mut out);
+            sampler::emit(&mut out);
+            brdf::emit(&mut out);
+            estimation::emit(&mut out);
+        }
+        Part::Microfacet => microfacet::emit(&mut out),
+    }
 }
 
 /// The number of values [`for_each_value`] produces.
