@@ -32,4 +32,4 @@ pub use resampling::{
 };
 pub use reservoir::Reservoir;
 pub use running::{Estimate, RunningStats, importance_weight, monte_carlo};
-pub use stratified::stratified;
+pub use stratified::{stratified, stratified_value};

@@ -110,11 +110,12 @@ pub fn trace_path<S: Sampler>(
         };
 
         // The four numbers of a bounce in one 4D request (for Sobol: Sobol dimensions 0–3 of
-        // one shuffled index), then the three 1D decisions.
+        // one shuffled index), then the three 1D decisions. The light choice takes its
+        // dimension's 32 bits whole (`Discrete1D::sample_bits`).
         let bounce = sampler.next_4d();
         let (u_point, u_direction) = (Vec2::new(bounce.x, bounce.y), Vec2::new(bounce.z, bounce.w));
-        let decisions = sampler.next_2d();
-        let (u_light, u_select) = (decisions.x, decisions.y);
+        let decisions = sampler.next_2d_bits();
+        let (u_light, u_select) = (decisions.x, vzorek::fixed::to_f32(decisions.y));
         let u_roulette = sampler.next_1d();
         radiance += throughput * direct_light(world, &shading, u_light, u_point);
 
@@ -126,7 +127,9 @@ pub fn trace_path<S: Sampler>(
         if cos_in <= 0.0 {
             break;
         }
-        throughput *= scattered.value * (cos_in / scattered.pdf);
+        // `BrdfSample::weight`'s (value · cos) / pdf: a subnormal pdf cannot turn a zero
+        // channel into 0 · ∞ = NaN.
+        throughput *= scattered.weight;
         if depth >= settings.rr_depth {
             let survival = throughput.max_element().min(0.95);
             if u_roulette >= survival || survival.is_nan() {
@@ -202,11 +205,12 @@ fn emitted_radiance(
 
 /// Next-event estimation: one light sample, shadow-tested, MIS-weighted against the BRDF.
 #[inline]
-fn direct_light(world: &World, at: &Shading, u_light: f32, u_point: Vec2) -> Vec3 {
-    // RIS among the area lights (`many_lights`); the environment branch stays below. RIS
-    // draws its candidates by area (`--light-sampling` applies to the power selection).
+fn direct_light(world: &World, at: &Shading, u_light: u32, u_point: Vec2) -> Vec3 {
+    // RIS among the area lights (`many_lights`) when the table's choice is an area light;
+    // the environment branch stays below. RIS draws its candidates by area
+    // (`--light-sampling` applies to the power selection).
     if let Some((candidates, source)) = world.light_selection.ris()
-        && u_light >= world.environment_probability
+        && choose_light(world, u_light).is_some_and(|c| c.index != world.environment_entry())
     {
         return crate::many_lights::direct_light_ris(
             world, at, u_light, u_point, candidates, source,
@@ -249,7 +253,8 @@ fn light_pdf(world: &World, light: u32, arrival: &Arrival, mode: LightSampling) 
         arrival.cos_light,
         mode,
     );
-    (1.0 - world.environment_probability) * distribution.pmf(light as usize) * per_sr
+    // The table's pmf already holds the area lights' share 1 − p_env.
+    distribution.pmf(light as usize) * per_sr
 }
 
 /// Density per steradian of area sampling (light ∝ power, a uniform point on it) for a ray
@@ -261,41 +266,44 @@ pub(crate) fn area_light_pdf(world: &World, light: u32, distance: f32, cos_light
         return 0.0;
     };
     let area = world.lights[light as usize].area;
-    (1.0 - world.environment_probability) * distribution.pmf(light as usize) / area
-        * distance
-        * distance
-        / cos_light
+    distribution.pmf(light as usize) / area * distance * distance / cos_light
 }
 
-/// Chooses the environment with its probability, else an area light ∝ power and a point on it
-/// by `mode` ([`crate::lights`]); the density is per steradian at `origin`.
+/// The entry of [`World::light_distribution`] that next-event estimation takes for the
+/// sampler's 32 bits `u_light` (an area light's index, or [`World::environment_entry`]),
+/// with its pmf: `Discrete1D::sample_bits`, every bit used, no rescaling in `f32`.
+#[inline]
+pub fn choose_light(world: &World, u_light: u32) -> Option<vzorek::distribution::DiscreteSample> {
+    Some(world.light_distribution.as_ref()?.sample_bits(u_light))
+}
+
+/// Chooses the environment or an area light ∝ power from one table with the sampler's 32
+/// bits `u_light`, then a direction toward the environment or a point on the light by `mode`
+/// ([`crate::lights`]); the density is the table's pmf times that of the point, per
+/// steradian at `origin`.
 #[inline]
 fn sample_light(
     world: &World,
     origin: Vec3,
-    u_light: f32,
+    u_light: u32,
     u_point: Vec2,
     mode: LightSampling,
 ) -> Option<LightSample> {
-    let p_env = world.environment_probability;
-    if u_light < p_env {
+    let chosen = choose_light(world, u_light)?;
+    if chosen.index == world.environment_entry() {
         let env = world.environment.as_ref()?;
         let s = env.sample(u_point)?;
         return Some(LightSample {
             wi: s.direction,
             distance: f32::INFINITY,
             radiance: s.radiance,
-            pdf: p_env * s.pdf,
+            pdf: chosen.pmf * s.pdf,
         });
     }
-    let distribution = world.light_distribution.as_ref()?;
-    // Stretch the remaining part of u back to [0, 1) for the discrete choice.
-    let u = ((u_light - p_env) / (1.0 - p_env)).clamp(0.0, vzorek::ONE_MINUS_EPSILON);
-    let chosen = distribution.sample(u);
     let light = &world.lights[chosen.index];
     let prim = &world.bvh.primitives()[light.primitive as usize];
     let point = sample_point(prim, light.area, origin, u_point, mode)?;
-    let pdf = (1.0 - p_env) * chosen.pmf * point.pdf;
+    let pdf = chosen.pmf * point.pdf;
     (pdf.is_finite() && pdf > 0.0).then_some(LightSample {
         wi: point.wi,
         distance: point.distance,
