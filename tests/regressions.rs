@@ -127,3 +127,48 @@ fn discrete2d_and_envmap_accept_storage_larger_than_needed() {
     let e1 = Discrete1D::new_in(&weights, &mut exact[..]).unwrap();
     assert_eq!(d1.sample_bits(0x8000_0000), e1.sample_bits(0x8000_0000));
 }
+
+/// Found by `fuzz/fuzz_targets/sampler.rs` (input: `samples_per_pixel` above 2³¹). Then
+/// `M = ⌈log₂ spp⌉ = 32`, and the mask of the in-pixel index bits, `!(u32::MAX >> M)`,
+/// shifted by the full width: a panic with overflow checks, and without them the mask was
+/// empty, so every sample of a pixel was the same point. With `M = 32` a pixel is its own
+/// tile and the pattern is a padded Owen-scrambled Sobol: its first four samples are a
+/// (0, 2, 2)-net, one in each quadrant.
+#[test]
+fn zsobol_with_more_than_2_pow_31_samples_per_pixel_keeps_the_index_bits() {
+    use vzorek::sampler::{SampleKey, SamplePattern, ZSobolPattern};
+    for spp in [(1u32 << 31) + 1, u32::MAX] {
+        let pattern = ZSobolPattern::new(spp, 7).unwrap();
+        let mut quadrants = [0; 4];
+        for index in 0..4 {
+            let bits = pattern.sample_2d_bits(SampleKey::new(UVec2::new(3, 5), index, 0));
+            quadrants[(bits.y >> 31) as usize * 2 + (bits.x >> 31) as usize] += 1;
+        }
+        assert_eq!(quadrants, [1; 4], "spp {spp}");
+    }
+}
+
+/// Found by `fuzz/fuzz_targets/microfacet_ggx.rs` (input: αx = 10⁻⁴, αy = 1, `wo` =
+/// (0, 0, 9.4·10⁻³⁸)). The density took `wo` unnormalised, and `2 (wo·h) D(h)` underflowed
+/// to 0 before the division by `wo_z + |S wo|`: a zero density for a normal the sampler had
+/// just returned. A `wo` whose `wo_z + |S wo|` is outside [10⁻⁸, 10¹⁸] is normalised first now.
+#[test]
+fn ggx_visible_normal_density_of_a_tiny_wo_does_not_underflow() {
+    use glam::Vec3;
+    use vzorek::microfacet::Ggx;
+    let ggx = Ggx::new(1.0e-4, 1.0).unwrap();
+    let u = Vec2::new(0.0, 0.99999994);
+    for wo in [Vec3::new(0.0, 0.0, 9.403955e-38), Vec3::new(0.0, 0.0, 1.0)] {
+        let h = ggx.sample_visible_normal(wo, u);
+        let pdf = ggx.pdf_visible_normal(wo, h);
+        let reference = ggx.pdf_visible_normal(Vec3::Z, h);
+        assert!(
+            pdf > 0.0 && pdf.is_finite(),
+            "pdf {pdf} of h = {h} for wo = {wo}"
+        );
+        assert!(
+            (pdf / reference - 1.0).abs() < 1e-5,
+            "pdf {pdf} vs {reference} for wo = {wo}"
+        );
+    }
+}

@@ -240,7 +240,9 @@ impl Ggx {
         // normalisation: 2 max(0, w·ĥ) D(h) / (w_z + |S w|) with w = wo raised to the horizon.
         let w = Vec3::new(wo.x, wo.y, wo.z.max(0.0));
         let denominator = w.z + self.stretched_length(w);
-        if !(denominator.is_normal() && denominator < 1.0e18) {
+        // Outside [10⁻⁸, 10¹⁸] the product `2 (w·h) D(h)` could underflow (a tiny `wo`) or
+        // overflow; there the normalised view takes over.
+        if !(1.0e-8..1.0e18).contains(&denominator) {
             return self.pdf_cap(&self.view(wo, false), h, false);
         }
         let length_squared = h.length_squared();

@@ -197,8 +197,8 @@ impl ZSobolPattern {
         if m == 0 {
             return permuted;
         }
-        let sample =
-            owen_scramble_reversed(key.reversed_sample, mix32(h ^ key.morton)) & !(u32::MAX >> m);
+        let sample = owen_scramble_reversed(key.reversed_sample, mix32(h ^ key.morton))
+            & !u32::MAX.checked_shr(m).unwrap_or(0);
         // 2r + M ≤ 32, so no digit is lost (checked_shr: M = 32 leaves r = 0).
         permuted.checked_shr(m).unwrap_or(0) | sample
     }
