@@ -305,3 +305,22 @@ fn value_selection_of_a_grey_material_estimates_the_sum_of_both_components() {
         );
     }
 }
+
+/// `absorbs()` is `max ρ_d + max ρ_s < 1` over the channels (the largest reflectances may sit in
+/// different channels, so the sum can pass 1 while every channel conserves energy); a sum of
+/// exactly 1 does not absorb.
+#[test]
+fn absorbs_exactly_when_the_largest_reflectances_sum_below_one() {
+    for (diffuse, specular, absorbs) in [
+        (Vec3::splat(0.5), Vec3::splat(0.5), false),
+        (Vec3::splat(0.6), Vec3::splat(0.4), false),
+        (Vec3::new(0.9, 0.0, 0.0), Vec3::new(0.0, 0.9, 0.0), false),
+        (Vec3::new(1.0, 0.0, 0.0), Vec3::ZERO, false),
+        (Vec3::splat(0.3), Vec3::splat(0.3), true),
+        (Vec3::new(0.2, 0.7, 0.1), Vec3::new(0.25, 0.1, 0.2), true),
+        (Vec3::ZERO, Vec3::ZERO, true),
+    ] {
+        let phong = Phong::new(diffuse, specular, 10.0).unwrap();
+        assert_eq!(phong.absorbs(), absorbs, "ρ_d {diffuse}, ρ_s {specular}");
+    }
+}

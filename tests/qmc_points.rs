@@ -2,7 +2,7 @@
 
 use vzorek::qmc::{
     PRIMES, halton, halton_f32, halton_fixed, halton_point_fixed, hammersley, hammersley_2d,
-    hammersley_first_fixed, radical_inverse, van_der_corput,
+    hammersley_first_fixed, radical_inverse, van_der_corput, van_der_corput_f32,
 };
 
 #[test]
@@ -97,4 +97,28 @@ fn hammersley_set_of_two_pow_k_points_is_a_zero_net_in_base_two() {
         }
         assert!(counts.iter().all(|&c| c == 1), "split {k1}");
     }
+}
+
+#[test]
+fn van_der_corput_f32_is_the_f32_view_of_the_bit_reversal() {
+    for (index, expected) in [(0u64, 0.0f32), (1, 0.5), (2, 0.25), (3, 0.75), (6, 0.375)] {
+        assert_eq!(van_der_corput_f32(index), expected, "index {index}");
+    }
+    // Every index, including those past 2³² (only the low 32 bits count) and u64::MAX, whose
+    // reversal 1 − 2⁻³² must not round up to 1.
+    let mut index = 0u64;
+    for step in 0..2000u64 {
+        let x = van_der_corput_f32(index);
+        assert_eq!(
+            x,
+            vzorek::fixed::to_f32(van_der_corput(index)),
+            "index {index}"
+        );
+        assert!((0.0..1.0).contains(&x), "index {index}: {x}");
+        index = index
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(step | 1);
+    }
+    assert!(van_der_corput_f32(u64::MAX) < 1.0);
+    assert_eq!(van_der_corput_f32(1 << 32), 0.0);
 }

@@ -237,3 +237,59 @@ fn inverse_radical_inverse_clamps_digits_and_handles_degenerate_bases() {
         }
     }
 }
+
+/// The index whose radical inverse in `base` is `reversed / base^digits`: the `digits` base-`b`
+/// digits of `reversed` in the opposite order.
+fn index_of_reversed(base: u32, mut reversed: u128, digits: u32) -> u64 {
+    let mut index = 0u128;
+    for _ in 0..digits {
+        index = index * base as u128 + reversed % base as u128;
+        reversed /= base as u128;
+    }
+    index as u64
+}
+
+/// Radical inverses a hair above a multiple of 2⁻³² (and of 2⁻⁶⁴) are where an `f64` estimate of
+/// the quotient can round below the integer: for each base, the two largest digit counts `n`
+/// whose indices fit a u64 (`bⁿ` far above 2⁵³), and 64 targets `k`, the index with the
+/// smallest reversed digits `R ≥ k·bⁿ/2³²` has `Φ·2³²` within `2³²/bⁿ` above `k`, so the floor
+/// must be exactly `k`; the 0.64 value is checked against the u128 reference (its low half is the
+/// floor of the first step's remainder, which the same near-integer makes fragile).
+#[test]
+fn radical_inverse_just_above_a_multiple_of_two_pow_minus_32_floors_to_it() {
+    let mut rng = Pcg32::new(2026, 13);
+    for base in [3u32, 5, 7, 11, 13, 31, 127, 251, 65_521] {
+        let b = base as u128;
+        // The most digits whose power (and so every index) fits a u64, and one fewer.
+        let mut most = 0;
+        while b.pow(most + 1) <= u64::MAX as u128 {
+            most += 1;
+        }
+        for digits in [most, most - 1] {
+            let power = b.pow(digits);
+            if power <= 1u128 << 40 {
+                continue; // the near-integer gap 2³²/bⁿ is not below the estimate's error
+            }
+            for _ in 0..64 {
+                let k = rng.next_u32() as u128;
+                let mut reversed = (k * power).div_ceil(1 << 32);
+                if reversed % b == 0 {
+                    reversed += 1; // the index's top digit must be nonzero (digits digits)
+                }
+                let index = index_of_reversed(base, reversed, digits);
+                assert_eq!(reference_rational(base, index), (reversed, power));
+                assert_eq!(reference_fraction(base, index) as u128, k);
+                assert_eq!(
+                    radical_inverse(base, index) as u128,
+                    k,
+                    "base {base}, {digits} digits, index {index}"
+                );
+                assert_eq!(
+                    radical_inverse_u64(base, index),
+                    reference_fraction_u64(base, index),
+                    "u64: base {base}, {digits} digits, index {index}"
+                );
+            }
+        }
+    }
+}

@@ -433,6 +433,23 @@ mod tests {
     }
 
     #[test]
+    fn fraction_floor_corrects_an_estimate_one_below_and_returns_the_true_remainder() {
+        // r·2³²/d a hair above the integer k (r = ⌈k·d/2³²⌉, d = 3⁴⁰ ≈ 2⁶³·⁴): the f64
+        // estimate floors to k − 1 for some k, and the step up must fix quotient and remainder.
+        let d = 3u128.pow(40);
+        let mut corrected = 0;
+        for i in 0..64u128 {
+            let k = (i * 0x9e37_79b9) % (1 << 32);
+            let r = (k * d).div_ceil(1 << 32);
+            let inv_d = 1.0 / d as f64;
+            corrected += (((r as f64 * inv_d * TWO_POW_32) as u128) < k) as u32;
+            let (q, rem) = fraction_floor(r, d, inv_d);
+            assert_eq!((q as u128, rem), (k, (r << 32) - k * d), "k = {k}");
+        }
+        assert!(corrected > 0, "no estimate fell below its floor");
+    }
+
+    #[test]
     fn constant_and_runtime_bases_agree() {
         for index in [0u64, 1, 2, 17, 1 << 31, u32::MAX as u64, 1 << 40, u64::MAX] {
             assert_eq!(radical_inverse_base::<2>(index), radical_inverse(2, index));
