@@ -6,6 +6,8 @@
 #   bash .ci/mutants.sh --full       the seeded, file-stratified sample of TESTING.md (300 mutants, seed 13)
 #   bash .ci/mutants.sh --full GROUP ...   only these groups of the sample (names below)
 #   bash .ci/mutants.sh --list       the sample, without running it
+#   MUTANTS_SHARD=K/N bash .ci/mutants.sh --full GROUP ...   shard K (from 0) of N of each group
+#                                    (cargo-mutants' --shard; results in target/mutants-out/GROUP-shardK)
 #
 # Each group of source files is tested only with the test targets that cover it (GROUP_TESTS), in
 # the `mutants` profile of Cargo.toml, so a mutant costs seconds instead of the whole suite's 45 s.
@@ -39,7 +41,7 @@ declare -A GROUP_FILES=(
 declare -A GROUP_TESTS=(
   [table]="--lib --test distribution_discrete --test distribution_reachability --test distribution_continuous --test distribution_piecewise_linear --test properties_distribution"
   [envmap]="--test distribution_envmap --test properties_distribution --test regressions"
-  [warp]="--lib --test chi2_warps --test warp_round_trip --test warp_special_floats --test warp_pdf_integral --test warp_golden --test properties_warp"
+  [warp]="--lib --test warp_chi2 --test warp_round_trip --test warp_special_floats --test warp_pdf_integral --test warp_golden --test properties_warp"
   [phong]="--test brdf_chi2 --test brdf_edge_cases --test brdf_unbiased --test brdf_albedo --test properties_sampler_brdf"
   [qmc]="--lib --test qmc_radical_inverse --test qmc_fast_paths --test qmc_points --test properties_qmc"
   [scramble]="--lib --test qmc_scramble --test qmc_owen_nesting --test qmc_fast_paths --test properties_qmc --test sampler"
@@ -71,8 +73,10 @@ run_group() {
   # test targets too (arguments after `--` reach only `cargo test`'s run, not its build).
   local cargo_args=() a
   for a in ${GROUP_TESTS[$group]}; do cargo_args+=(-C "$a"); done
+  local shard=()
+  [[ -z ${MUTANTS_SHARD:-} || $group == smoke ]] || shard=(--shard "$MUTANTS_SHARD")
   nice cargo mutants --no-shuffle --baseline skip --timeout 120 --build-timeout 300 \
-    "${files[@]}" --re "$regex" -o "$out" "${cargo_args[@]}" || true
+    "${files[@]}" --re "$regex" -o "$out" "${shard[@]}" "${cargo_args[@]}" || true
   local o=$out/mutants.out
   printf '%-9s caught %3d  missed %3d  timeout %3d  unviable %3d\n' "$group" \
     "$(wc -l < "$o/caught.txt")" "$(wc -l < "$o/missed.txt")" \
@@ -104,7 +108,7 @@ case "${1:-}" in
     for g in "${groups[@]}"; do
       names=$(group_names "$g" < target/mutants-out/sample.txt)
       [[ -n $names ]] || continue
-      run_group "$g" "$g" "$(names_regex <<< "$names")"
+      run_group "$g" "$g${MUTANTS_SHARD:+-shard${MUTANTS_SHARD%/*}}" "$(names_regex <<< "$names")"
     done
     ;;
   "")

@@ -63,8 +63,9 @@
 //!
 //! ## Where a new piece goes
 //!
-//! * a warp: its own file in `src/warp/`, as a `sample_`/`pdf_`/`invert_` trio, plus a χ²
-//!   test in `tests/chi2_warps.rs`;
+//! * a warp: its own file in `src/warp/`, as a `sample_`/`pdf_`/`invert_` trio, plus one
+//!   entry in the test-side warp table `tests/support/warps.rs` (χ², round trips, ∫pdf and
+//!   special floats walk it);
 //! * a distribution: `src/distribution/`, on top of the fixed-point CDF table in `table.rs`;
 //! * a sampler: `src/sampler/`, as a pure [`sampler::SamplePattern`] keyed by
 //!   (pixel, index, dimension), with the stateful [`sampler::Sampler`] layer on top;

@@ -3,7 +3,7 @@
 //! the same values, that must fail), 10⁶-point round trips, ∫pdf = 1, special inputs, the
 //! three kinds of storage giving the same bits, and the typed errors.
 //!
-//! χ² protocol (Mitsuba 3's, as `tests/chi2_warps.rs`): 10⁶ samples from `Pcg32` with a fixed
+//! χ² protocol (Mitsuba 3's, as `tests/warp_chi2.rs`): 10⁶ samples from `Pcg32` with a fixed
 //! seed per run, 101 bins on [0, 1] and 101 × 101 cells on [0, 1]², cells expecting < 5
 //! pooled, α = 0.01 Šidák-corrected over the `PASSING_TESTS` runs expected to pass.
 #![cfg(feature = "alloc")]

@@ -1,7 +1,7 @@
 //! χ² goodness of fit of GGX's visible normals and of its bounded reflected directions
 //! against their densities, and of deliberately wrong densities that must be rejected.
 //!
-//! Protocol (Mitsuba 3's, as `tests/chi2_warps.rs`): 10⁶ samples from `Pcg32` with a fixed
+//! Protocol (Mitsuba 3's, as `tests/warp_chi2.rs`): 10⁶ samples from `Pcg32` with a fixed
 //! seed per run, a 51 × 101 grid around the lobe's axis (`chi2::Lobe`, so that α = 0.01 is
 //! resolved: the hemisphere for normals, the whole sphere for reflected directions), cells expecting < 5 samples pooled, overall
 //! significance α = 0.01 Šidák-corrected over the `PASSING_TESTS` runs expected to pass.

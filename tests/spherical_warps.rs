@@ -2,7 +2,7 @@
 //! directions against the uniform density `1/Ω`, a wrong density that must fail, solid angles
 //! against independent formulas, inverse round trips and the documented declines.
 //!
-//! χ² protocol (as `tests/chi2_warps.rs`): 10⁶ samples from `Pcg32` with a fixed seed per
+//! χ² protocol (as `tests/warp_chi2.rs`): 10⁶ samples from `Pcg32` with a fixed seed per
 //! run, cells expecting < 5 pooled, overall significance 0.01 Šidák-corrected over
 //! `PASSING_TESTS`. The directions are histogrammed where the light lies: a triangle's in its
 //! barycentric coordinates (`chi2::Triangle`, 101 × 101), a rectangle's in `(s, t)`

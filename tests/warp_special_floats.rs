@@ -1,249 +1,316 @@
-//! Every warp function fed every special float: results are finite, inside their domain, and
-//! a returned direction or point never has a zero pdf (pbrt-v4 issue #313).
+//! Every warp of the table (`tests/support/warps.rs`) fed special floats and arbitrary bit
+//! patterns, as `u`, as every parameter and as the point given to a pdf or an inverse:
+//! samples are finite and inside their region with a positive, finite pdf (so never NaN, and
+//! never a sample the caller must divide by 0 for: pbrt-v4 issue #313); pdfs are finite and
+//! `+0` or positive everywhere (never `−0`, whose reciprocal is −∞); inverses land in `[0, 1)`
+//! (or `[0, 1)²`).
+
+#[path = "support/warps.rs"]
+mod warps;
 
 use glam::{Vec2, Vec3};
 use vzorek::ONE_MINUS_EPSILON;
-use vzorek::warp::*;
+use vzorek::rng::Pcg32;
+use warps::{Map, Params, Region, Trio, Warp, interval_contains, plane_contains, space_contains};
 
-/// ±0, subnormals, the smallest normal, 1−ε, 1, 1+ε, NaN, ±inf, ±max, and ordinary values.
-const SPECIAL: [f32; 19] = [
+/// ±0, subnormals, the smallest normal, tiny and huge values, 1 − ε, 1, 1 + ε, NaN (both signs,
+/// and a signalling payload), ±inf, ±max, ordinary values outside and inside `[0, 1)`, and
+/// the parameter values where the warps switch formulas or clamp (exponents, cone cosines
+/// next to 1, small cap heights).
+const SPECIAL: [f32; 31] = [
     0.0,
     -0.0,
     f32::from_bits(1),
     f32::from_bits(0x007f_ffff),
     f32::MIN_POSITIVE,
     1.0e-30,
+    1.0e-12,
     ONE_MINUS_EPSILON,
     1.0,
     1.0 + f32::EPSILON,
     f32::NAN,
     -f32::NAN,
+    f32::from_bits(0x7f80_0001),
     f32::INFINITY,
     f32::NEG_INFINITY,
     f32::MAX,
     -f32::MAX,
     -1.0,
-    0.5,
+    -0.5,
     0.25,
+    0.5,
+    0.9,
+    0.999_999,
     2.0,
-];
-
-const EXPONENTS: [f32; 12] = [
-    0.0,
-    -0.0,
-    1.0,
+    2.5,
+    -7.5,
     10.0,
     1.0e3,
     1.0e6,
     1.0e9,
-    f32::INFINITY,
-    f32::NEG_INFINITY,
-    f32::NAN,
-    -5.0,
-    f32::from_bits(1),
+    1.0e30,
 ];
 
-fn special_pairs() -> impl Iterator<Item = Vec2> {
-    SPECIAL
-        .iter()
-        .flat_map(|&a| SPECIAL.iter().map(move |&b| Vec2::new(a, b)))
+/// A warp's argument or result type, with its special values and arbitrary bit patterns.
+trait Value: Copy + core::fmt::Debug {
+    fn specials() -> Vec<Self>;
+    fn random(rng: &mut Pcg32) -> Self;
 }
 
-fn special_vec3s() -> impl Iterator<Item = Vec3> {
-    special_pairs().flat_map(|p| SPECIAL.iter().map(move |&c| Vec3::new(p.x, p.y, c)))
-}
-
-fn assert_unit_square(u: Vec2, what: &str) {
-    assert!(
-        (0.0..1.0).contains(&u.x) && (0.0..1.0).contains(&u.y),
-        "{what}: {u} not in [0,1)²"
-    );
-}
-
-fn assert_unit_direction(w: Vec3, what: &str) {
-    assert!(w.is_finite(), "{what}: {w}");
-    assert!(
-        (w.length() - 1.0).abs() < 2e-6,
-        "{what}: |{w}| = {}",
-        w.length()
-    );
-}
-
-#[test]
-fn disk_warps_return_points_inside_the_disk_with_positive_pdf_for_special_inputs() {
-    for u in special_pairs() {
-        for (name, p) in [
-            ("polar", sample_uniform_disk_polar(u)),
-            ("concentric", sample_uniform_disk_concentric(u)),
-        ] {
-            assert!(
-                p.is_finite() && p.length_squared() <= 1.0,
-                "{name}({u}) = {p}"
-            );
-            assert!(pdf_uniform_disk(p) > 0.0, "{name}({u}) = {p} has pdf 0");
-        }
-        // `u` as a disk point: the inverses accept anything.
-        assert_unit_square(invert_uniform_disk_polar(u), "invert polar");
-        assert_unit_square(invert_uniform_disk_concentric(u), "invert concentric");
-        let pdf = pdf_uniform_disk(u);
-        assert!(pdf.is_finite() && pdf >= 0.0);
+impl Value for f32 {
+    fn specials() -> Vec<f32> {
+        SPECIAL.to_vec()
+    }
+    fn random(rng: &mut Pcg32) -> f32 {
+        f32::from_bits(rng.next_u32())
     }
 }
 
-#[test]
-fn hemisphere_and_sphere_warps_stay_in_domain_with_positive_pdf_for_special_inputs() {
-    for u in special_pairs() {
-        let w = sample_uniform_hemisphere(u);
-        assert_unit_direction(w, "uniform hemisphere");
-        assert!(w.z > 0.0 && pdf_uniform_hemisphere(w) > 0.0, "{u} -> {w}");
-        for (name, w) in [
-            ("cosine concentric", sample_cosine_hemisphere(u)),
-            ("cosine polar", sample_cosine_hemisphere_polar(u)),
-        ] {
-            assert_unit_direction(w, name);
-            assert!(
-                w.z > 0.0 && pdf_cosine_hemisphere(w) > 0.0,
-                "{name}({u}) = {w}"
-            );
-        }
-        let w = sample_uniform_sphere(u);
-        assert_unit_direction(w, "sphere");
-        assert!(pdf_uniform_sphere(w) > 0.0);
+impl Value for Vec2 {
+    fn specials() -> Vec<Vec2> {
+        SPECIAL
+            .iter()
+            .flat_map(|&x| SPECIAL.iter().map(move |&y| Vec2::new(x, y)))
+            .collect()
+    }
+    fn random(rng: &mut Pcg32) -> Vec2 {
+        Vec2::new(f32::random(rng), f32::random(rng))
     }
 }
 
-#[test]
-fn phong_lobe_stays_in_the_upper_hemisphere_with_positive_finite_pdf_for_special_inputs() {
-    for u in special_pairs() {
-        for &n in &EXPONENTS {
-            let w = sample_phong_lobe(u, n);
-            assert_unit_direction(w, "phong");
-            let pdf = pdf_phong_lobe(w, n);
-            assert!(
-                w.z > 0.0 && pdf > 0.0 && pdf.is_finite(),
-                "n={n} u={u} -> {w}, {pdf}"
-            );
-            assert_unit_square(invert_phong_lobe(w, n), "invert phong");
-        }
-    }
-}
-
-#[test]
-fn cap_stays_inside_with_positive_finite_pdf_for_special_inputs_and_tiny_heights() {
-    for u in special_pairs() {
-        for &h in SPECIAL.iter().chain(&[1e-12, 1e-30, 1e-45, 0.3, 2.5]) {
-            let w = sample_uniform_cap(u, h);
-            assert_unit_direction(w, "cap");
-            let pdf = pdf_uniform_cap(w, h);
-            assert!(pdf > 0.0 && pdf.is_finite(), "h={h} u={u} -> {w}, {pdf}");
-            assert_unit_square(invert_uniform_cap(w, h), "invert cap");
-        }
-    }
-    for x in SPECIAL {
-        for value in [cap_height_from_angle(x), cap_height_from_sin_squared(x)] {
-            assert!((0.0..=2.0).contains(&value), "{x} -> {value}");
-        }
-    }
-}
-
-#[test]
-fn cone_stays_inside_its_cap_with_positive_finite_pdf_for_special_inputs() {
-    for u in special_pairs() {
-        for &c in SPECIAL.iter().chain(&[0.9, 0.999_999, -0.5]) {
-            let w = sample_uniform_cone(u, c);
-            assert_unit_direction(w, "cone");
-            let pdf = pdf_uniform_cone(w, c);
-            assert!(pdf > 0.0 && pdf.is_finite(), "c={c} u={u} -> {w}, {pdf}");
-            if c.is_finite() && c > -1.0 {
-                assert!(w.z >= c.min(ONE_MINUS_EPSILON), "c={c} u={u} -> {w}");
+impl Value for Vec3 {
+    fn specials() -> Vec<Vec3> {
+        let mut all = Vec::new();
+        for &x in &SPECIAL {
+            for &y in &SPECIAL {
+                for &z in &SPECIAL {
+                    all.push(Vec3::new(x, y, z));
+                }
             }
-            assert_unit_square(invert_uniform_cone(w, c), "invert cone");
+        }
+        all
+    }
+    fn random(rng: &mut Pcg32) -> Vec3 {
+        Vec3::new(f32::random(rng), f32::random(rng), f32::random(rng))
+    }
+}
+
+/// A uniform argument: in `[0, 1)` per coordinate.
+trait Unit: Value {
+    fn is_unit(self) -> bool;
+}
+
+impl Unit for f32 {
+    fn is_unit(self) -> bool {
+        (0.0..1.0).contains(&self)
+    }
+}
+
+impl Unit for Vec2 {
+    fn is_unit(self) -> bool {
+        self.x.is_unit() && self.y.is_unit()
+    }
+}
+
+/// A warp's trio with the membership test of its result type.
+struct Checked<'a, U, P> {
+    warp: &'a Warp,
+    trio: &'a Trio<U, P>,
+    contains: fn(Region, P) -> bool,
+    /// Finite (and unit length, for directions) whatever the parameters.
+    sane: fn(Region, P) -> bool,
+}
+
+fn finite_f32(_: Region, x: f32) -> bool {
+    x.is_finite()
+}
+
+fn finite_vec2(_: Region, x: Vec2) -> bool {
+    x.is_finite()
+}
+
+/// Barycentrics are finite; directions are unit to 2·10⁻⁶.
+fn sane_vec3(region: Region, w: Vec3) -> bool {
+    match region {
+        Region::Triangle => w.is_finite(),
+        _ => w.is_finite() && (w.length() - 1.0).abs() < 2e-6,
+    }
+}
+
+fn assert_density(pdf: f32, what: &dyn Fn() -> String) {
+    assert!(
+        pdf.is_finite() && pdf.is_sign_positive(),
+        "{}: pdf {pdf} (bits {:#x})",
+        what(),
+        pdf.to_bits()
+    );
+}
+
+/// The parameter vectors of the special sweep: every combination of special values when
+/// there are few enough (at most 10⁶ calls with the special arguments), otherwise every pair
+/// of parameters over all special values, the others from the first valid case.
+fn special_parameters(warp: &Warp, arguments: usize) -> Vec<Params> {
+    let k = warp.arity;
+    if k == 0 {
+        return vec![vec![]];
+    }
+    if (SPECIAL.len() as f64).powi(k as i32) * arguments as f64 <= 1.0e6 {
+        let mut all: Vec<Params> = vec![vec![]];
+        for _ in 0..k {
+            all = all
+                .into_iter()
+                .flat_map(|p| {
+                    SPECIAL.iter().map(move |&s| {
+                        let mut q = p.clone();
+                        q.push(s);
+                        q
+                    })
+                })
+                .collect();
+        }
+        return all;
+    }
+    let base = warp.valid_cases()[0].clone();
+    let mut all = Vec::new();
+    for i in 0..k {
+        for j in i + 1..k {
+            for &a in &SPECIAL {
+                for &b in &SPECIAL {
+                    let mut p = base.clone();
+                    p[i] = a;
+                    p[j] = b;
+                    all.push(p);
+                }
+            }
+        }
+    }
+    all
+}
+
+impl<U: Unit, P: Value> Checked<'_, U, P> {
+    fn sample_checked(&self, p: &[f32], u: U, strict: bool) {
+        let x = (self.trio.sample)(p, u);
+        let region = (self.warp.region)(p);
+        let what = || format!("{}: sample({u:?}) = {x:?}", self.warp.label(p));
+        if strict {
+            assert!(
+                (self.contains)(region, x),
+                "{} is outside {region:?}",
+                what()
+            );
+        } else {
+            assert!((self.sane)(region, x), "{}", what());
+        }
+        let pdf = (self.trio.pdf)(p, x);
+        assert!(pdf > 0.0 && pdf.is_finite(), "{}: pdf {pdf}", what());
+    }
+
+    fn point_checked(&self, p: &[f32], x: P) {
+        let pdf = (self.trio.pdf)(p, x);
+        assert_density(pdf, &|| format!("{} at {x:?}", self.warp.label(p)));
+        let u = (self.trio.invert)(p, x);
+        assert!(
+            u.is_unit(),
+            "{}: invert({x:?}) = {u:?} is not in [0, 1)",
+            self.warp.label(p)
+        );
+    }
+
+    /// Valid parameters, special arguments: the sample lies in its region.
+    fn valid_parameters(&self) {
+        for p in self.warp.valid_cases() {
+            for u in U::specials() {
+                self.sample_checked(&p, u, true);
+            }
+        }
+    }
+
+    /// Special parameters: samples are sane (and in the region when the region does not
+    /// depend on the parameters), pdfs finite and not −0, inverses in the unit square.
+    fn special_parameters(&self) {
+        let arguments = U::specials();
+        let points = P::specials();
+        let valid = self.warp.valid_cases();
+        let region = |p: &[f32]| (self.warp.region)(p);
+        let fixed = valid.iter().all(|q| region(q) == region(&valid[0]));
+        for p in special_parameters(self.warp, arguments.len().max(points.len())) {
+            let strict = fixed && region(&p) == region(&valid[0]);
+            for &u in &arguments {
+                self.sample_checked(&p, u, strict);
+            }
+            for &x in &points {
+                self.point_checked(&p, x);
+            }
+        }
+    }
+
+    /// Arbitrary bit patterns as parameters, arguments and points.
+    fn random_bits(&self, seed: u64, count: usize) {
+        let mut rng = Pcg32::new(seed, 3);
+        for _ in 0..count {
+            let p: Params = (0..self.warp.arity)
+                .map(|_| f32::random(&mut rng))
+                .collect();
+            self.sample_checked(&p, U::random(&mut rng), false);
+            self.point_checked(&p, P::random(&mut rng));
         }
     }
 }
 
+/// Binds `$c` to the [`Checked`] trio of `$warp`, typed by its map, and runs `$body`.
+macro_rules! checked {
+    ($warp:expr, |$c:ident| $body:expr) => {
+        match &$warp.map {
+            Map::Line(trio) => {
+                let $c = Checked {
+                    warp: $warp,
+                    trio,
+                    contains: interval_contains,
+                    sane: finite_f32,
+                };
+                $body
+            }
+            Map::Plane(trio) => {
+                let $c = Checked {
+                    warp: $warp,
+                    trio,
+                    contains: plane_contains,
+                    sane: finite_vec2,
+                };
+                $body
+            }
+            Map::Space(trio) => {
+                let $c = Checked {
+                    warp: $warp,
+                    trio,
+                    contains: space_contains,
+                    sane: sane_vec3,
+                };
+                $body
+            }
+        }
+    };
+}
+
 #[test]
-fn triangle_returns_barycentrics_with_positive_pdf_for_special_inputs() {
-    for u in special_pairs() {
-        let b = sample_uniform_triangle(u);
-        assert!(b.is_finite() && b.min_element() >= 0.0, "{u} -> {b}");
-        assert!((b.element_sum() - 1.0).abs() < 1e-6, "{u} -> {b}");
-        assert!(pdf_uniform_triangle(b) > 0.0, "{u} -> {b}");
+fn samples_lie_in_their_region_with_a_positive_pdf_for_special_u() {
+    for warp in &warps::warps() {
+        checked!(warp, |c| c.valid_parameters());
     }
 }
 
 #[test]
-fn direction_pdfs_and_inverses_accept_special_vectors() {
-    for w in special_vec3s() {
-        let pdfs = [
-            pdf_uniform_hemisphere(w),
-            pdf_cosine_hemisphere(w),
-            pdf_uniform_sphere(w),
-            pdf_phong_lobe(w, 10.0),
-            pdf_phong_lobe(w, f32::NAN),
-            pdf_uniform_cone(w, 0.5),
-            pdf_uniform_triangle(w),
-        ];
-        for pdf in pdfs {
-            assert!(pdf.is_finite() && pdf >= 0.0, "{w}: {pdfs:?}");
-        }
-        for (name, u) in [
-            ("hemisphere", invert_uniform_hemisphere(w)),
-            ("cosine", invert_cosine_hemisphere(w)),
-            ("cosine polar", invert_cosine_hemisphere_polar(w)),
-            ("sphere", invert_uniform_sphere(w)),
-            ("phong", invert_phong_lobe(w, 100.0)),
-            ("cone", invert_uniform_cone(w, 0.2)),
-            ("triangle", invert_uniform_triangle(w)),
-        ] {
-            assert_unit_square(u, name);
-        }
+fn special_parameters_give_sane_samples_finite_pdfs_and_unit_inverses() {
+    for warp in &warps::warps() {
+        checked!(warp, |c| c.special_parameters());
     }
 }
 
 #[test]
-fn arbitrary_f32_bit_patterns_give_finite_in_domain_results() {
-    // 2·10⁵ random bit patterns (NaNs with payloads, subnormals, huge values, negatives).
-    let mut rng = vzorek::rng::Pcg32::new(99, 3);
-    let mut any = || f32::from_bits(rng.next_u32());
-    for _ in 0..200_000 {
-        let u = Vec2::new(any(), any());
-        let n = any();
-        let w = Vec3::new(any(), any(), any());
-        assert!(sample_uniform_disk_polar(u).length_squared() <= 1.0);
-        assert!(sample_uniform_disk_concentric(u).length_squared() <= 1.0);
-        for d in [
-            sample_uniform_hemisphere(u),
-            sample_cosine_hemisphere(u),
-            sample_cosine_hemisphere_polar(u),
-            sample_phong_lobe(u, n),
-        ] {
-            assert_unit_direction(d, "hemisphere family");
-            assert!(d.z > 0.0, "{u} -> {d}");
-        }
-        assert_unit_direction(sample_uniform_sphere(u), "sphere");
-        let cone = sample_uniform_cone(u, n);
-        assert_unit_direction(cone, "cone");
-        assert!(pdf_uniform_cone(cone, n) > 0.0, "cone {n}: {u} -> {cone}");
-        let pdf = pdf_phong_lobe(sample_phong_lobe(u, n), n);
-        assert!(pdf > 0.0 && pdf.is_finite(), "n = {n}");
-        for pdf in [
-            pdf_phong_lobe(w, n),
-            pdf_uniform_cone(w, n),
-            pdf_cosine_hemisphere(w),
-            pdf_uniform_triangle(w),
-        ] {
-            assert!(pdf.is_finite() && pdf >= 0.0);
-        }
-        for back in [
-            invert_phong_lobe(w, n),
-            invert_uniform_cone(w, n),
-            invert_cosine_hemisphere(w),
-            invert_uniform_sphere(w),
-            invert_uniform_triangle(w),
-            invert_uniform_disk_concentric(u),
-        ] {
-            assert_unit_square(back, "inverse");
-        }
+fn arbitrary_bit_patterns_give_sane_samples_finite_pdfs_and_unit_inverses() {
+    // 2·10⁴ random bit patterns per warp (NaNs with payloads, subnormals, huge values,
+    // negatives) as parameters, as `u` and as points.
+    for (row, warp) in warps::warps().iter().enumerate() {
+        checked!(warp, |c| c.random_bits(99 + row as u64, 20_000));
     }
 }

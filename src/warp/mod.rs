@@ -58,12 +58,13 @@
 //! under ~600 lines), as a `sample_`/`pdf_`/`invert_` trio whose doc comments state the
 //! formula, its source (paper, PBRT, Mitsuba) and the clamps of its parameters, with a
 //! runnable example each. Parameter clamps shared by several families live in
-//! `parameter.rs`. The warp is re-exported below, gets a row in the table above, a χ² test
-//! and a wrong-pdf fixture that must fail (`tests/chi2_warps.rs` for directions and the
-//! plane, `tests/chi2_warp_family.rs` for the 1D family), a round trip in
-//! `tests/warp_round_trip.rs` (or `tests/warp_family_round_trip.rs`), a pdf integral in
-//! `tests/warp_pdf_integral.rs`, special floats in `tests/warp_special_floats.rs` and
-//! `tests/properties_warp.rs`, a fuzz target in `fuzz/`, golden values in
+//! `parameter.rs`. The warp is re-exported below, gets a row in the table above, and one
+//! entry in the test-side table `tests/support/warps.rs` (its trio, its region, the parameter
+//! cases of each check), which gives it a χ² test (`tests/warp_chi2.rs`), both round trips
+//! (`tests/warp_round_trip.rs`), a pdf integral (`tests/warp_pdf_integral.rs`) and the
+//! special-float sweeps (`tests/warp_special_floats.rs`); it also gets a wrong-pdf fixture
+//! that must fail in `tests/warp_chi2.rs`, properties in `tests/properties_warp.rs`, a fuzz
+//! target in `fuzz/`, golden values in
 //! `examples/golden/src/warp*.rs`, and a criterion group against its peers in `benches/`.
 
 pub mod cone;
