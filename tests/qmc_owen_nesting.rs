@@ -2,14 +2,21 @@
 //! so two points with different `j`-digit prefixes get independent permutations of digit `j`.
 //! The prefix-preservation and uniformity tests of `qmc_scramble.rs` cannot see this: in base
 //! 2 a digital shift (XOR with a seed hash) passes them, in bases ≥ 3 a scramble keyed only by
-//! digit position does. This test measures nesting itself.
+//! digit position does. This file measures nesting itself, for every public Owen scramble
+//! (`owen_scramble_base2`, the sampler's `owen_scramble_reversed`, `radical_inverse_owen` in
+//! bases 3, 5, 7 and 13), and shows that the statistic rejects the digital shift, a flip keyed
+//! by position, a flip keyed by the previous digit only (partly nested), and position-keyed
+//! permutations in every base tested.
 //!
 //! Statistic: for a depth `j` and two distinct `j`-digit prefixes `p ≠ q` (the points whose
-//! leading digits are `p` resp. `q`, then zeros), count over `N = 4096` seeds how often digit
-//! `j` of the two scrambled points agrees. Under independent uniform permutations the count is
-//! Binomial(N, 1/b); a scramble keyed by position only agrees every time. Each test is two-sided
-//! at `z* = 4.62` standard deviations, which for the 264 statistics of a family (24 depths × 10
-//! pairs + 24 fairness counts) is a family-wise α = 10⁻³ (Bonferroni).
+//! leading digits are `p` resp. `q`, then zeros; 10 pairs per depth: five differing in one
+//! digit, at positions near and far from `j`, and five unrelated), count over `N = 4096` seeds
+//! how often digit `j` of the two scrambled points agrees. Under independent uniform
+//! permutations the count is Binomial(N, 1/b); a scramble keyed by position only agrees every
+//! time. Each count is tested two-sided at `z* = 4.62` standard deviations (normal
+//! approximation), which for the at most 264 statistics of a family (base 2: 24 depths × 10
+//! pairs + 24 fairness counts; fewer in the other bases) is a family-wise α ≤ 10⁻³
+//! (Bonferroni), and ≤ 6·10⁻³ over the six families that must pass.
 
 use vzorek::qmc::{
     owen_scramble_base2, owen_scramble_reversed, radical_inverse_owen, radical_inverse_permuted,
@@ -162,11 +169,31 @@ fn a_digital_shift_and_a_position_keyed_flip_fail_the_nesting_statistic() {
         agreement > Z_STAR && fairness < Z_STAR,
         "{agreement} {fairness}"
     );
+    // Partly nested: the flip of bit d keyed by (seed, d, bit d − 1) only. Prefixes that end
+    // alike always agree.
+    let previous_bit_only = |x: u32, seed: u32| {
+        let mut out = x ^ (seed_of(seed) & 0x8000_0000);
+        for d in 1..32u32 {
+            let previous = (x >> (32 - d)) & 1;
+            let key = seed_of(seed ^ seed_of(d * 2 + previous));
+            out ^= key & (1u32 << (31 - d));
+        }
+        out
+    };
+    let (agreement, fairness) = worst_base2_z(previous_bit_only);
+    assert!(
+        agreement > Z_STAR && fairness < Z_STAR,
+        "{agreement} {fairness}"
+    );
 }
 
+/// The bases and depths of the base-b tests: every depth whose digit the 32-bit fraction
+/// resolves comfortably.
+const BASES: [(u32, u32); 4] = [(3, 12), (5, 8), (7, 6), (13, 4)];
+
 #[test]
-fn owen_scrambles_in_base_3_and_5_permute_different_prefixes_independently() {
-    for (base, depths) in [(3u32, 12u32), (5, 8)] {
+fn owen_scrambles_in_bases_3_5_7_and_13_permute_different_prefixes_independently() {
+    for (base, depths) in BASES {
         let z = worst_base_z(base, depths, |i, s| radical_inverse_owen(base, i, s));
         assert!(z < Z_STAR, "base {base}: |z| = {z}");
     }
@@ -176,7 +203,7 @@ fn owen_scrambles_in_base_3_and_5_permute_different_prefixes_independently() {
 fn digit_permutations_keyed_by_position_fail_the_nesting_statistic() {
     // radical_inverse_permuted permutes digit j by a function of (seed, j) only: it passes the
     // elementary-interval and uniformity tests but agrees on every pair.
-    for (base, depths) in [(3u32, 12u32), (5, 8)] {
+    for (base, depths) in BASES {
         let z = worst_base_z(base, depths, |i, s| radical_inverse_permuted(base, i, s));
         assert!(z > Z_STAR, "base {base}: |z| = {z}");
     }
