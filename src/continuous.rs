@@ -5,7 +5,7 @@
 //!   bracket that is known to hold the root, bisection otherwise. It keeps the stratification
 //!   of its input (it is monotone) and never leaves `[a, b]`.
 //! * [`RejectionSampler`] draws from a density `p ≤ MAX` on `[a, b]`: propose
-//!   `x = a + (b − a)u₁`, accept when `u₂ · MAX ≤ p(x)` (the lecture's slide prints the
+//!   `x = a + (b − a)u₁`, accept when `u₂ · MAX ≤ p(x)` (Křivánek's notes print the
 //!   comparison reversed), with a caller-set bound on the number of tries. Its efficiency,
 //!   the accepted fraction, is `∫p / ((b − a) · MAX)`; [`RejectionTally`] measures it.
 //!
@@ -219,7 +219,7 @@ pub struct RejectionSample {
 }
 
 impl RejectionSampler {
-    /// Sampling on `[a, b]` under the box of height `bound` (the lecture's MAX), giving up
+    /// Sampling on `[a, b]` under the box of height `bound` (the MAX of Křivánek's notes), giving up
     /// after `max_tries` proposals. Fails if a value is not finite, `a ≥ b`, `bound ≤ 0` or
     /// `max_tries = 0`.
     ///

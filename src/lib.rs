@@ -13,12 +13,13 @@
 //! * **Bit-identical everywhere**: transcendental functions go through `libm`; no FMA, no
 //!   platform intrinsics.
 //!
-//! ## Where each topic of the lecture lives
+//! ## Where each topic of Křivánek's notes lives
 //!
-//! The crate implements the techniques of a lecture on variance reduction in Monte Carlo
-//! image synthesis. Each topic, in the lecture's order, and the item that implements it:
+//! The crate implements the techniques of J. Křivánek's lecture notes on variance reduction
+//! in Monte Carlo image synthesis (*Metody snížení rozptylu*, PG III, NPGR010, Charles
+//! University, 2011). Each topic, in the notes' order, and the item that implements it:
 //!
-//! | § | lecture topic | item |
+//! | § | topic | item |
 //! |---|---|---|
 //! | 1 | importance sampling: divide by the density that was really sampled | [`estimate::importance_weight`], every `pdf_*` in [`warp`] |
 //! | 1 | control variates, `∫f = ∫(f − g) + ∫g` | [`estimate::ControlVariate`] |
@@ -38,11 +39,11 @@
 //! | 4 | rejection sampling and its efficiency | [`continuous::RejectionSampler`], [`continuous::RejectionTally`] |
 //! | 4 | disk: WRONG `r = u`, RIGHT `r = √u`, concentric | [`warp::sample_uniform_disk_polar`], [`warp::sample_uniform_disk_concentric`] |
 //! | 4 | more warps (Dutré's compendium): hemisphere, sphere, cone, triangle | [`warp::sample_uniform_hemisphere`], [`warp::sample_uniform_sphere`], [`warp::sample_uniform_cone`], [`warp::sample_uniform_triangle`] |
-//! | 5 | diffuse: cosine-weighted hemisphere, pdf `cos θ / π` | [`warp::sample_cosine_hemisphere`], [`warp::sample_cosine_hemisphere_polar`] (the lecture's formula) |
+//! | 5 | diffuse: cosine-weighted hemisphere, pdf `cos θ / π` | [`warp::sample_cosine_hemisphere`], [`warp::sample_cosine_hemisphere_polar`] (the notes' formula) |
 //! | 5 | glossy: Phong lobe, pdf `(n+1)/(2π) cosⁿα` | [`warp::sample_phong_lobe`], [`warp::pdf_phong_lobe`] |
 //! | 5 | frame with the normal (or ω_r) as z | [`frame::Frame`] |
 //! | 5 | physically plausible Phong BRDF, `ρ_d + ρ_s ≤ 1` | [`brdf::Phong`], [`brdf::glossy_albedo`] |
-//! | 5 | component selection by reflectance; the slide's `pdf × pd` read as Russian roulette | [`brdf::Selection::Reflectance`], [`brdf::Selection::ReflectanceWithAbsorption`] |
+//! | 5 | component selection by reflectance; the notes' `pdf × pd` read as Russian roulette | [`brdf::Selection::Reflectance`], [`brdf::Selection::ReflectanceWithAbsorption`] |
 //! | 5 | component selection by value (as in Embree), a one-sample MIS estimate | [`brdf::Selection::Value`] |
 //! | — | microfacets: GGX `D`, Smith `Λ`/`G1`/`G2`, visible normals (Heitz 2018, Dupuy & Benyoub 2023), bounded VNDF (Eto & Tokuyoshi 2023) | [`microfacet::Ggx`] |
 //! | — | GGX rough conductor (Fresnel off, Schlick, complex IOR), bound to a shading point | [`brdf::RoughConductor`], [`brdf::Fresnel`] |

@@ -1,6 +1,6 @@
 //! Unbiasedness of every selection strategy: the mean of `value · cos θ_i / pdf` (0 for an
 //! absorbed sample) against the deterministic quadrature albedo, for 24 parameter sets.
-//! The slide's selection code with `u ∈ (0, pd + ps)` and "pdf × pd" is kept as a fixture
+//! The selection code of Křivánek's notes, with `u ∈ (0, pd + ps)` and "pdf × pd" is kept as a fixture
 //! and shown biased by the same test; its Russian-roulette reading is shown unbiased.
 //!
 //! Statistics: `SAMPLES = 100 000` samples per (set, estimator), fixed seeds. Each channel's
@@ -181,25 +181,25 @@ fn library_estimate(p: &Phong, case: &Case, selection: Selection, rng: &mut Pcg3
     }
 }
 
-/// FIXTURE (wrong, kept on purpose): the slide's code. `u = rand(0, pd + ps)`, diffuse if
+/// FIXTURE (wrong, kept on purpose): the code of Křivánek's notes. `u = rand(0, pd + ps)`, diffuse if
 /// `u ≤ pd`; the component's own value, and its pdf multiplied by `pd` (or `ps`). The actual
 /// selection probabilities are `pd/(pd+ps)`, `ps/(pd+ps)`, so the mean is the albedo times
 /// `1/(pd + ps)`: biased unless `pd + ps = 1`.
-fn slide_estimate_wrong(p: &Phong, case: &Case, rng: &mut Pcg32) -> Vec3 {
+fn notes_estimate_wrong(p: &Phong, case: &Case, rng: &mut Pcg32) -> Vec3 {
     let (pd, ps) = (p.diffuse().max_element(), p.specular().max_element());
     let (u_select, u) = draw_u(rng);
-    slide_component_estimate(p, case, u_select * (pd + ps), u, pd, ps)
+    notes_component_estimate(p, case, u_select * (pd + ps), u, pd, ps)
 }
 
-/// The slide's code under its only right reading: `u ∈ [0, 1)`, and `u > pd + ps` absorbs
+/// The notes' code under its only right reading: `u ∈ [0, 1)`, and `u > pd + ps` absorbs
 /// (Russian roulette). Unbiased whenever `pd + ps ≤ 1`.
-fn slide_estimate_roulette(p: &Phong, case: &Case, rng: &mut Pcg32) -> Vec3 {
+fn notes_estimate_roulette(p: &Phong, case: &Case, rng: &mut Pcg32) -> Vec3 {
     let (pd, ps) = (p.diffuse().max_element(), p.specular().max_element());
     let (u_select, u) = draw_u(rng);
-    slide_component_estimate(p, case, u_select, u, pd, ps)
+    notes_component_estimate(p, case, u_select, u, pd, ps)
 }
 
-fn slide_component_estimate(
+fn notes_component_estimate(
     p: &Phong,
     case: &Case,
     u_select: f32,
@@ -247,7 +247,7 @@ fn every_strategy_is_unbiased_for_every_parameter_set() {
 }
 
 #[test]
-fn slide_selection_with_u_up_to_pd_plus_ps_is_biased_unless_they_sum_to_one() {
+fn notes_selection_with_u_up_to_pd_plus_ps_is_biased_unless_they_sum_to_one() {
     let cases = cases();
     let z = z_critical(cases.len() * 3);
     let mut flagged = 0;
@@ -256,7 +256,7 @@ fn slide_selection_with_u_up_to_pd_plus_ps_is_biased_unless_they_sum_to_one() {
         let albedo = p.albedo(case.wo(), case.normal);
         let (pd, ps) = (p.diffuse().max_element(), p.specular().max_element());
         let (mean, se) = mean_and_standard_error(1000 + index as u64, |rng| {
-            slide_estimate_wrong(&p, case, rng)
+            notes_estimate_wrong(&p, case, rng)
         });
         let (ratio, z_seen) = worst_deviation(mean, se, albedo, z);
         if (pd + ps - 1.0).abs() < 1e-6 {
@@ -279,7 +279,7 @@ fn slide_selection_with_u_up_to_pd_plus_ps_is_biased_unless_they_sum_to_one() {
 }
 
 #[test]
-fn slide_selection_with_russian_roulette_is_unbiased() {
+fn notes_selection_with_russian_roulette_is_unbiased() {
     let z = z_critical(cases().len() * 3);
     for (index, case) in cases().iter().enumerate() {
         let p = case.phong();
@@ -289,7 +289,7 @@ fn slide_selection_with_russian_roulette_is_unbiased() {
         }
         let albedo = p.albedo(case.wo(), case.normal);
         let (mean, se) = mean_and_standard_error(2000 + index as u64, |rng| {
-            slide_estimate_roulette(&p, case, rng)
+            notes_estimate_roulette(&p, case, rng)
         });
         let (ratio, z_seen) = worst_deviation(mean, se, albedo, z);
         assert!(ratio <= 1.0, "set {index}: {z_seen:.1} SE");

@@ -261,8 +261,8 @@ mod chi2 {
     }
 
     #[test]
-    fn the_slides_reversed_comparison_is_rejected() {
-        // Fixture: accept when u₂ · MAX ≥ p(u₁), as the slide prints it. Its samples follow
+    fn the_notes_reversed_comparison_is_rejected() {
+        // Fixture: accept when u₂ · MAX ≥ p(u₁), as Křivánek's notes print it. Its samples follow
         // MAX − p, not p.
         let reversed = |rng: &mut Pcg32| loop {
             let x = -1.0 + 2.0 * rng.next_f32();

@@ -191,7 +191,7 @@ fn control_variates_reduce_variance_by_the_predicted_factor() {
     // Estimated over 2 000 fixed-seed replicates of N = 256: the relative standard deviation
     // of each variance estimate is about √(2/2000) ≈ 3 %, so ±15 % is a > 3σ band; a wrong
     // estimator (e.g. without the + β∫g term, or with β = 0) misses it by far.
-    let (mut plain, mut controlled, mut lecture) = (
+    let (mut plain, mut controlled, mut beta_one) = (
         RunningStats::new(),
         RunningStats::new(),
         RunningStats::new(),
@@ -207,11 +207,11 @@ fn control_variates_reduce_variance_by_the_predicted_factor() {
         }
         plain.push(cv.estimate(2.0, 0.0).value);
         controlled.push(cv.estimate_optimal(2.0).value);
-        lecture.push(cv.estimate_difference(2.0).value);
+        beta_one.push(cv.estimate_difference(2.0).value);
         predicted.push(cv.variance_ratio(cv.optimal_coefficient()));
     }
     let expected_ratio = 1.0 / 17.0;
-    for (name, stats) in [("optimal β", controlled), ("β = 1", lecture)] {
+    for (name, stats) in [("optimal β", controlled), ("β = 1", beta_one)] {
         let ratio = stats.variance() / plain.variance();
         assert!(
             (ratio / expected_ratio - 1.0).abs() < 0.15,

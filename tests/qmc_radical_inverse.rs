@@ -160,7 +160,7 @@ fn radical_inverse_f32_and_f64_are_below_one_everywhere() {
 }
 
 #[test]
-fn base_two_reproduces_the_slides_table() {
+fn base_two_reproduces_the_table_of_krivaneks_notes() {
     let table = [0.5f32, 0.25, 0.75, 0.125, 0.625, 0.375, 0.875];
     for (i, &expected) in (1u64..=7).zip(table.iter()) {
         assert_eq!(radical_inverse_f32(2, i), expected, "i = {i}");

@@ -196,7 +196,7 @@ fn small_cones_given_by_an_f32_cosine_are_rejected() {
 
 // ---- Broken variants: each must be rejected, for the reason stated. ----
 
-/// The lecture's WRONG disk: `θ = 2πu₁, r = u₂`, which clusters at the centre.
+/// The WRONG disk of Křivánek's notes: `θ = 2πu₁, r = u₂`, which clusters at the centre.
 fn wrong_disk(u: Vec2) -> Vec2 {
     let (sin, cos) = libm::sincosf(core::f32::consts::TAU * u.x);
     Vec2::new(cos, sin) * u.y
@@ -264,7 +264,7 @@ fn phong_sampler_tested_against_a_normalized_pdf_of_the_next_exponent_is_rejecte
 
 #[test]
 fn cosine_hemisphere_without_the_square_root_is_rejected() {
-    // cos θ = u₁, the lecture's cos θ = √u₁ with the root forgotten, is the uniform
+    // cos θ = u₁, the notes' cos θ = √u₁ with the root forgotten, is the uniform
     // hemisphere (a Phong lobe of exponent 0), not the cosine-weighted one.
     let report = run_2d(
         43,

@@ -59,7 +59,7 @@ use glam::Vec3;
 
 /// How [`Phong::sample`] chooses between the diffuse and the glossy component.
 ///
-/// With `m_d = max(ρ_d.rgb)` and `m_s = max(ρ_s.rgb)` (the slide's `pd`, `ps`):
+/// With `m_d = max(ρ_d.rgb)` and `m_s = max(ρ_s.rgb)` (`pd`, `ps` in Křivánek's notes):
 ///
 /// * [`Reflectance`](Selection::Reflectance) and
 ///   [`ReflectanceWithAbsorption`](Selection::ReflectanceWithAbsorption) pick component k
@@ -83,7 +83,7 @@ pub enum Selection {
     Reflectance,
     /// Russian roulette: `u_select < m_d` picks diffuse, `u_select < m_d + m_s` glossy, and
     /// otherwise the path is absorbed (`None`). So `c_d = m_d`, `c_s = m_s` — the only
-    /// reading under which the slide's "pdf × pd" is right. (When `m_d + m_s > 1`, possible
+    /// reading under which the notes' "pdf × pd" is right. (When `m_d + m_s > 1`, possible
     /// for coloured materials such as ρ_d = (1,0,0), ρ_s = (0,1,0), both are divided by
     /// `m_d + m_s` and nothing is absorbed.) `pdf` integrates to `c_d + c_s ≤ 1`: it is the
     /// density of the directions returned, the rest of the probability being absorption.

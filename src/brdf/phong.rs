@@ -348,7 +348,7 @@ impl Phong {
     /// A direction from one component's sampler: the cosine-weighted hemisphere around `n`
     /// or the Phong lobe around `ω_r`. `None` when `wo` is on or below the surface or the
     /// glossy direction falls under the tangent plane. For callers who compose their own
-    /// selection (the tests use it for the slide's variants).
+    /// selection (the tests use it for the variants of Křivánek's notes).
     pub fn sample_component(
         &self,
         component: Component,

@@ -179,7 +179,7 @@ impl Chi2Test {
     /// );
     /// assert!(right.passed(), "{:?}", right.verdict);
     ///
-    /// // The lecture's WRONG disk, r = u₂, claims the same pdf but clusters at the centre.
+    /// // The WRONG disk of Křivánek's notes, r = u₂, claims the same pdf but clusters at the centre.
     /// let wrong = test.run(
     ///     &disk,
     ///     |rng| {

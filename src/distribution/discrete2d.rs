@@ -32,7 +32,7 @@ pub struct Discrete2DSample {
 /// A discrete distribution over a grid of `columns × rows` cells with non-negative weights
 /// (row-major: `weights[row · columns + column]`), stored in `S`; use it as [`Discrete2D<S>`].
 ///
-/// The lecture's option 2: a row is chosen by the marginal `p(row) = Σ_c w(c, row) / Σ w`,
+/// Option 2 of Křivánek's notes: a row is chosen by the marginal `p(row) = Σ_c w(c, row) / Σ w`,
 /// then a column by the conditional `p(c | row) = w(c, row) / Σ_c w(c, row)`, each a
 /// [`Discrete1D`](super::Discrete1D) table (`u32` fixed-point CDF, every positive weight
 /// reachable). [`sample`](Self::sample) takes the row from `u.y` and the column from `u.x`;
@@ -323,7 +323,7 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     }
 
     /// Samples a cell from one number: the row from `u`, then the column from the row's
-    /// reused fraction (the lecture's reuse of the remaining randomness). `reused.y` is the
+    /// reused fraction (the reuse of the remaining randomness in Křivánek's notes). `reused.y` is the
     /// row's fraction, `reused.x` what is left after the column.
     ///
     /// The column then only sees as many distinct values as the row owns code points, so a

@@ -7,7 +7,7 @@ use super::running::Estimate;
 /// `⟨I⟩_β = (1/N) Σ (f(Xᵢ) − β g(Xᵢ)) + β G`,  with `G = ∫ g` known in closed form.
 ///
 /// It is unbiased for every fixed `β`, with per-sample variance
-/// `Var f − 2β Cov(f, g) + β² Var g`. The lecture's form is `β = 1`
+/// `Var f − 2β Cov(f, g) + β² Var g`. Křivánek's notes use `β = 1`
 /// (`∫(f − g) + ∫g`, [`ControlVariate::estimate_difference`]); the variance-minimising
 /// coefficient is `β* = Cov(f, g) / Var g`, which multiplies the variance by `1 − ρ²`, where
 /// `ρ` is the correlation of `f` and `g`.
@@ -181,7 +181,7 @@ impl ControlVariate {
         }
     }
 
-    /// The lecture's form, `β = 1`: `G + (1/N) Σ (f(Xᵢ) − g(Xᵢ))`. Unbiased.
+    /// The form of Křivánek's notes, `β = 1`: `G + (1/N) Σ (f(Xᵢ) − g(Xᵢ))`. Unbiased.
     pub fn estimate_difference(&self, integral_g: f64) -> Estimate {
         self.estimate(integral_g, 1.0)
     }

@@ -15,7 +15,7 @@ use crate::Error;
 /// * a stratum with fewer than two samples: [`Error::TooFewSamples`] naming it (`index`,
 ///   `count`, `needed: 2`), never a standard error that leaves it out.
 ///
-/// With one sample per stratum (the lecture's jittered sampling), take the value from
+/// With one sample per stratum (the jittered sampling of Křivánek's notes), take the value from
 /// [`stratified_value`] and the error bar from independent replicates (e.g. re-randomized
 /// strata or scrambles, one [`RunningStats`] over the replicates' values). For equal strata
 /// `Vₖ = V / K` and `nₖ = N / K` the variance is never larger than plain Monte Carlo's with

@@ -253,7 +253,7 @@ macro_rules! dispatch_constant_bases {
 /// bases 0 and 1 have no digits and return 0. The first 16 primes (2 … 53) dispatch to
 /// [`radical_inverse_base`], where division by the base is a multiplication.
 ///
-/// Unlike the lecture's floating-point loop (`Inverse += Digit * (i % Base)`), the result
+/// Unlike the floating-point loop of Křivánek's notes (`Inverse += Digit * (i % Base)`), the result
 /// never accumulates rounding error and never reaches 1.
 ///
 /// ```

@@ -23,7 +23,7 @@ use glam::{UVec2, UVec3};
 /// ```
 pub type Hammersley = Stream<HammersleyPattern>;
 
-/// The padded Hammersley of the lecture: every 2D request of a pixel's
+/// The padded Hammersley of Křivánek's notes: every 2D request of a pixel's
 /// `n = samples_per_pixel` samples is a randomised 2D Hammersley set
 /// `{(j/n, Φ₂(j)) : j < n}`, and the requests are decorrelated by a shuffle per (pixel, d).
 ///

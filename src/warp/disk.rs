@@ -6,7 +6,7 @@
 //! circumference `2πr`, so an equal share of samples per unit radius means a density of
 //! `1/(2πr)` per unit area, which grows without bound at the centre; samples cluster there.
 //! The RIGHT map inverts the radial CDF `P(r) = r²` (the area fraction inside radius `r`):
-//! `r = √u₂` (the lecture's slide; `tests/warp_chi2.rs` keeps the wrong one as a fixture the
+//! `r = √u₂` (Křivánek's notes; `tests/warp_chi2.rs` keeps the wrong one as a fixture the
 //! χ² harness must reject).
 //!
 //! **Polar versus concentric.** The polar map squeezes the square's `u₁ = 0` edge onto the

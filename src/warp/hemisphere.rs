@@ -9,7 +9,7 @@
 //!   a stratified or quasi-Monte Carlo pattern stay compact and neighbouring, so the
 //!   pattern's low discrepancy survives the warp. It is also the map pbrt-v4 and Mitsuba 3
 //!   use.
-//! * [`sample_cosine_hemisphere_polar`] is the lecture's formula, `φ = 2πu₂`,
+//! * [`sample_cosine_hemisphere_polar`] is the formula of Křivánek's notes, `φ = 2πu₂`,
 //!   `cos θ = √u₁`, `sin θ = √(1 − u₁)`. It is the polar disk lifted (with `r = √(1 − u₁)`),
 //!   so a row of strata becomes a thin ring and a column a thin wedge that all meet at
 //!   the pole; for independent random `u` the two are equally good.
@@ -163,7 +163,7 @@ pub fn invert_cosine_hemisphere(w: Vec3) -> Vec2 {
     invert_uniform_disk_concentric(Vec2::new(w.x, w.y))
 }
 
-/// A cosine-weighted direction by the lecture's formula: `φ = 2πu₂`, `cos θ = √u₁`,
+/// A cosine-weighted direction by the formula of Křivánek's notes: `φ = 2πu₂`, `cos θ = √u₁`,
 /// `sin θ = √(1 − u₁)`; density [`pdf_cosine_hemisphere`].
 ///
 /// Derivation: the marginal density of `θ` is `2 cos θ sin θ`, whose CDF is `sin² θ`, or

@@ -2,7 +2,7 @@
 //!
 //! Density per unit solid angle `p(ω) = (n+1)/(2π) · cosⁿ α`, where `α` is the angle between
 //! `ω` and the lobe axis `+z`. The marginal CDF of `cos α` is `1 − cosⁿ⁺¹ α`, so
-//! `cos α = u₁^{1/(n+1)}` (the lecture's formula) and `φ = 2πu₂`. With `n = 1` this is the
+//! `cos α = u₁^{1/(n+1)}` (as in Křivánek's notes) and `φ = 2πu₂`. With `n = 1` this is the
 //! cosine-weighted hemisphere's polar map; with `n = 0`, a uniform hemisphere.
 //!
 //! Large exponents: `cos α` and `sin² α = 1 − u₁^{2/(n+1)}` are computed as

@@ -328,7 +328,7 @@ pub fn warps() -> Vec<Warp> {
         )
         .seam(Seam::Centre),
         space(
-            "cosine hemisphere (polar: Pharr et al.'s φ = 2πu₂, cos θ = √u₁)",
+            "cosine hemisphere (polar: φ = 2πu₂, cos θ = √u₁)",
             0,
             Trio {
                 sample: fixed!(sample_cosine_hemisphere_polar),
