@@ -273,8 +273,8 @@ fn radical_inverse_just_above_a_multiple_of_two_pow_minus_32_floors_to_it() {
             for _ in 0..64 {
                 let k = rng.next_u32() as u128;
                 let mut reversed = (k * power).div_ceil(1 << 32);
-                if reversed % b == 0 {
-                    reversed += 1; // the index's top digit must be nonzero (digits digits)
+                if reversed.is_multiple_of(b) {
+                    reversed += 1; // the index's top digit must be nonzero (so the index has `digits` digits)
                 }
                 let index = index_of_reversed(base, reversed, digits);
                 assert_eq!(reference_rational(base, index), (reversed, power));

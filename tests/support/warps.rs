@@ -23,6 +23,9 @@ use vzorek::warp::*;
 /// Parameters of one case of a warp (as many as [`Warp::arity`]).
 pub type Params = Vec<f32>;
 
+/// Points of a region from `(a, b) ∈ [0, 1]²`, for parameters `p`.
+pub type PointsAt<P> = fn(&[f32], f64, f64) -> P;
+
 /// A sample/pdf/invert trio from `U` (the uniform argument: `f32` or `Vec2`) to points `P`.
 pub struct Trio<U, P> {
     pub sample: fn(&[f32], U) -> P,
@@ -31,7 +34,7 @@ pub struct Trio<U, P> {
     /// For `sample(invert(x)) ≈ x`: a point of the region from `(a, b) ∈ [10⁻⁴, 1 − 10⁻⁴]²`,
     /// kept where the warp is reproducible to the round trip's tolerance; `None`: the check
     /// `invert(sample(u)) ≈ u` alone (the 1D warps are monotone, so it implies the other).
-    pub points: Option<fn(&[f32], f64, f64) -> P>,
+    pub points: Option<PointsAt<P>>,
 }
 
 /// A warp's trio by the shape of its argument and result.
