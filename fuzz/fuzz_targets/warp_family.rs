@@ -11,8 +11,9 @@ use glam::{Vec2, Vec3};
 use libfuzzer_sys::fuzz_target;
 use vzorek::warp::*;
 use vzorek_fuzz::{
-    DirectionWarp, WARP_ROUND_TRIP_TOLERANCE, any_direction, any_f32, any_vec2,
-    assert_positive_density, assert_unit_interval, check_direction_warp, unit_vec2,
+    DirectionWarp, LINE_WARPS, WARP_ROUND_TRIP_TOLERANCE, any_direction, any_f32, any_vec2,
+    assert_positive_density, assert_unit_interval, check_direction_warp, check_line_warp,
+    unit_vec2,
 };
 
 fuzz_target!(|data: &[u8]| {
@@ -29,34 +30,6 @@ fn parameter(u: &mut Unstructured) -> Result<(f32, bool)> {
     }
 }
 
-type Warp1D<'a> = (
-    &'static str,
-    &'a dyn Fn(f32) -> f32,
-    &'a dyn Fn(f32) -> f32,
-    &'a dyn Fn(f32) -> f32,
-);
-
-fn check_1d(warp: Warp1D, any_u: f32, unit_u: f32, any_x: f32, invertible: bool) {
-    let (name, sample, pdf, invert) = warp;
-    let x = sample(any_u);
-    assert!(x.is_finite(), "{name}({any_u}) = {x}");
-    assert_positive_density(pdf(x), name, &(any_u, x));
-    assert_unit_interval(invert(x), name, &x);
-    let density = pdf(any_x);
-    assert!(
-        density.is_finite() && density >= 0.0,
-        "{name} pdf({any_x}) = {density}"
-    );
-    assert_unit_interval(invert(any_x), name, &any_x);
-    if invertible && (1.0e-4..=1.0 - 1.0e-4).contains(&unit_u) {
-        let back = invert(sample(unit_u));
-        assert!(
-            (back - unit_u).abs() <= WARP_ROUND_TRIP_TOLERANCE,
-            "{name}: invert(sample({unit_u})) = {back}"
-        );
-    }
-}
-
 fn run(u: &mut Unstructured) -> Result<()> {
     let (a, a_ok) = parameter(u)?;
     let (b, b_ok) = parameter(u)?;
@@ -65,114 +38,13 @@ fn run(u: &mut Unstructured) -> Result<()> {
     let any_x = any_f32(u)?;
     let ok = a_ok && b_ok && c_ok;
     match u.int_in_range(0u8..=11)? {
-        0 => check_1d(
-            (
-                "linear",
-                &|v| sample_linear(a, b, v),
-                &|x| pdf_linear(a, b, x),
-                &|x| invert_linear(a, b, x),
-            ),
-            any_u.x,
-            unit_u.x,
-            any_x,
+        line @ 0..=8 => check_line_warp(
+            &LINE_WARPS[line as usize],
+            &[a, b, c],
             ok,
-        ),
-        1 => check_1d(
-            ("tent", &|v| sample_tent(a, v), &|x| pdf_tent(a, x), &|x| {
-                invert_tent(a, x)
-            }),
             any_u.x,
             unit_u.x,
             any_x,
-            ok,
-        ),
-        2 => check_1d(
-            (
-                "exponential",
-                &|v| sample_exponential(a, v),
-                &|x| pdf_exponential(a, x),
-                &|x| invert_exponential(a, x),
-            ),
-            any_u.x,
-            unit_u.x,
-            any_x,
-            ok,
-        ),
-        3 => check_1d(
-            (
-                "trimmed exponential",
-                &|v| sample_trimmed_exponential(a, b, v),
-                &|x| pdf_trimmed_exponential(a, b, x),
-                &|x| invert_trimmed_exponential(a, b, x),
-            ),
-            any_u.x,
-            unit_u.x,
-            any_x,
-            ok,
-        ),
-        // Bounds: a sensible σ and mean in [0.1, 10] keep the f32 spacing of x below σ·10⁻⁵.
-        4 => check_1d(
-            (
-                "normal",
-                &|v| sample_normal(a, b, v),
-                &|x| pdf_normal(a, b, x),
-                &|x| invert_normal(a, b, x),
-            ),
-            any_u.x,
-            unit_u.x,
-            any_x,
-            ok,
-        ),
-        5 => check_1d(
-            (
-                "logistic",
-                &|v| sample_logistic(a, v),
-                &|x| pdf_logistic(a, x),
-                &|x| invert_logistic(a, x),
-            ),
-            any_u.x,
-            unit_u.x,
-            any_x,
-            ok,
-        ),
-        6 => {
-            let (lo, hi) = (-b, c);
-            check_1d(
-                (
-                    "trimmed logistic",
-                    &|v| sample_trimmed_logistic(a, lo, hi, v),
-                    &|x| pdf_trimmed_logistic(a, lo, hi, x),
-                    &|x| invert_trimmed_logistic(a, lo, hi, x),
-                ),
-                any_u.x,
-                unit_u.x,
-                any_x,
-                ok,
-            )
-        }
-        7 => check_1d(
-            (
-                "smoothstep",
-                &|v| sample_smoothstep(-a, b, v),
-                &|x| pdf_smoothstep(-a, b, x),
-                &|x| invert_smoothstep(-a, b, x),
-            ),
-            any_u.x,
-            unit_u.x,
-            any_x,
-            ok,
-        ),
-        8 => check_1d(
-            (
-                "visible wavelength",
-                &sample_visible_wavelength,
-                &pdf_visible_wavelength,
-                &invert_visible_wavelength,
-            ),
-            any_u.x,
-            unit_u.x,
-            any_x,
-            true,
         ),
         9 => {
             let w = [a, b, c, any_x];

@@ -308,3 +308,124 @@ pub fn any_direction(u: &mut Unstructured) -> Result<Vec3> {
         _ => w,
     })
 }
+
+/// One warp of the 1D analytic family as the fuzz targets walk it: the trio as functions of
+/// three parameters `p = [a, b, c]` (each warp uses the first [`LineWarp::parameters`] of
+/// them, in its own arrangement) and the argument.
+pub struct LineWarp {
+    /// The warp's name, for messages.
+    pub name: &'static str,
+    /// How many of the three parameters it reads (0: none, so every case is sensible).
+    pub parameters: usize,
+    /// `sample_X(p…, u)`.
+    pub sample: fn(&[f32; 3], f32) -> f32,
+    /// `pdf_X(p…, x)`.
+    pub pdf: fn(&[f32; 3], f32) -> f32,
+    /// `invert_X(p…, x)`.
+    pub invert: fn(&[f32; 3], f32) -> f32,
+}
+
+/// The 1D analytic warps, one line each (a new 1D warp is a new line here).
+pub const LINE_WARPS: [LineWarp; 9] = {
+    use vzorek::warp::*;
+    [
+        LineWarp {
+            name: "linear",
+            parameters: 2,
+            sample: |p, u| sample_linear(p[0], p[1], u),
+            pdf: |p, x| pdf_linear(p[0], p[1], x),
+            invert: |p, x| invert_linear(p[0], p[1], x),
+        },
+        LineWarp {
+            name: "tent",
+            parameters: 1,
+            sample: |p, u| sample_tent(p[0], u),
+            pdf: |p, x| pdf_tent(p[0], x),
+            invert: |p, x| invert_tent(p[0], x),
+        },
+        LineWarp {
+            name: "exponential",
+            parameters: 1,
+            sample: |p, u| sample_exponential(p[0], u),
+            pdf: |p, x| pdf_exponential(p[0], x),
+            invert: |p, x| invert_exponential(p[0], x),
+        },
+        LineWarp {
+            name: "trimmed exponential",
+            parameters: 2,
+            sample: |p, u| sample_trimmed_exponential(p[0], p[1], u),
+            pdf: |p, x| pdf_trimmed_exponential(p[0], p[1], x),
+            invert: |p, x| invert_trimmed_exponential(p[0], p[1], x),
+        },
+        // A sensible σ and mean in [0.1, 10] keep the f32 spacing of x below σ·10⁻⁵.
+        LineWarp {
+            name: "normal",
+            parameters: 2,
+            sample: |p, u| sample_normal(p[0], p[1], u),
+            pdf: |p, x| pdf_normal(p[0], p[1], x),
+            invert: |p, x| invert_normal(p[0], p[1], x),
+        },
+        LineWarp {
+            name: "logistic",
+            parameters: 1,
+            sample: |p, u| sample_logistic(p[0], u),
+            pdf: |p, x| pdf_logistic(p[0], x),
+            invert: |p, x| invert_logistic(p[0], x),
+        },
+        // Scale a on [−b, c].
+        LineWarp {
+            name: "trimmed logistic",
+            parameters: 3,
+            sample: |p, u| sample_trimmed_logistic(p[0], -p[1], p[2], u),
+            pdf: |p, x| pdf_trimmed_logistic(p[0], -p[1], p[2], x),
+            invert: |p, x| invert_trimmed_logistic(p[0], -p[1], p[2], x),
+        },
+        // On [−a, b].
+        LineWarp {
+            name: "smoothstep",
+            parameters: 2,
+            sample: |p, u| sample_smoothstep(-p[0], p[1], u),
+            pdf: |p, x| pdf_smoothstep(-p[0], p[1], x),
+            invert: |p, x| invert_smoothstep(-p[0], p[1], x),
+        },
+        LineWarp {
+            name: "visible wavelength",
+            parameters: 0,
+            sample: |_, u| sample_visible_wavelength(u),
+            pdf: |_, x| pdf_visible_wavelength(x),
+            invert: |_, x| invert_visible_wavelength(x),
+        },
+    ]
+};
+
+/// Checks one [`LineWarp`] at parameters `p`: `any_u` (any float) gives a finite sample with
+/// a positive finite pdf and an inverse in [0, 1); `any_x` (any float) a finite pdf ≥ 0 and
+/// an inverse in [0, 1); and when the parameters are `sensible` (or the warp takes none) and
+/// `unit_u` is 10⁻⁴ away from the ends, `invert(sample(unit_u)) ≈ unit_u`.
+pub fn check_line_warp(
+    warp: &LineWarp,
+    p: &[f32; 3],
+    sensible: bool,
+    any_u: f32,
+    unit_u: f32,
+    any_x: f32,
+) {
+    let name = warp.name;
+    let x = (warp.sample)(p, any_u);
+    assert!(x.is_finite(), "{name} {p:?} ({any_u}) = {x}");
+    assert_positive_density((warp.pdf)(p, x), name, &(p, any_u, x));
+    assert_unit_interval((warp.invert)(p, x), name, &(p, x));
+    let density = (warp.pdf)(p, any_x);
+    assert!(
+        density.is_finite() && density >= 0.0,
+        "{name} {p:?} pdf({any_x}) = {density}"
+    );
+    assert_unit_interval((warp.invert)(p, any_x), name, &(p, any_x));
+    if (sensible || warp.parameters == 0) && (1.0e-4..=1.0 - 1.0e-4).contains(&unit_u) {
+        let back = (warp.invert)(p, (warp.sample)(p, unit_u));
+        assert!(
+            (back - unit_u).abs() <= WARP_ROUND_TRIP_TOLERANCE,
+            "{name} {p:?}: invert(sample({unit_u})) = {back}"
+        );
+    }
+}
