@@ -73,6 +73,10 @@ run_group() {
   # test targets too (arguments after `--` reach only `cargo test`'s run, not its build).
   local cargo_args=() a
   for a in ${GROUP_TESTS[$group]}; do cargo_args+=(-C "$a"); done
+  # Build the dependencies first: on a cold target directory the first mutant's build would
+  # spend its 300 s budget on them and be recorded as a (caught) timeout.
+  # shellcheck disable=SC2086 # GROUP_TESTS holds several arguments
+  nice cargo test --no-run -q --profile mutants -p vzorek --all-features ${GROUP_TESTS[$group]}
   local shard=()
   [[ -z ${MUTANTS_SHARD:-} || $group == smoke ]] || shard=(--shard "$MUTANTS_SHARD")
   nice cargo mutants --no-shuffle --baseline skip --timeout 120 --build-timeout 300 \
