@@ -242,6 +242,110 @@ fn affine_in_runtime_base(base: u32, index: u64, seed: u32) -> u32 {
     place_in_cell(numerator, cell_count)
 }
 
+/// Primes with a precomputed [`PrimeConstants`] entry: `PRIMES[..TABULATED_PRIMES]`
+/// (bases up to 1619; 6 KiB), enough for paths of 36 bounces at 7 dimensions each.
+const TABULATED_PRIMES: usize = 256;
+
+/// What [`radical_inverse_affine_prime`] needs of a prime base `b`, computed at compile time:
+/// the divisions of [`affine_in_runtime_base`] become multiplications.
+#[derive(Clone, Copy)]
+struct PrimeConstants {
+    /// `⌈2⁶⁴ / b⌉`: `n / b = ⌊c·n / 2⁶⁴⌋` for every 32-bit `n` (D. Lemire, *Faster remainder
+    /// by direct computation*, 2019, theorem 1 with F = 64, N = 32).
+    divisor: u64,
+    /// `⌈2^(63 + L) / b^K⌉` with `L = ⌈log₂ b^K⌉`: the cell midpoint
+    /// `⌊x·2³¹ / b^K⌋ = ⌊placement·x / 2^(32 + L)⌋` for every `x < 2³²` (the same theorem
+    /// for the 63-bit dividend `x·2³¹`, F = 63 + L: `placement·b^K − 2^F < b^K ≤ 2^(F − 63)`).
+    placement: u64,
+    /// `b^K`.
+    cells: u32,
+    /// `b`.
+    base: u32,
+    /// `K`.
+    digits: u8,
+    /// `32 + L`.
+    placement_shift: u8,
+}
+
+const fn prime_constants(base: u32) -> PrimeConstants {
+    let digits = scrambled_digits(base);
+    let cells = (base as u64).pow(digits);
+    let log2 = 64 - (cells - 1).leading_zeros();
+    // b^K is odd, so 2^(63 + L) / b^K is never an integer: ⌈·⌉ = ⌊·⌋ + 1.
+    PrimeConstants {
+        divisor: u64::MAX / base as u64 + 1,
+        placement: ((1u128 << (63 + log2)) / cells as u128 + 1) as u64,
+        cells: cells as u32,
+        base,
+        digits: digits as u8,
+        placement_shift: (32 + log2) as u8,
+    }
+}
+
+static PRIME_CONSTANTS: [PrimeConstants; TABULATED_PRIMES] = {
+    let mut table = [prime_constants(3); TABULATED_PRIMES];
+    let mut k = 1;
+    while k < TABULATED_PRIMES {
+        table[k] = prime_constants(crate::qmc::PRIMES[k]);
+        k += 1;
+    }
+    table
+};
+
+/// `radical_inverse_affine(PRIMES[prime], index, seed)`, bit for bit (a unit test compares
+/// every prime), with the division constants of the first [`TABULATED_PRIMES`] primes from a
+/// table: per digit two multiply-high steps (digit and affine map, each `n − b·⌊c·n/2⁶⁴⌋`),
+/// the LCG and the scaled shift, and one multiplication for the cell midpoint, where the
+/// runtime-base path divides three times and tests the multiplier's GCD. Bases 3–13 keep
+/// their block tables. `prime` must be in `1..PRIME_COUNT`.
+#[inline]
+pub(crate) fn radical_inverse_affine_prime(prime: usize, index: u64, seed: u32) -> u32 {
+    match prime {
+        1 => radical_inverse_affine(3, index, seed),
+        2 => radical_inverse_affine(5, index, seed),
+        3 => radical_inverse_affine(7, index, seed),
+        4 => radical_inverse_affine(11, index, seed),
+        5 => radical_inverse_affine(13, index, seed),
+        6..TABULATED_PRIMES => affine_in_tabulated_base(&PRIME_CONSTANTS[prime], index, seed),
+        _ => radical_inverse_affine(crate::qmc::PRIMES[prime], index, seed),
+    }
+}
+
+/// [`affine_in_runtime_base`] for a tabulated prime (so `M = m₀`, always a unit, and
+/// `b < 2¹⁶`: every intermediate fits 32 bits).
+#[inline]
+fn affine_in_tabulated_base(constants: &PrimeConstants, index: u64, seed: u32) -> u32 {
+    let PrimeConstants {
+        divisor,
+        placement,
+        cells,
+        base,
+        digits,
+        placement_shift,
+    } = *constants;
+    let quotient = |n: u32| ((divisor as u128 * n as u128) >> 64) as u32;
+    let mut low = if index < cells as u64 {
+        index as u32
+    } else {
+        (index % cells as u64) as u32
+    };
+    // The block multiplier of a one-digit block: M = 1 + ⌊seed·(b−1)/2³²⌋ (< b, prime b).
+    let multiplier = 1 + scale(seed, base - 1);
+    let (mut state, mut numerator) = (seed, 0u32);
+    for _ in 0..digits {
+        let next = quotient(low);
+        let value = low - next * base;
+        low = next;
+        state = state
+            .wrapping_mul(LCG_MULTIPLIER)
+            .wrapping_add(LCG_INCREMENT);
+        let affine = multiplier * value + scale(state ^ (state >> 16), base);
+        let scrambled = affine - quotient(affine) * base;
+        numerator = numerator * base + scrambled;
+    }
+    ((placement as u128 * (2 * numerator as u64 + 1) as u128) >> placement_shift) as u32
+}
+
 /// The midpoint of cell `n` of `cells` in 0.32 fixed point (see [`radical_inverse_affine`]).
 #[inline(always)]
 fn place_in_cell(n: u64, cells: u64) -> u32 {
@@ -336,6 +440,69 @@ mod tests {
                         "base {base} index {index} seed {seed}"
                     );
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn the_tabulated_prime_path_equals_the_general_one() {
+        // Every prime, indices around the cell counts and the 32-bit limits, seeds from an
+        // LCG: the table-driven path is the same function, bit for bit.
+        let mut seed = 0x2545_f491u32;
+        for prime in 1..crate::qmc::PRIME_COUNT {
+            let base = crate::qmc::PRIMES[prime];
+            let cells = (base as u64).pow(scrambled_digits(base));
+            let indices = [
+                0u64,
+                1,
+                base as u64 - 1,
+                base as u64,
+                31_104 * 64 + 12_345,
+                cells - 1,
+                cells,
+                cells + 1,
+                u32::MAX as u64,
+                u64::MAX,
+            ];
+            for (k, index) in indices.into_iter().enumerate() {
+                seed = seed
+                    .wrapping_mul(LCG_MULTIPLIER)
+                    .wrapping_add(LCG_INCREMENT);
+                for s in [seed, 0, u32::MAX] {
+                    assert_eq!(
+                        radical_inverse_affine_prime(prime, index, s),
+                        radical_inverse_affine(base, index, s),
+                        "prime {prime} (base {base}) index {index} seed {s:#x} (case {k})"
+                    );
+                }
+            }
+            for index in 0..200u64 {
+                let index = index.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> (index % 40);
+                assert_eq!(
+                    radical_inverse_affine_prime(prime, index, seed ^ index as u32),
+                    radical_inverse_affine(base, index, seed ^ index as u32),
+                    "prime {prime} index {index}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_placement_reciprocal_is_exact_at_every_numerator_edge() {
+        // ⌊x·2³¹ / b^K⌋ by the table's multiply-shift, at the ends of every cell range and
+        // for x near multiples of b^K (where the quotient steps), for every tabulated prime.
+        for constants in &PRIME_CONSTANTS[1..] {
+            let cells = constants.cells as u64;
+            let ends = [1u64, 2, 3, 2 * cells - 1, 2 * cells - 3, u32::MAX as u64];
+            // The smallest x whose quotient reaches q = k·2²⁴, and its neighbours.
+            let steps = (0..256u64).flat_map(|k| {
+                let x = ((k << 24) * cells).div_ceil(1 << 31);
+                [x.saturating_sub(1), x, x + 1]
+            });
+            for x in ends.into_iter().chain(steps).filter(|&x| x < 1 << 32) {
+                let expected = (x << 31) / cells;
+                let got = (constants.placement as u128 * x as u128) >> constants.placement_shift;
+                assert_eq!(got as u64, expected, "base {} x {x}", constants.base);
             }
         }
     }

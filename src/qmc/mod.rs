@@ -23,7 +23,7 @@
 //! assert_eq!(radical_inverse(3, 2), 0xAAAA_AAAA); // ⌊2/3 · 2³²⌋
 //! ```
 
-mod affine;
+pub(crate) mod affine;
 mod points;
 mod primes;
 mod radical_inverse;

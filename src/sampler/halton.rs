@@ -4,6 +4,7 @@ use super::hash::{dimension_hash, fold_seed, pixel_key, salt};
 use super::strata::Strata;
 use super::{SamplePattern, Stream, check_samples_per_pixel};
 use crate::Error;
+use crate::qmc::affine::radical_inverse_affine_prime;
 use crate::qmc::{
     PRIMES, owen_scramble_reversed, radical_inverse, radical_inverse_affine, radical_inverse_owen,
     radical_inverse_permuted,
@@ -237,7 +238,14 @@ impl HaltonPattern {
         match dimension {
             0 => self.scrambled(2, key.global >> self.exponents.x, seed),
             1 => self.scrambled(3, key.over_three_k, seed),
-            d => self.scrambled(PRIMES[wrapped_prime_index(d)], key.global, seed),
+            d => {
+                let prime = wrapped_prime_index(d);
+                if self.scramble == HaltonScramble::BlockAffine {
+                    radical_inverse_affine_prime(prime, key.global, seed)
+                } else {
+                    self.scrambled(PRIMES[prime], key.global, seed)
+                }
+            }
         }
     }
 }
