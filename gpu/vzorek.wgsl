@@ -119,58 +119,63 @@ fn vz_fraction_div(r: vec2<u32>, d: vec2<u32>) -> u32 {
     return quotient;
 }
 
-// The u64 x rounded to the nearest f32, ties to even (what Rust's `x as f32` does), built from
-// its bits so that no implementation-defined conversion rounding is involved.
-fn vz_u64_to_f32(x: vec2<u32>) -> f32 {
-    if (x.y == 0u && x.x < 16777216u) {
-        return f32(x.x); // exact below 2^24
+// x << s and x >> s for s in 0 ..= 63.
+fn vz_u64_shl(x: vec2<u32>, s: u32) -> vec2<u32> {
+    if (s == 0u) {
+        return x;
     }
-    // Leading bit position p ≥ 24; keep 24 bits, round the rest.
-    var p: u32;
+    if (s >= 32u) {
+        return vec2<u32>(0u, x.x << (s - 32u));
+    }
+    return vec2<u32>(x.x << s, (x.y << s) | (x.x >> (32u - s)));
+}
+
+fn vz_u64_shr(x: vec2<u32>, s: u32) -> vec2<u32> {
+    if (s == 0u) {
+        return x;
+    }
+    if (s >= 32u) {
+        return vec2<u32>(x.y >> (s - 32u), 0u);
+    }
+    return vec2<u32>((x.x >> s) | (x.y << (32u - s)), x.y >> s);
+}
+
+// The number of significant bits of x (0 for 0).
+fn vz_u64_bit_length(x: vec2<u32>) -> u32 {
     if (x.y != 0u) {
-        p = 63u - countLeadingZeros(x.y);
-    } else {
-        p = 31u - countLeadingZeros(x.x);
+        return 64u - countLeadingZeros(x.y);
     }
-    let shift = p - 23u; // 1 ..= 40
-    // mantissa = x >> shift (24 bits), rest = the bits shifted out, compared with half.
-    var mantissa: u32;
-    var rest_high: bool; // rest > half
-    var rest_half: bool; // rest == half
-    if (shift < 32u) {
-        mantissa = (x.x >> shift) | (x.y << (32u - shift));
-        let rest = x.x & ((1u << shift) - 1u);
-        let half = 1u << (shift - 1u);
-        rest_high = rest > half;
-        rest_half = rest == half;
-    } else {
-        let s = shift - 32u; // 0 ..= 8
-        mantissa = x.y >> s;
-        // rest = (x.y & (2^s − 1)) · 2^32 + x.x, half = 2^(shift − 1).
-        var rest_hi = 0u;
-        if (s > 0u) {
-            rest_hi = x.y & ((1u << s) - 1u);
-        }
-        var half_hi = 0u;
-        var half_lo = 0u;
-        if (s == 0u) {
-            half_lo = 0x80000000u;
-        } else {
-            half_hi = 1u << (s - 1u);
-        }
-        rest_high = rest_hi > half_hi || (rest_hi == half_hi && x.x > half_lo);
-        rest_half = rest_hi == half_hi && x.x == half_lo;
+    return 32u - countLeadingZeros(x.x);
+}
+
+// x rounded to `bits` significant bits (1 ..= 63), to nearest, ties to even, as m · 2^e:
+// (m.lo, m.hi, e), with m < 2^bits. This is IEEE 754 rounding of an integer to a `bits`-bit
+// significand, done in integers, so it does not depend on how an implementation converts.
+fn vz_u64_round(x: vec2<u32>, bits: u32) -> vec3<u32> {
+    let length = vz_u64_bit_length(x);
+    if (length <= bits) {
+        return vec3<u32>(x, 0u);
     }
-    var m = mantissa;
-    var e = p;
-    if (rest_high || (rest_half && (m & 1u) == 1u)) {
-        m = m + 1u;
-        if (m == 0x1000000u) {
-            m = 0x800000u;
-            e = e + 1u;
+    var shift = length - bits;
+    var m = vz_u64_shr(x, shift);
+    let rest = vz_u64_sub(x, vz_u64_shl(m, shift));
+    let half = vz_u64_shl(vec2<u32>(1u, 0u), shift - 1u);
+    let above = vz_u64_ge(rest, half) && any(rest != half);
+    let tie = all(rest == half);
+    if (above || (tie && (m.x & 1u) == 1u)) {
+        m = vz_u64_add(m, vec2<u32>(1u, 0u));
+        if (vz_u64_bit_length(m) > bits) {
+            m = vz_u64_shr(m, 1u);
+            shift = shift + 1u;
         }
     }
-    return bitcast<f32>(((e + 127u) << 23u) | (m & 0x7fffffu));
+    return vec3<u32>(m, shift);
+}
+
+// The u64 x rounded to the nearest f32, ties to even (what Rust's `x as f32` does).
+fn vz_u64_to_f32(x: vec2<u32>) -> f32 {
+    let r = vz_u64_round(x, 24u);
+    return ldexp(f32(r.x), i32(r.z)); // r.x < 2^24 converts exactly; ldexp is exact here
 }
 
 // ---------------------------------------------------------------------------------------

@@ -1,5 +1,5 @@
 #define_import_path vzorek::tables
-#import vzorek::{vz_fraction_div, vz_scale_to_range, vz_to_f32, vz_u64_to_f32, VZ_PI, VZ_TWO_PI}
+#import vzorek::{vz_fraction_div, vz_scale_to_range, vz_to_f32, vz_u64_mul, vz_u64_round, vz_u64_to_f32, VZ_PI, VZ_TWO_PI}
 // vzorek_tables.wgsl: Discrete1D / Discrete2D / EnvMap lookups over the crate's own u32 tables.
 //
 // The tables are built on the CPU by the crate (`Discrete1D::new_in(weights, Vec::new())` and
@@ -111,12 +111,18 @@ fn vz_discrete2d_sample_cell_bits(base: u32, columns: u32, rows: u32, u: vec2<u3
         vz_found_width(column));
 }
 
-// Discrete2D::pmf of the sampled cell, row_width · column_width · 2^-64, in f32: each width is
-// rounded to f32 exactly as Rust does (½ ULP each), the product adds ½ ULP, and the CPU's value
-// is within ½ ULP of the exact product: at most 2 ULP apart.
+// Discrete2D::pmf of the sampled cell, bit for bit: the CPU computes
+// ((row_width as f64 · column_width as f64) · 2^-64) as f32, i.e. the exact product P of the
+// two widths (at most 2^64) rounded to 53 bits, then to 24, then scaled; so does this, in
+// integers.
 fn vz_cell_pmf(s: VzCellSample) -> f32 {
-    return (vz_u64_to_f32(s.row_width) * (1.0 / 4294967296.0))
-        * (vz_u64_to_f32(s.column_width) * (1.0 / 4294967296.0));
+    if (s.row_width.y == 1u && s.column_width.y == 1u) {
+        return 1.0; // both widths 2^32: P = 2^64
+    }
+    let product = vz_u64_mul(s.row_width, s.column_width); // < 2^64 otherwise: exact
+    let f64_like = vz_u64_round(product, 53u);
+    let f32_like = vz_u64_round(f64_like.xy, 24u);
+    return ldexp(f32(f32_like.x), i32(f64_like.z + f32_like.z) - 64);
 }
 
 // What EnvMap::sample_bits gives: the pixel and reused bits exactly, the direction in f32.

@@ -169,12 +169,35 @@ impl Gpu {
         if let Err(e) = validate_wgsl(&source) {
             panic!("kernel does not validate:\n{e}");
         }
+        self.run_shader(
+            wgpu::ShaderSource::Wgsl(Cow::Owned(source)),
+            count,
+            input,
+            tables,
+            output_words,
+        )
+    }
+
+    /// Runs the entry point `main` of `source` (with [`kernel_prelude`]'s three bindings, group
+    /// 0, workgroups of 64, `global_invocation_id.x + 4194304 · .y` the invocation index) for
+    /// `count` invocations, as [`run`](Self::run) does.
+    ///
+    /// # Panics
+    /// If the device reports an error.
+    pub fn run_shader(
+        &self,
+        source: wgpu::ShaderSource<'_>,
+        count: u32,
+        input: &[u32],
+        tables: &[u32],
+        output_words: usize,
+    ) -> Vec<u32> {
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let module = self
             .device
             .create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some("vzorek-gpu kernel"),
-                source: wgpu::ShaderSource::Wgsl(Cow::Owned(source)),
+                source,
             });
         let pipeline = self
             .device

@@ -138,6 +138,59 @@ pub fn fixed_point(gpu: &Gpu) -> Vec<Family> {
     vec![to, from]
 }
 
+/// `vz_u64_to_f32` and `vz_u64_round(x, 53)` against Rust's `x as f32` and `x as f64`
+/// (round to nearest, ties to even), at the rounding boundaries and at random.
+pub fn u64_rounding(gpu: &Gpu) -> Family {
+    let mut xs: Vec<u64> = vec![0, 1, u64::MAX, u64::MAX - 1, 1 << 63];
+    for bits in [24u32, 25, 32, 53, 54, 63] {
+        let p = 1u64 << bits;
+        xs.extend([p - 1, p, p + 1, p + 2, p + 3, p - 2]);
+        // Ties just above the significand: ...1 | 1000 and ...0 | 1000.
+        if bits > 24 {
+            let half = 1u64 << (bits - 24);
+            xs.extend([p + half, p + 3 * half, p + half + 1, p + 3 * half - 1]);
+        }
+    }
+    let mut r = rng();
+    xs.extend((0..1 << 14).map(|_| r.next_u64() >> (r.next_u32() % 64)));
+    let input: Vec<u32> = xs
+        .iter()
+        .flat_map(|&x| [x as u32, (x >> 32) as u32])
+        .collect();
+    let body = "let x = vec2<u32>(input[2u * i], input[2u * i + 1u]);\n\
+        output[4u * i] = bitcast<u32>(vz_u64_to_f32(x));\n\
+        let d = vz_u64_round(x, 53u);\n\
+        output[4u * i + 1u] = d.x; output[4u * i + 2u] = d.y; output[4u * i + 3u] = d.z;";
+    let out = gpu.run(body, xs.len() as u32, &input, &[], 4 * xs.len());
+    let cpu: Vec<u32> = xs
+        .iter()
+        .flat_map(|&x| {
+            // x as f64 = m · 2^e with m < 2^53, e = max(0, bit length − 53) (after a carry, +1).
+            let d = x as f64;
+            let (m, e) = if d == 0.0 {
+                (0u64, 0u32)
+            } else {
+                let bits = d.to_bits();
+                let exponent = ((bits >> 52) & 0x7ff) as i32 - 1075;
+                let mantissa = (bits & ((1 << 52) - 1)) | 1 << 52;
+                // Normalise to the smallest e ≥ 0 that keeps m an integer below 2^53.
+                if exponent >= 0 {
+                    (mantissa, exponent as u32)
+                } else {
+                    (mantissa >> (-exponent), 0)
+                }
+            };
+            [(x as f32).to_bits(), m as u32, (m >> 32) as u32, e]
+        })
+        .collect();
+    Family::exact(
+        "u64 rounding (vz_u64_to_f32, vz_u64_round to 53 bits)",
+        &out,
+        &cpu,
+        |k| format!("x = {:#x} word {}", xs[k / 4], k % 4),
+    )
+}
+
 /// `vz_radical_inverse` against `qmc::radical_inverse` for bases 0 … 1100 (primes and not),
 /// large bases up to `u32::MAX`, and indices at digit boundaries and at random.
 pub fn radical_inverse(gpu: &Gpu) -> Family {
@@ -584,8 +637,8 @@ fn grids() -> Vec<(usize, usize, Vec<f32>)> {
     grids
 }
 
-/// `vz_discrete2d_sample_cell_bits` (cell, reused bits, widths) and `vz_cell_pmf` (within 2
-/// ULP) over the crate's own `Discrete2D` tables.
+/// `vz_discrete2d_sample_cell_bits` (cell, reused bits, widths) and `vz_cell_pmf` (its `f32`
+/// bits) over the crate's own `Discrete2D` tables.
 pub fn discrete2d(gpu: &Gpu) -> Vec<Family> {
     let mut tables = Vec::new();
     let mut input = Vec::new();
@@ -632,35 +685,11 @@ pub fn discrete2d(gpu: &Gpu) -> Vec<Family> {
     let exact = Family::exact("Discrete2D (cell, reused bits, widths)", &ints, &cpu, |k| {
         format!("{} word {}", labels[k / 8], k % 8)
     });
-    // pmf: each width rounds to f32 exactly as on the CPU (½ ULP each), then the product
-    // rounds (½ ULP), and the CPU's value is itself within ½ ULP of the exact product: at
-    // most 2 ULP apart.
-    let mut pmf = Family {
-        name: "Discrete2D pmf (f32; difference in ULP)".to_string(),
-        values: n,
-        mismatches: 0,
-        first_mismatch: None,
-        max_error: Some(0.0),
-        tolerance: Some("2 ULP".to_string()),
-        worst: None,
-        largest: None,
-    };
-    for k in 0..n {
-        let g = f32::from_bits(out[9 * k + 8]);
-        let c = cpu_pmf[k];
-        let ulps = (g.to_bits() as i64 - c.to_bits() as i64).unsigned_abs();
-        pmf.max_error = Some(pmf.max_error.unwrap().max(ulps as f64));
-        let ratio = ulps as f64 / 2.0;
-        if pmf.worst.as_ref().is_none_or(|w| ratio > w.0) {
-            pmf.worst = Some((ratio, format!("{}: GPU {g:e}, CPU {c:e}", labels[k])));
-        }
-        if ulps > 2 {
-            pmf.mismatches += 1;
-            if pmf.first_mismatch.is_none() {
-                pmf.first_mismatch = Some(format!("{}: GPU {g:e}, CPU {c:e}", labels[k]));
-            }
-        }
-    }
+    let pmf_gpu: Vec<u32> = (0..n).map(|k| out[9 * k + 8]).collect();
+    let pmf_cpu: Vec<u32> = cpu_pmf.iter().map(|p| p.to_bits()).collect();
+    let pmf = Family::exact("Discrete2D pmf (f32 bits)", &pmf_gpu, &pmf_cpu, |k| {
+        labels[k].clone()
+    });
     vec![exact, pmf]
 }
 
@@ -1028,6 +1057,7 @@ pub fn envmap_tolerance(z: f32) -> f64 {
 pub fn all(gpu: &Gpu) -> Vec<Family> {
     let mut families = Vec::new();
     families.extend(fixed_point(gpu));
+    families.push(u64_rounding(gpu));
     families.push(radical_inverse(gpu));
     families.extend(owen(gpu));
     families.push(sobol_points(gpu));

@@ -89,6 +89,11 @@ fn fixed_point_is_bit_identical() {
 }
 
 #[test]
+fn u64_rounding_is_that_of_rust_casts() {
+    assert_matches(&[parity::u64_rounding(gpu())]);
+}
+
+#[test]
 fn radical_inverse_is_bit_identical() {
     assert_matches(&[parity::radical_inverse(gpu())]);
 }
