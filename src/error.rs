@@ -101,6 +101,19 @@ pub enum Error {
         /// How many the estimate needs.
         needed: u64,
     },
+    /// Word `index` of a table loaded with a distribution's `from_table` holds `value`, which
+    /// breaks the invariant `reason` of the tables the distribution builds: the table is
+    /// corrupted, or was built for another shape or distribution.
+    BadTable {
+        /// The table, e.g. `"table"`.
+        what: &'static str,
+        /// Position of the offending word in the table.
+        index: usize,
+        /// The offending word.
+        value: u32,
+        /// The invariant it breaks, e.g. `"the starts decrease"`.
+        reason: &'static str,
+    },
     /// An argument is invalid for a reason the other variants do not cover.
     Invalid {
         /// The argument.
@@ -159,24 +172,18 @@ impl fmt::Display for Error {
                 "diffuse + specular exceeds 1 in channel {channel} ({diffuse} + {specular} = {})",
                 diffuse + specular
             ),
+            Error::BadTable {
+                what,
+                index,
+                value,
+                reason,
+            } => write!(f, "{what}[{index}] = {value:#010x}: {reason}"),
             Error::Invalid { what, reason } => write!(f, "{what}: {reason}"),
         }
     }
 }
 
 impl core::error::Error for Error {}
-
-/// Checks one weight: NaN or ±∞ → [`Error::NonFinite`], negative → [`Error::Negative`]
-/// (`-0.0` counts as zero), naming `what[index]` and the value.
-pub(crate) fn check_weight(what: &'static str, index: usize, value: f32) -> Result<(), Error> {
-    if !value.is_finite() {
-        Err(Error::NonFinite { what, index, value })
-    } else if value < 0.0 {
-        Err(Error::Negative { what, index, value })
-    } else {
-        Ok(())
-    }
-}
 
 #[cfg(test)]
 mod tests {

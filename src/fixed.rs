@@ -42,12 +42,23 @@ pub const ONE_MINUS_EPSILON_F64: f64 = f64::from_bits(0x3fef_ffff_ffff_ffff);
 
 /// 2⁻²⁴, the spacing of [`to_f32`]'s outputs.
 const INV_2_POW_24: f32 = 1.0 / 16_777_216.0;
-/// 2⁻³².
-const INV_2_POW_32: f64 = 1.0 / 4_294_967_296.0;
+
+/// 2⁻²⁴, the spacing of [`to_f32`]'s outputs: the smallest positive `u` the warps that take a
+/// root or a logarithm of `u` work with.
+pub(crate) const SMALLEST_UNIT_STEP: f32 = INV_2_POW_24;
+
+/// 2³² as `u64`: one past the largest 0.32 code point, the end of a CDF table.
+pub(crate) const ONE_FIXED: u64 = 1 << 32;
 /// 2³² as `f32` (exact).
-const TWO_POW_32_F32: f32 = 4_294_967_296.0;
+pub(crate) const TWO_POW_32_F32: f32 = 4_294_967_296.0;
 /// 2³² as `f64` (exact).
-const TWO_POW_32_F64: f64 = 4_294_967_296.0;
+pub(crate) const TWO_POW_32_F64: f64 = 4_294_967_296.0;
+/// 2⁻³² as `f32` (exact): the weight of one code point.
+pub(crate) const INV_2_POW_32_F32: f32 = 1.0 / TWO_POW_32_F32;
+/// 2⁻³² as `f64` (exact).
+pub(crate) const INV_2_POW_32: f64 = 1.0 / TWO_POW_32_F64;
+/// 2⁻⁶⁴ as `f64` (exact): the weight of a pair of code points (a 2D cell's `pmf_bits`).
+pub(crate) const INV_2_POW_64: f64 = INV_2_POW_32 * INV_2_POW_32;
 
 /// The fraction `x · 2⁻³²` as an `f32`, truncated to 24 bits: `(x >> 8) · 2⁻²⁴`.
 ///

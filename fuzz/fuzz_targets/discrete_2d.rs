@@ -107,7 +107,7 @@ fn run(u: &mut Unstructured) -> Result<()> {
         check_cell(
             &d, &weights, columns, s.column, s.row, s.pmf, s.reused, &bits,
         );
-        let (cell, reused) = d.sample_cell_bits(bits);
+        let (cell, reused) = d.sample_index_and_reused_bits(bits);
         assert_eq!(cell, UVec2::new(s.column as u32, s.row as u32));
         assert_eq!(Vec2::new(to_f32(reused.x), to_f32(reused.y)), s.reused);
         // Inverting the sampled cell with its fractions returns a u that samples it.

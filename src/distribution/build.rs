@@ -20,9 +20,9 @@
 //! rounding slack `2³² − ⌊E_n / 2²⁰⌋` (zero or one code point) goes to the last positive bin,
 //! whose end is 2³² by definition.
 
-use super::table::ONE_FIXED;
+use super::validate::validate_f32;
 use crate::Error;
-use crate::error::check_weight;
+use crate::fixed::ONE_FIXED;
 
 /// Interleaved lanes of the weight sum.
 pub(crate) const LANES: usize = 8;
@@ -160,27 +160,6 @@ pub(crate) fn summarise(weights: &dyn Weights) -> Option<Summary> {
             .iter()
             .fold(f64::INFINITY, |a, &b| if b < a { b } else { a }),
     })
-}
-
-/// Checks `f32` weights: every one finite and non-negative (-0.0 counts as zero). Returns
-/// whether one is positive. Errors: [`Error::NonFinite`] / [`Error::Negative`] naming the
-/// first bad `what[index]`.
-pub(crate) fn validate_f32(what: &'static str, weights: &[f32]) -> Result<bool, Error> {
-    // Non-negative finite f32s are exactly the bit patterns in [0, 0x7F80_0000): the sign bit
-    // is clear in `bits` and in `bits + 2²³` for them, and set in one of the two for any
-    // other value (negatives, -0.0 included, and ±∞ and NaN). Those take the full check,
-    // which names the first bad weight and accepts -0.0 as a zero weight.
-    let (flags, any) = weights.iter().fold((0u32, 0u32), |(flags, any), &w| {
-        let bits = w.to_bits();
-        (flags | bits.wrapping_add(1 << 23), any | bits)
-    });
-    if (flags | any) >> 31 == 0 {
-        return Ok(any != 0);
-    }
-    for (index, &value) in weights.iter().enumerate() {
-        check_weight(what, index, value)?;
-    }
-    Ok(weights.iter().any(|&w| w > 0.0))
 }
 
 /// An `f32` weight, or its bit pattern.
@@ -448,7 +427,7 @@ fn clamp_starts<const GUIDE: bool>(
 /// `start` owns or precedes: `⌊(start · n + 2³² − n) / 2³²⌋`, at most `n` (`start < 2³²`,
 /// `n < 2³²`, so the sum is below 2⁶⁴).
 #[inline(always)]
-fn first_cell(start: u32, n: usize) -> usize {
+pub(crate) fn first_cell(start: u32, n: usize) -> usize {
     let n = n as u64;
     ((start as u64 * n + (ONE_FIXED - n)) >> 32) as usize
 }
@@ -557,7 +536,7 @@ impl GuideWriter {
 /// The first step `2^(steps − 1)` of a search of `steps ≤ 32` steps, and 1 for none: one
 /// probe too many (it fails, as the cell's bin is the answer) spares every search the test
 /// for an empty loop.
-fn first_step(steps: u32) -> u32 {
+pub(crate) fn first_step(steps: u32) -> u32 {
     ((1u64 << steps.min(32) >> 1) as u32).max(1)
 }
 

@@ -1,13 +1,11 @@
 //! [`Discrete1D`]: a discrete distribution over `0..n` by inversion of a fixed-point CDF.
 
 use super::build;
-use super::storage::CdfStorage;
-use super::table::{self, ONE_FIXED};
+use super::storage::{CdfStorage, CdfStorageMut};
+use super::table;
+use super::validate::{bins_of_table, check_bins, check_table, words_for};
 use crate::Error;
-use crate::fixed::from_f32;
-
-/// 2⁻³² as `f32` (exact).
-const INV_2_POW_32_F32: f32 = 1.0 / 4_294_967_296.0;
+use crate::fixed::{INV_2_POW_32_F32, ONE_FIXED, from_f32};
 
 /// What [`Discrete1D::sample`] returns.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -26,8 +24,7 @@ pub struct DiscreteSample {
 /// A discrete distribution over bins `0..len`, proportional to non-negative `f32` weights,
 /// sampled by inverting its CDF, stored in `S` (see [`CdfStorage`]).
 ///
-/// Use it through the alias [`Discrete1D<S>`] (or [`Discrete1DView`] for the unsized view of
-/// owned heapless storage). The CDF is kept as `u32` 0.32 fixed point: with `S = Σ wₖ`
+/// The CDF is kept as `u32` 0.32 fixed point: with `S = Σ wₖ`
 /// (summed in `f64`, so `[f32::MAX, f32::MAX]` is fine), bin `i` owns the code points
 /// `[⌊2³² Σ_{k<i} wₖ / S⌋, …)`, adjusted so that **every positive weight owns at least one
 /// code point** (it can always be sampled by [`sample_bits`](Self::sample_bits)) and **a zero
@@ -42,6 +39,16 @@ pub struct DiscreteSample {
 /// keeps the stratification of its input (an alias table would not). Storage needed:
 /// [`storage_words`]`(n) = 2n + 2` words.
 ///
+/// # Storage
+///
+/// `S:` [`CdfStorage`] is where the words live: `&mut [u32]` (built with
+/// [`new_in`](Self::new_in)), owned const-capacity [`Discrete1DOwned<N>`] (a
+/// `heapless::Vec<u32, N>`, [`new_owned`](Self::new_owned), seen unsized as
+/// [`Discrete1DView`]), `Vec<u32>` with feature `alloc` ([`from_weights`](Self::from_weights)),
+/// or a read-only `&[u32]` / `&'static [u32]` table written by an earlier build
+/// ([`from_table`](Self::from_table)). A function over any of them takes
+/// `&Discrete1D<S>` with `S: CdfStorage + ?Sized`.
+///
 /// ```
 /// use vzorek::distribution::{Discrete1D, storage_words};
 /// let mut buffer = [0u32; storage_words(4)];
@@ -55,25 +62,21 @@ pub struct DiscreteSample {
 /// assert_eq!(d.sample(f32::NAN).index, 0);
 /// ```
 #[derive(Clone, Debug)]
-pub struct Discrete1DInner<S: ?Sized> {
+pub struct Discrete1D<S: ?Sized> {
     len: usize,
-    weight_sum: f64,
+    pub(crate) weight_sum: f64,
     /// A copy of the table's header words, so sampling does not read them.
     header: table::Header,
     storage: S,
 }
 
-/// The name to use for a [`Discrete1DInner`] over storage `S`: `Discrete1D<Vec<u32>>`,
-/// `Discrete1D<&mut [u32]>` or `Discrete1D<heapless::Vec<u32, N>>`.
-pub type Discrete1D<S> = Discrete1DInner<S>;
-
 /// A [`Discrete1D`] in owned, const-capacity storage of `N` words ([`storage_words`]`(n)`
 /// for `n` bins).
-pub type Discrete1DOwned<const N: usize> = Discrete1DInner<heapless::Vec<u32, N>>;
+pub type Discrete1DOwned<const N: usize> = Discrete1D<heapless::Vec<u32, N>>;
 
 /// The unsized view of a [`Discrete1DOwned`], so functions need not be generic over `N`:
-/// `let view: &Discrete1DView = &owned;` (or [`Discrete1DInner::as_view`]).
-pub type Discrete1DView = Discrete1DInner<heapless::VecView<u32>>;
+/// `let view: &Discrete1DView = &owned;` (or [`Discrete1D::as_view`]).
+pub type Discrete1DView = Discrete1D<heapless::VecView<u32>>;
 
 /// Words of storage a distribution of `bins` bins needs: `2 · bins + 2` (the CDF, a guide
 /// table and one word of bookkeeping). Saturates at `usize::MAX`.
@@ -88,42 +91,17 @@ pub const fn storage_words(bins: usize) -> usize {
     }
 }
 
-/// A table's bin count must be positive and fit the `u32` guide entries.
-pub(crate) fn check_bins(what: &'static str, bins: usize) -> Result<(), Error> {
-    if bins == 0 {
-        Err(Error::Empty { what })
-    } else if bins as u64 > u32::MAX as u64 {
-        Err(Error::CapacityExceeded {
-            what,
-            needed: bins,
-            capacity: u32::MAX as usize,
-        })
-    } else {
-        Ok(())
-    }
-}
-
-/// `storage.words_for(needed)`, with a capacity failure reported as an [`Error`].
-pub(crate) fn words_for<S: CdfStorage + ?Sized>(
-    storage: &mut S,
-    needed: usize,
-) -> Result<&mut [u32], Error> {
-    storage
-        .words_for(needed)
-        .map_err(|capacity| Error::CapacityExceeded {
-            what: "cdf storage",
-            needed,
-            capacity,
-        })
-}
-
-impl<S: CdfStorage> Discrete1DInner<S> {
+impl<S: CdfStorageMut> Discrete1D<S> {
     /// Builds the distribution of `weights` in `storage`.
     ///
-    /// Errors: [`Error::Empty`] for no weights; [`Error::NonFinite`] / [`Error::Negative`]
-    /// naming the first bad `weights[index]` and its value; [`Error::ZeroTotal`] when all are
-    /// zero; [`Error::CapacityExceeded`] (needed and available words) when `storage` is too
-    /// small for [`storage_words`]`(weights.len())`.
+    /// # Errors
+    ///
+    /// - [`Error::Empty`]: no weights.
+    /// - [`Error::NonFinite`] / [`Error::Negative`]: naming the first bad `weights[index]`
+    ///   and its value.
+    /// - [`Error::ZeroTotal`]: every weight is zero.
+    /// - [`Error::CapacityExceeded`]: `storage` holds fewer than
+    ///   [`storage_words`]`(weights.len())` words (needed and available given).
     ///
     /// ```
     /// use vzorek::{Error, distribution::{Discrete1D, storage_words}};
@@ -143,6 +121,55 @@ impl<S: CdfStorage> Discrete1DInner<S> {
             storage,
         })
     }
+}
+
+impl<S: CdfStorage> Discrete1D<S> {
+    /// Loads the distribution whose table another build wrote: the [`table`](Self::table)
+    /// words of a distribution of `n` bins (exactly [`storage_words`]`(n) = 2n + 2` words, so
+    /// `n` is read from the length), in any storage, a read-only `&[u32]` or `&'static [u32]`
+    /// included (a table in flash, built offline or by a `const fn`). Nothing is written.
+    ///
+    /// The table is checked in O(n) against the invariants of the tables
+    /// [`new_in`](Self::new_in) writes (the first bin starts at 0; the starts never decrease
+    /// up to the last positive bin, which is a bin; the bins after it start at `2³² − 1`;
+    /// each guide entry is the bin holding its cell's first code point; the search step is
+    /// the one the widest cell needs), so a corrupted table is an error, never a sample
+    /// outside a positive bin, a wrong pmf or a panic. The weights' scale is not in the
+    /// table: [`weight_sum`](Self::weight_sum) is 1 (the weights are taken to be the pmf).
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::SizeMismatch`]: a length that is not `2n + 2` for some `n ≥ 1`.
+    /// - [`Error::CapacityExceeded`]: more than `u32::MAX` bins.
+    /// - [`Error::BadTable`]: naming the first word that breaks an invariant, its value and
+    ///   the invariant.
+    ///
+    /// ```
+    /// use vzorek::{Error, distribution::{Discrete1D, storage_words}};
+    /// // Built offline (or at start-up), kept as a `static` in read-only memory.
+    /// static LIGHTS: [u32; storage_words(3)] = [0, 0x4000_0000, 0xC000_0000, 0, 1, 1, 2, 1];
+    /// let lights = Discrete1D::from_table(&LIGHTS[..]).unwrap();
+    /// assert_eq!((lights.pmf(0), lights.pmf(1), lights.pmf(2)), (0.25, 0.5, 0.25));
+    /// let mut buffer = [0u32; storage_words(3)];
+    /// let built = Discrete1D::new_in(&[1.0, 2.0, 1.0], &mut buffer[..]).unwrap();
+    /// assert_eq!(built.table(), &LIGHTS[..]);
+    /// // One flipped word is an error naming it.
+    /// let mut corrupted = LIGHTS;
+    /// corrupted[2] = 0x3000_0000;
+    /// let e = Discrete1D::from_table(&corrupted[..]).unwrap_err();
+    /// assert!(matches!(e, Error::BadTable { index: 2, value: 0x3000_0000, .. }));
+    /// ```
+    pub fn from_table(table: S) -> Result<Self, Error> {
+        let words = table.words();
+        let n = bins_of_table("table", words.len())?;
+        check_table("table", words, n, 0)?;
+        Ok(Self {
+            len: n,
+            weight_sum: 1.0,
+            header: table::Header::read(words, n),
+            storage: table,
+        })
+    }
 
     /// The storage back, e.g. to reuse a buffer.
     pub fn into_storage(self) -> S {
@@ -150,7 +177,7 @@ impl<S: CdfStorage> Discrete1DInner<S> {
     }
 }
 
-impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
+impl<S: CdfStorageMut + ?Sized> Discrete1D<S> {
     /// Rebuilds the distribution from new weights in the same storage, without reallocating
     /// when it is large enough (a `Vec` only grows). The number of bins may change. On error
     /// the distribution is left as it was.
@@ -169,11 +196,20 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
         self.len = weights.len();
         Ok(())
     }
+}
 
+impl<S: CdfStorage + ?Sized> Discrete1D<S> {
     /// The number of bins (zero-weight ones included).
     #[inline]
     pub fn len(&self) -> usize {
         self.len
+    }
+
+    /// The words of the table, exactly [`storage_words`]`(len)` of them: what
+    /// [`from_table`](Self::from_table) loads back (write them out as a `static` to keep the
+    /// distribution in read-only memory).
+    pub fn table(&self) -> &[u32] {
+        &self.storage.words()[..storage_words(self.len)]
     }
 
     /// Whether there are no bins; never true for a built distribution.
@@ -183,15 +219,16 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
     }
 
     /// `Σ wᵢ`, accumulated in `f64` over eight interleaved lanes (weight `i` in lane `i mod 8`,
-    /// the lanes added pairwise), so it does not overflow for any `f32` weights.
+    /// the lanes added pairwise), so it does not overflow for any `f32` weights; 1 for a
+    /// distribution loaded by [`from_table`](Self::from_table).
     #[inline]
     pub fn weight_sum(&self) -> f64 {
         self.weight_sum
     }
 
-    /// Samples a bin with the 24 significant bits of `u` (clamped by
-    /// [`clamp_unit`](crate::fixed::clamp_unit): NaN → 0, `u ≥ 1` → `1 − 2⁻²⁴`); the same as
-    /// `sample_bits(from_f32(u))`.
+    /// Samples a bin from `u ∈ [0, 1)` (clamped by [`clamp_unit`](crate::fixed::clamp_unit):
+    /// NaN → 0, `u ≥ 1` → `1 − 2⁻²⁴`): `sample_bits(from_f32(u))`, so only the 24 significant
+    /// bits of `u` count.
     ///
     /// **What 24 bits cost:** an `f32` in [0, 1) selects only every 256th code point, so a
     /// bin owning less than 2⁻²⁴ of the total is reachable only if its interval happens to
@@ -208,8 +245,9 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
         self.sample_bits(from_f32(u))
     }
 
-    /// Samples the bin owning code point `u` (a 0.32 fraction): the largest `i` with
-    /// `cdf(i − 1) ≤ u`, among bins with positive weight.
+    /// Samples a bin from the 0.32 fraction `u`: the bin owning code point `u`, the largest
+    /// `i` with `cdf(i − 1) ≤ u` among bins with positive weight, its pmf and the reused
+    /// fraction `(u − cdf(i − 1)) / pmf(i)`.
     ///
     /// **Cost.** The lookup, then the exact `reused` fraction (one `f64` division) and the
     /// pmf. When a caller needs only the bin (light selection, say), or the pmf only for some
@@ -236,8 +274,9 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
         }
     }
 
-    /// Only the bin owning `u` (what `sample_bits(u).index` returns, without the pmf and the
-    /// reused fraction): the cheap path. Ask [`pmf`](Self::pmf)`(index)` later if needed.
+    /// Only the bin [`sample_bits`](Self::sample_bits)`(u)` picks, without its pmf and reused
+    /// fraction: the cheap path (light selection). Ask [`pmf`](Self::pmf)`(index)` later if
+    /// needed.
     ///
     /// ```
     /// use vzorek::distribution::{Discrete1D, storage_words};
@@ -252,7 +291,17 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
         table::find_index_with(self.storage.words(), self.len, self.header, u)
     }
 
-    /// The bin owning `u` and the reused fraction as 0.32 fixed point (full precision).
+    /// The bin [`sample_bits`](Self::sample_bits)`(u)` picks and its reused fraction as a
+    /// 0.32 fraction (full precision, where `sample_bits` rounds it to `f32`), to drive a
+    /// further choice.
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete1D, storage_words};
+    /// let mut buffer = [0u32; storage_words(2)];
+    /// let d = Discrete1D::new_in(&[1.0, 1.0], &mut buffer[..]).unwrap();
+    /// // The second half of [0, 1), three quarters of the way through it.
+    /// assert_eq!(d.sample_index_and_reused_bits(0xE000_0000), (1, 0xC000_0000));
+    /// ```
     #[inline]
     pub fn sample_index_and_reused_bits(&self, u: u32) -> (usize, u32) {
         let found = table::find_with(self.storage.words(), self.len, self.header, u);
@@ -323,9 +372,13 @@ impl<S: CdfStorage + ?Sized> Discrete1DInner<S> {
     }
 }
 
-impl<const N: usize> Discrete1DInner<heapless::Vec<u32, N>> {
+impl<const N: usize> Discrete1D<heapless::Vec<u32, N>> {
     /// Builds the distribution of `weights` in owned storage of `N` words (at least
-    /// [`storage_words`]`(weights.len())`). Errors as [`new_in`](Self::new_in).
+    /// [`storage_words`]`(weights.len())`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     ///
     /// ```
     /// use vzorek::distribution::{Discrete1DOwned, Discrete1DView, storage_words};
@@ -346,9 +399,12 @@ impl<const N: usize> Discrete1DInner<heapless::Vec<u32, N>> {
 }
 
 #[cfg(feature = "alloc")]
-impl Discrete1DInner<alloc::vec::Vec<u32>> {
-    /// Builds the distribution of `weights` in a new `Vec` (feature `alloc`). Errors as
-    /// [`new_in`](Self::new_in).
+impl Discrete1D<alloc::vec::Vec<u32>> {
+    /// Builds the distribution of `weights` in a new `Vec` (feature `alloc`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     ///
     /// ```
     /// use vzorek::distribution::Discrete1D;
@@ -363,7 +419,7 @@ impl Discrete1DInner<alloc::vec::Vec<u32>> {
 
 /// Validates, then builds `weights` into `storage`; nothing is written on error. Returns
 /// the weights' sum and the table's header.
-fn build_into<S: CdfStorage + ?Sized>(
+fn build_into<S: CdfStorageMut + ?Sized>(
     storage: &mut S,
     weights: &[f32],
 ) -> Result<(f64, table::Header), Error> {

@@ -4,15 +4,15 @@
 use glam::{UVec2, Vec2};
 
 use super::build;
-use super::discrete1d::{check_bins, words_for};
 use super::grid::{self, F32Grid, Grid};
-use super::storage::CdfStorage;
-use super::table::{self, ONE_FIXED};
+use super::storage::{CdfStorage, CdfStorageMut};
+use super::table;
+use super::validate::{
+    check_bin_support, check_bins, check_shape, check_table, check_table_len, offset_index,
+    table_sum, validate_f32, validate_grid, words_for,
+};
 use crate::Error;
-use crate::fixed::{from_f32, to_f32};
-
-/// 2⁻⁶⁴ as `f64` (exact).
-const INV_2_POW_64: f64 = 1.0 / 18_446_744_073_709_551_616.0;
+use crate::fixed::{INV_2_POW_64, ONE_FIXED, from_f32, to_f32};
 
 /// What [`Discrete2D::sample`] returns.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -30,7 +30,7 @@ pub struct Discrete2DSample {
 }
 
 /// A discrete distribution over a grid of `columns × rows` cells with non-negative weights
-/// (row-major: `weights[row · columns + column]`), stored in `S`; use it as [`Discrete2D<S>`].
+/// (row-major: `weights[row · columns + column]`), stored in `S`.
 ///
 /// The lecture's option 2: a row is chosen by the marginal `p(row) = Σ_c w(c, row) / Σ w`,
 /// then a column by the conditional `p(c | row) = w(c, row) / Σ_c w(c, row)`, each a
@@ -39,6 +39,14 @@ pub struct Discrete2DSample {
 /// [`sample_reusing`](Self::sample_reusing) takes both from one number, passing the row's
 /// reused fraction on to the column. A row whose weights are all zero is never chosen (its
 /// conditional table is built uniform, unused). Storage: [`storage_words_2d`] words.
+///
+/// # Storage
+///
+/// `S:` [`CdfStorage`] is where the words live: `&mut [u32]` ([`new_in`](Self::new_in)),
+/// owned const-capacity [`Discrete2DOwned<N>`] ([`new_owned`](Self::new_owned), seen unsized
+/// as [`Discrete2DView`]), `Vec<u32>` with feature `alloc`
+/// ([`from_weights`](Self::from_weights)), or a read-only `&[u32]` / `&'static [u32]` table
+/// written by an earlier build ([`from_table`](Self::from_table)).
 ///
 /// ```
 /// use glam::Vec2;
@@ -52,21 +60,18 @@ pub struct Discrete2DSample {
 /// assert_eq!(d.sample(Vec2::new(0.9, 0.1)).column, 0); // row 0 has no weight in column 1
 /// ```
 #[derive(Clone, Debug)]
-pub struct Discrete2DInner<S: ?Sized> {
+pub struct Discrete2D<S: ?Sized> {
     columns: usize,
     rows: usize,
     weight_sum: f64,
     storage: S,
 }
 
-/// The name to use for a [`Discrete2DInner`] over storage `S`.
-pub type Discrete2D<S> = Discrete2DInner<S>;
-
 /// A [`Discrete2D`] in owned, const-capacity storage of `N` words.
-pub type Discrete2DOwned<const N: usize> = Discrete2DInner<heapless::Vec<u32, N>>;
+pub type Discrete2DOwned<const N: usize> = Discrete2D<heapless::Vec<u32, N>>;
 
 /// The unsized view of a [`Discrete2DOwned`], independent of `N`.
-pub type Discrete2DView = Discrete2DInner<heapless::VecView<u32>>;
+pub type Discrete2DView = Discrete2D<heapless::VecView<u32>>;
 
 /// Words of storage a `columns × rows` [`Discrete2D`] needs: `(2·rows + 2) + rows·(2·columns
 /// + 4)` (the marginal table, and per row its conditional table and its weight sum, so a row
@@ -82,38 +87,17 @@ pub const fn storage_words_2d(columns: usize, rows: usize) -> usize {
     }
 }
 
-/// Checks the grid's shape against the number of values given.
-pub(crate) fn check_shape(
-    what: &'static str,
-    columns: usize,
-    rows: usize,
-    values: usize,
-) -> Result<(), Error> {
-    check_bins(what, columns)?;
-    check_bins(what, rows)?;
-    let expected = columns.checked_mul(rows).ok_or(Error::CapacityExceeded {
-        what,
-        needed: usize::MAX,
-        capacity: values,
-    })?;
-    if expected != values {
-        return Err(Error::SizeMismatch {
-            what,
-            expected,
-            actual: values,
-        });
-    }
-    Ok(())
-}
-
-impl<S: CdfStorage> Discrete2DInner<S> {
+impl<S: CdfStorageMut> Discrete2D<S> {
     /// Builds the distribution of the row-major `weights` (`columns × rows` of them) in
     /// `storage`.
     ///
-    /// Errors: [`Error::Empty`] for a zero dimension; [`Error::SizeMismatch`] when
-    /// `weights.len() ≠ columns · rows`; [`Error::NonFinite`] / [`Error::Negative`] naming
-    /// the first bad `weights[index]`; [`Error::ZeroTotal`]; [`Error::CapacityExceeded`] with
-    /// the words needed ([`storage_words_2d`]) and available.
+    /// # Errors
+    ///
+    /// - [`Error::Empty`]: a zero dimension.
+    /// - [`Error::SizeMismatch`]: `weights.len() ≠ columns · rows`.
+    /// - [`Error::NonFinite`] / [`Error::Negative`]: naming the first bad `weights[index]`.
+    /// - [`Error::ZeroTotal`]: every weight is zero.
+    /// - [`Error::CapacityExceeded`]: the words needed ([`storage_words_2d`]) and available.
     pub fn new_in(columns: usize, rows: usize, weights: &[f32], storage: S) -> Result<Self, Error> {
         validate_grid("weights", columns, rows, weights)?;
         let grid = F32Grid {
@@ -143,6 +127,65 @@ impl<S: CdfStorage> Discrete2DInner<S> {
             storage,
         })
     }
+}
+
+impl<S: CdfStorage> Discrete2D<S> {
+    /// Loads the `columns × rows` distribution whose table another build wrote: the
+    /// [`table`](Self::table) words (exactly [`storage_words_2d`]`(columns, rows)`), in any
+    /// storage, a read-only `&[u32]` or `&'static [u32]` included. Nothing is written.
+    ///
+    /// Checked in O(columns · rows): the marginal and every row's table as
+    /// [`Discrete1D::from_table`](super::Discrete1D::from_table) checks one, every row's
+    /// stored weight sum finite and non-negative, and a row owning code points of the
+    /// marginal exactly when its sum is positive. So a corrupted table is an error, never a
+    /// sample in a cell of zero weight, a wrong pmf or a panic. [`weight_sum`](Self::weight_sum)
+    /// is recomputed from the stored row sums, as the build computed it.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::Empty`]: a zero dimension.
+    /// - [`Error::SizeMismatch`]: the table is not [`storage_words_2d`]`(columns, rows)` words.
+    /// - [`Error::BadTable`]: naming the first word that breaks an invariant, its value and
+    ///   the invariant.
+    ///
+    /// ```
+    /// use vzorek::{Error, distribution::{Discrete2D, storage_words_2d}};
+    /// let mut buffer = [0u32; storage_words_2d(2, 2)];
+    /// let built = Discrete2D::new_in(2, 2, &[1.0, 0.0, 1.0, 2.0], &mut buffer[..]).unwrap();
+    /// let table: &[u32] = built.table();
+    /// let loaded = Discrete2D::from_table(2, 2, table).unwrap();
+    /// assert_eq!((loaded.pmf(1, 1), loaded.weight_sum()), (0.5, 4.0));
+    /// assert!(matches!(Discrete2D::from_table(2, 3, table), Err(Error::SizeMismatch { .. })));
+    /// ```
+    pub fn from_table(columns: usize, rows: usize, table: S) -> Result<Self, Error> {
+        Self::from_table_with(columns, rows, table, |_| 1.0)
+    }
+
+    /// [`from_table`](Self::from_table) for a table built with row factors `row_factor`
+    /// (see [`from_grid`](Self::from_grid)).
+    pub(crate) fn from_table_with(
+        columns: usize,
+        rows: usize,
+        table: S,
+        row_factor: impl Fn(usize) -> f64,
+    ) -> Result<Self, Error> {
+        check_bins("table", columns)?;
+        check_bins("table", rows)?;
+        let needed = grid::checked_words_2d(columns, rows).ok_or(Error::CapacityExceeded {
+            what: "table",
+            needed: usize::MAX,
+            capacity: table.words().len(),
+        })?;
+        let words = table.words();
+        check_table_len("table", needed, words)?;
+        let weight_sum = check_grid_table(words, columns, rows, &row_factor)?;
+        Ok(Self {
+            columns,
+            rows,
+            weight_sum,
+            storage: table,
+        })
+    }
 
     /// The storage back, e.g. to reuse a buffer.
     pub fn into_storage(self) -> S {
@@ -150,9 +193,13 @@ impl<S: CdfStorage> Discrete2DInner<S> {
     }
 }
 
-impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
+impl<S: CdfStorageMut + ?Sized> Discrete2D<S> {
     /// Rebuilds in place from new weights (and possibly a new shape) without reallocating
     /// when the storage is large enough; on error the distribution is left as it was.
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn rebuild(&mut self, columns: usize, rows: usize, weights: &[f32]) -> Result<(), Error> {
         validate_grid("weights", columns, rows, weights)?;
         let grid = F32Grid {
@@ -167,11 +214,16 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     /// sum: the other rows' tables and weights are not touched, so the cost is that of the
     /// changed rows plus `O(rows)`. Gives the same table as [`rebuild`](Self::rebuild).
     ///
-    /// Errors (nothing written): [`Error::SizeMismatch`] for a different shape,
-    /// [`Error::OutOfRange`] for a row index past the grid or out of order (`index` its
-    /// position in `changed`), [`Error::NonFinite`] / [`Error::Negative`] naming the first bad
-    /// `weights[index]` in a changed row, [`Error::ZeroTotal`] when no row would keep a
-    /// positive weight.
+    /// # Errors
+    ///
+    /// Nothing is written on error.
+    ///
+    /// - [`Error::SizeMismatch`]: a different shape.
+    /// - [`Error::OutOfRange`]: a row index past the grid or out of order (`index` its
+    ///   position in `changed`).
+    /// - [`Error::NonFinite`] / [`Error::Negative`]: naming the first bad `weights[index]` in
+    ///   a changed row.
+    /// - [`Error::ZeroTotal`]: no row would keep a positive weight.
     ///
     /// ```
     /// use vzorek::distribution::{Discrete2D, storage_words_2d};
@@ -200,7 +252,7 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
             |_| 1.0,
             |row| {
                 let base = row * columns;
-                build::validate_f32("weights", grid.row(row)).map_err(|e| offset_index(e, base))
+                validate_f32("weights", grid.row(row)).map_err(|e| offset_index(e, base))
             },
         )
     }
@@ -256,7 +308,9 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
         self.weight_sum = grid::write_grid(words, grid, rows, changed, row_factor)?;
         Ok(())
     }
+}
 
+impl<S: CdfStorage + ?Sized> Discrete2D<S> {
     /// Row `row`'s weight sum, as stored next to its table.
     fn row_sum(&self, row: usize) -> f64 {
         grid::row_sum(
@@ -264,6 +318,12 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
             self.columns,
             row,
         )
+    }
+
+    /// The words of the table, exactly [`storage_words_2d`]`(columns, rows)` of them: what
+    /// [`from_table`](Self::from_table) loads back.
+    pub fn table(&self) -> &[u32] {
+        &self.storage.words()[..storage_words_2d(self.columns, self.rows)]
     }
 
     /// Number of columns (the x extent).
@@ -296,16 +356,18 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
         &self.storage.words()[offset..offset + stride - 2]
     }
 
-    /// Samples a cell: the row from `u.y`, the column from `u.x` (each clamped by
-    /// [`clamp_unit`](crate::fixed::clamp_unit)); `sample_bits` of their 0.32 fractions.
+    /// Samples a cell from `u ∈ [0, 1)²` (each coordinate clamped by
+    /// [`clamp_unit`](crate::fixed::clamp_unit)): `sample_bits` of their 0.32 fractions, the
+    /// row from `u.y`, the column from `u.x`.
     #[inline]
     pub fn sample(&self, u: Vec2) -> Discrete2DSample {
         self.sample_bits(UVec2::new(from_f32(u.x), from_f32(u.y)))
     }
 
-    /// Samples a cell from 0.32 fractions: the row owning `u.y` in the marginal CDF, then the
-    /// column owning `u.x` in that row's conditional CDF. Every cell with positive weight
-    /// owns at least one pair of code points.
+    /// Samples a cell from the 0.32 fractions `u`: the row owning `u.y` in the marginal CDF,
+    /// then the column owning `u.x` in that row's conditional CDF, the cell's pmf and the
+    /// reused fractions. Every cell with positive weight owns at least one pair of code
+    /// points.
     ///
     /// ```
     /// use glam::UVec2;
@@ -318,7 +380,7 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     /// assert_eq!(d.sample_bits(UVec2::ZERO).pmf, 0.25);
     /// ```
     pub fn sample_bits(&self, u: UVec2) -> Discrete2DSample {
-        let (cell, reused) = self.sample_cell_bits(u);
+        let (cell, reused) = self.sample_index_and_reused_bits(u);
         self.sample_from(cell, reused)
     }
 
@@ -362,9 +424,38 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
         }
     }
 
-    /// The cell `(column, row)` owning `u` and the reused fractions, all in full precision.
+    /// Only the cell `(column, row)` [`sample_bits`](Self::sample_bits)`(u)` picks, without
+    /// its pmf and reused fractions: the cheap path. Ask [`pmf`](Self::pmf) later if needed.
+    ///
+    /// ```
+    /// use glam::UVec2;
+    /// use vzorek::distribution::{Discrete2D, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(2, 2)];
+    /// let d = Discrete2D::new_in(2, 2, &[1.0, 1.0, 0.0, 2.0], &mut buffer[..]).unwrap();
+    /// let u = UVec2::new(0x1000_0000, 0xF000_0000);
+    /// assert_eq!(d.sample_index_bits(u), UVec2::new(1, 1));
+    /// ```
     #[inline]
-    pub fn sample_cell_bits(&self, u: UVec2) -> (UVec2, UVec2) {
+    pub fn sample_index_bits(&self, u: UVec2) -> UVec2 {
+        let row = table::find(self.marginal(), self.rows, u.y);
+        let column = table::find(self.conditional(row.index), self.columns, u.x);
+        UVec2::new(column.index as u32, row.index as u32)
+    }
+
+    /// The cell `(column, row)` [`sample_bits`](Self::sample_bits)`(u)` picks and its reused
+    /// fractions as 0.32 fractions (full precision, where `sample_bits` rounds them to
+    /// `f32`): `(cell, reused)`.
+    ///
+    /// ```
+    /// use glam::UVec2;
+    /// use vzorek::distribution::{Discrete2D, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(2, 1)];
+    /// let d = Discrete2D::new_in(2, 1, &[1.0, 1.0], &mut buffer[..]).unwrap();
+    /// let (cell, reused) = d.sample_index_and_reused_bits(UVec2::new(0xC000_0000, 7));
+    /// assert_eq!((cell, reused), (UVec2::new(1, 0), UVec2::new(0x8000_0000, 7)));
+    /// ```
+    #[inline]
+    pub fn sample_index_and_reused_bits(&self, u: UVec2) -> (UVec2, UVec2) {
         let row = table::find(self.marginal(), self.rows, u.y);
         let column = table::find(self.conditional(row.index), self.columns, u.x);
         (
@@ -457,7 +548,7 @@ impl<S: CdfStorage + ?Sized> Discrete2DInner<S> {
     }
 }
 
-/// What [`Discrete2DInner::invert_cell`] finds: the code-point pair `u = (x, y)` and the
+/// What [`Discrete2D::invert_cell`] finds: the code-point pair `u = (x, y)` and the
 /// half-open code-point ranges of the column (in its row's conditional CDF) and of the row
 /// (in the marginal CDF) it lies in.
 struct InvertedCell {
@@ -466,8 +557,12 @@ struct InvertedCell {
     rows: (u64, u64),
 }
 
-impl<const N: usize> Discrete2DInner<heapless::Vec<u32, N>> {
+impl<const N: usize> Discrete2D<heapless::Vec<u32, N>> {
     /// Builds in owned storage of `N` words (at least [`storage_words_2d`]).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn new_owned(columns: usize, rows: usize, weights: &[f32]) -> Result<Self, Error> {
         Self::new_in(columns, rows, weights, heapless::Vec::new())
     }
@@ -479,47 +574,47 @@ impl<const N: usize> Discrete2DInner<heapless::Vec<u32, N>> {
 }
 
 #[cfg(feature = "alloc")]
-impl Discrete2DInner<alloc::vec::Vec<u32>> {
-    /// Builds in a new `Vec` (feature `alloc`); errors as [`new_in`](Self::new_in).
+impl Discrete2D<alloc::vec::Vec<u32>> {
+    /// Builds in a new `Vec` (feature `alloc`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn from_weights(columns: usize, rows: usize, weights: &[f32]) -> Result<Self, Error> {
         Self::new_in(columns, rows, weights, alloc::vec::Vec::new())
     }
 }
 
-/// Checks the shape and the row-major `weights` (finite, non-negative, one positive).
-fn validate_grid(
-    what: &'static str,
+/// Checks the table of a `columns × rows` grid (`words` of the size [`storage_words_2d`]
+/// gives) built with row factors `row_factor`, and returns its weight sum, as
+/// [`grid::write_grid`] computes it.
+fn check_grid_table(
+    words: &[u32],
     columns: usize,
     rows: usize,
-    weights: &[f32],
-) -> Result<(), Error> {
-    check_shape(what, columns, rows, weights.len())?;
-    if build::validate_f32(what, weights)? {
-        Ok(())
-    } else {
-        Err(Error::ZeroTotal { what })
+    row_factor: &impl Fn(usize) -> f64,
+) -> Result<f64, Error> {
+    let marginal_words = 2 * rows + 2;
+    let (marginal, conditionals) = words.split_at(marginal_words);
+    check_table("table", marginal, rows, 0)?;
+    let stride = 2 * columns + 4;
+    for row in 0..rows {
+        let offset = marginal_words + row * stride;
+        let region = &conditionals[row * stride..(row + 1) * stride];
+        check_table("table", region, columns, offset)?;
+        let sum = table_sum("table", words, offset + stride - 2)?;
+        check_bin_support("table", marginal, rows, 0, row, row_factor(row) * sum > 0.0)?;
     }
-}
-
-/// An error naming `what[index]` of a part that starts at `base`, renamed to the whole.
-pub(crate) fn offset_index(error: Error, base: usize) -> Error {
-    match error {
-        Error::NonFinite { what, index, value } => Error::NonFinite {
-            what,
-            index: base + index,
-            value,
-        },
-        Error::Negative { what, index, value } => Error::Negative {
-            what,
-            index: base + index,
-            value,
-        },
-        other => other,
-    }
+    let weights = build::WeightFn(rows, |r| {
+        row_factor(r) * grid::row_sum(conditionals, columns, r)
+    });
+    // Some row owns code points (the last positive one), so some sum is positive.
+    let summary = build::summarise(&weights).ok_or(Error::ZeroTotal { what: "table" })?;
+    Ok(summary.sum)
 }
 
 /// Builds every row of the validated `grid`, then the marginal, into `storage`.
-fn write_grid_into<S: CdfStorage + ?Sized, G: Grid>(
+fn write_grid_into<S: CdfStorageMut + ?Sized, G: Grid>(
     storage: &mut S,
     columns: usize,
     rows: usize,

@@ -1,20 +1,17 @@
 //! [`EnvMap`]: importance sampling of directions by a latitude–longitude environment map.
 //!
-//! See [`EnvMapInner`] for the conventions.
+//! See [`EnvMap`] for the conventions.
 
 use core::f64::consts::PI;
 
 use glam::{UVec2, Vec2, Vec3};
 
-use super::build;
-use super::discrete2d::{Discrete2DInner, check_shape, offset_index};
+use super::discrete2d::Discrete2D;
 use super::grid::{F32Grid, RgbGrid};
-use super::storage::CdfStorage;
+use super::storage::{CdfStorage, CdfStorageMut};
+use super::validate::{check_shape, offset_index, pixel_of_channel, validate_f32, validate_pixels};
 use crate::Error;
-use crate::fixed::from_f32;
-
-/// 2⁻³² as `f64`.
-const INV_2_POW_32: f64 = 1.0 / 4_294_967_296.0;
+use crate::fixed::{INV_2_POW_32, from_f32};
 
 /// What [`EnvMap::sample`] returns.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,7 +25,7 @@ pub struct EnvMapSample {
 }
 
 /// Importance sampling of directions by a `width × height` latitude–longitude map, stored in
-/// `S`; use it as [`EnvMap<S>`].
+/// `S`.
 ///
 /// # Conventions
 ///
@@ -64,6 +61,15 @@ pub struct EnvMapSample {
 /// uniformly in solid angle inside the pixel. Storage:
 /// [`storage_words_2d`](super::storage_words_2d)`(width, height)` words.
 ///
+/// # Storage
+///
+/// `S:` [`CdfStorage`] is where the words live: `&mut [u32]` ([`new_in`](Self::new_in),
+/// [`from_rgb_in`](Self::from_rgb_in)), owned const-capacity [`EnvMapOwned<N>`]
+/// ([`new_owned`](Self::new_owned), seen unsized as [`EnvMapView`]), `Vec<u32>` with
+/// feature `alloc` ([`from_luminance`](Self::from_luminance), [`from_rgb`](Self::from_rgb)),
+/// or a read-only `&[u32]` / `&'static [u32]` table written by an earlier build
+/// ([`from_table`](Self::from_table)).
+///
 /// ```
 /// use glam::Vec2;
 /// use vzorek::distribution::{EnvMap, storage_words_2d};
@@ -79,15 +85,17 @@ pub struct EnvMapSample {
 /// assert!((estimate - 10.0 * core::f32::consts::PI).abs() < 1e-3);
 /// ```
 #[derive(Clone, Debug)]
-pub struct EnvMapInner<S: ?Sized> {
-    cells: Discrete2DInner<S>,
+pub struct EnvMap<S: ?Sized> {
+    cells: Discrete2D<S>,
 }
 
-/// The name to use for an [`EnvMapInner`] over storage `S`.
-pub type EnvMap<S> = EnvMapInner<S>;
+/// An [`EnvMap`] in owned, const-capacity storage of `N` words
+/// ([`storage_words_2d`](super::storage_words_2d)`(width, height)`).
+pub type EnvMapOwned<const N: usize> = EnvMap<heapless::Vec<u32, N>>;
 
-/// The unsized view of an [`EnvMap`] in owned `heapless::Vec<u32, N>` storage.
-pub type EnvMapView = EnvMapInner<heapless::VecView<u32>>;
+/// The unsized view of an [`EnvMapOwned`], independent of `N`: `let view: &EnvMapView =
+/// &owned;` (or [`EnvMap::as_view`]).
+pub type EnvMapView = EnvMap<heapless::VecView<u32>>;
 
 /// `cos(π · k / height)`, exact at the poles.
 fn boundary_cos(k: usize, height: usize) -> f64 {
@@ -118,7 +126,7 @@ fn spherical(direction: Vec3, width: usize) -> Option<(f64, f64)> {
 
 /// The unit direction through continuous texel coordinates `texel` of a `width × height`
 /// lat-long map in [`EnvMap`]'s frame, before any map exists (to generate one, say);
-/// [`EnvMapInner::texel_direction`] documents it. `(0, 0)` is the top-left corner:
+/// [`EnvMap::texel_direction`] documents it. `(0, 0)` is the top-left corner:
 /// `φ = 2π·texel.x/W`, `θ = π·texel.y/H` (clamped to `[0, π]`), direction
 /// `(sin θ cos φ, sin θ sin φ, cos θ)`; a non-finite coordinate counts as 0, a zero width or
 /// height as 1.
@@ -150,51 +158,22 @@ pub fn latlong_texel_position(direction: Vec3, width: usize, height: usize) -> O
     Some(Vec2::new((column as f32).min(below_width), row as f32))
 }
 
-/// Checks the shape and the values (`channels` per pixel, flattened): finite, non-negative,
-/// one positive; a bad value is reported as `pixels[pixel]`.
-fn validate_pixels(
-    width: usize,
-    height: usize,
-    pixels: usize,
-    values: &[f32],
-    channels: usize,
-) -> Result<(), Error> {
-    check_shape("pixels", width, height, pixels)?;
-    match build::validate_f32("pixels", values) {
-        Ok(true) => Ok(()),
-        Ok(false) => Err(Error::ZeroTotal { what: "pixels" }),
-        Err(error) => Err(pixel_of_channel(error, channels)),
-    }
-}
-
-/// An error naming channel `index` of flattened pixels, renamed to its pixel.
-fn pixel_of_channel(error: Error, channels: usize) -> Error {
-    match error {
-        Error::NonFinite { what, index, value } => Error::NonFinite {
-            what,
-            index: index / channels,
-            value,
-        },
-        Error::Negative { what, index, value } => Error::Negative {
-            what,
-            index: index / channels,
-            value,
-        },
-        other => other,
-    }
-}
-
 /// `sin θ_centre(row)`, the row factor that makes luminance × it ∝ luminance × solid angle.
 fn row_factor(height: usize) -> impl Fn(usize) -> f64 {
     move |row| libm::sin(PI * (row as f64 + 0.5) / height as f64)
 }
 
-impl<S: CdfStorage> EnvMapInner<S> {
+impl<S: CdfStorageMut> EnvMap<S> {
     /// Builds from the luminance of each pixel (row-major, `width × height`).
     ///
-    /// Errors: [`Error::Empty`], [`Error::SizeMismatch`] (`luminance.len() ≠ width·height`),
-    /// [`Error::NonFinite`] / [`Error::Negative`] naming `pixels[index]`,
-    /// [`Error::ZeroTotal`], [`Error::CapacityExceeded`].
+    /// # Errors
+    ///
+    /// - [`Error::Empty`]: a zero width or height.
+    /// - [`Error::SizeMismatch`]: `luminance.len() ≠ width · height`.
+    /// - [`Error::NonFinite`] / [`Error::Negative`]: naming the first bad `pixels[index]`.
+    /// - [`Error::ZeroTotal`]: every pixel is black.
+    /// - [`Error::CapacityExceeded`]: `storage` holds fewer than
+    ///   [`storage_words_2d`](super::storage_words_2d)`(width, height)` words.
     pub fn new_in(
         width: usize,
         height: usize,
@@ -206,15 +185,18 @@ impl<S: CdfStorage> EnvMapInner<S> {
             values: luminance,
             columns: width,
         };
-        let cells = Discrete2DInner::from_grid(width, height, storage, &grid, row_factor(height))?;
+        let cells = Discrete2D::from_grid(width, height, storage, &grid, row_factor(height))?;
         Ok(Self { cells })
     }
 
     /// Builds from linear RGB pixels (row-major); the weight is the Rec. 709 luminance
     /// `0.2126 R + 0.7152 G + 0.0722 B`, computed in `f64` and rounded to `f32` (a positive
     /// luminance below the smallest `f32` becomes it, so every lit pixel stays reachable). A
-    /// bad channel is reported as
-    /// `pixels[index]` with its value.
+    /// bad channel is reported as `pixels[index]` with its value.
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn from_rgb_in(
         width: usize,
         height: usize,
@@ -226,7 +208,34 @@ impl<S: CdfStorage> EnvMapInner<S> {
             pixels: rgb,
             columns: width,
         };
-        let cells = Discrete2DInner::from_grid(width, height, storage, &grid, row_factor(height))?;
+        let cells = Discrete2D::from_grid(width, height, storage, &grid, row_factor(height))?;
+        Ok(Self { cells })
+    }
+}
+
+impl<S: CdfStorage> EnvMap<S> {
+    /// Loads the `width × height` map whose table another build wrote: the
+    /// [`table`](Self::table) words (exactly
+    /// [`storage_words_2d`](super::storage_words_2d)`(width, height)`), in any storage, a
+    /// read-only `&[u32]` or `&'static [u32]` included, checked as
+    /// [`Discrete2D::from_table`] checks a table (with the rows weighted by their solid
+    /// angle, as the map builds them). Nothing is written.
+    ///
+    /// # Errors
+    ///
+    /// - As [`Discrete2D::from_table`].
+    ///
+    /// ```
+    /// use glam::Vec2;
+    /// use vzorek::distribution::{EnvMap, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(4, 2)];
+    /// let built = EnvMap::new_in(4, 2, &[4.0, 4.0, 4.0, 4.0, 1.0, 1.0, 1.0, 1.0], &mut buffer[..]).unwrap();
+    /// let loaded = EnvMap::from_table(4, 2, built.table()).unwrap();
+    /// let u = Vec2::new(0.3, 0.6);
+    /// assert_eq!(loaded.sample(u), built.sample(u));
+    /// ```
+    pub fn from_table(width: usize, height: usize, table: S) -> Result<Self, Error> {
+        let cells = Discrete2D::from_table_with(width, height, table, row_factor(height))?;
         Ok(Self { cells })
     }
 
@@ -237,22 +246,33 @@ impl<S: CdfStorage> EnvMapInner<S> {
 }
 
 #[cfg(feature = "alloc")]
-impl EnvMapInner<alloc::vec::Vec<u32>> {
+impl EnvMap<alloc::vec::Vec<u32>> {
     /// Builds from luminance in a new `Vec` (feature `alloc`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn from_luminance(width: usize, height: usize, luminance: &[f32]) -> Result<Self, Error> {
         Self::new_in(width, height, luminance, alloc::vec::Vec::new())
     }
 
     /// Builds from linear RGB in a new `Vec` (feature `alloc`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn from_rgb(width: usize, height: usize, rgb: &[[f32; 3]]) -> Result<Self, Error> {
         Self::from_rgb_in(width, height, rgb, alloc::vec::Vec::new())
     }
 }
 
-impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
+impl<S: CdfStorageMut + ?Sized> EnvMap<S> {
     /// Rebuilds from new luminances (and possibly a new shape) in the same storage, without
-    /// reallocating when it is large enough; errors as [`new_in`](EnvMapInner::new_in), and
-    /// then the map is left as it was.
+    /// reallocating when it is large enough; on error the map is left as it was.
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn rebuild(&mut self, width: usize, height: usize, luminance: &[f32]) -> Result<(), Error> {
         validate_pixels(width, height, luminance.len(), luminance, 1)?;
         let grid = F32Grid {
@@ -263,7 +283,11 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
             .rebuild_grid(width, height, &grid, row_factor(height))
     }
 
-    /// Rebuilds from new linear RGB pixels; errors as [`from_rgb_in`](EnvMapInner::from_rgb_in).
+    /// Rebuilds from new linear RGB pixels.
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn rebuild_from_rgb(
         &mut self,
         width: usize,
@@ -281,8 +305,13 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
 
     /// Rebuilds only the rows listed in `changed` (strictly increasing) from the full
     /// row-major `luminance` of the same shape, then the marginal: the other rows are not
-    /// touched (see [`Discrete2DInner::rebuild_rows`], whose errors it shares; nothing is
-    /// written on error). The result is the map [`rebuild`](Self::rebuild) would give.
+    /// touched (see [`Discrete2D::rebuild_rows`]). The result is the map
+    /// [`rebuild`](Self::rebuild) would give.
+    ///
+    /// # Errors
+    ///
+    /// - As [`Discrete2D::rebuild_rows`] (nothing is written on error), with a bad value
+    ///   named `pixels[index]`.
     ///
     /// ```
     /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
@@ -308,12 +337,15 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         };
         self.cells
             .rebuild_grid_rows(&grid, changed, row_factor(height), |row| {
-                build::validate_f32("pixels", grid.row(row))
-                    .map_err(|e| offset_index(e, row * width))
+                validate_f32("pixels", grid.row(row)).map_err(|e| offset_index(e, row * width))
             })
     }
 
     /// [`rebuild_rows`](Self::rebuild_rows) from linear RGB pixels.
+    ///
+    /// # Errors
+    ///
+    /// - As [`rebuild_rows`](Self::rebuild_rows).
     pub fn rebuild_rows_rgb(
         &mut self,
         rgb: &[[f32; 3]],
@@ -328,11 +360,13 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         self.cells
             .rebuild_grid_rows(&grid, changed, row_factor(height), |row| {
                 let pixels = &rgb[row * width..(row + 1) * width];
-                build::validate_f32("pixels", pixels.as_flattened())
+                validate_f32("pixels", pixels.as_flattened())
                     .map_err(|e| offset_index(pixel_of_channel(e, 3), row * width))
             })
     }
+}
 
+impl<S: CdfStorage + ?Sized> EnvMap<S> {
     /// Width `W` (columns, along φ).
     pub fn width(&self) -> usize {
         self.cells.columns()
@@ -343,8 +377,15 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         self.cells.rows()
     }
 
+    /// The words of the table, exactly
+    /// [`storage_words_2d`](super::storage_words_2d)`(width, height)` of them: what
+    /// [`from_table`](Self::from_table) loads back.
+    pub fn table(&self) -> &[u32] {
+        self.cells.table()
+    }
+
     /// The pixel distribution underneath (weights ∝ luminance × solid angle).
-    pub fn cells(&self) -> &Discrete2DInner<S> {
+    pub fn cells(&self) -> &Discrete2D<S> {
         &self.cells
     }
 
@@ -355,8 +396,9 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         2.0 * PI / self.width() as f64 * band
     }
 
-    /// Samples a direction: the pixel from `u` (row from `u.y`, column from `u.x`, clamped
-    /// by [`clamp_unit`](crate::fixed::clamp_unit)), then uniformly in solid angle inside it.
+    /// Samples a direction from `u ∈ [0, 1)²` (each coordinate clamped by
+    /// [`clamp_unit`](crate::fixed::clamp_unit)): `sample_bits` of their 0.32 fractions, the
+    /// pixel's row from `u.y` and column from `u.x`, then uniformly in solid angle inside it.
     ///
     /// ```
     /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
@@ -378,11 +420,12 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         self.sample_bits(UVec2::new(from_f32(u.x), from_f32(u.y)))
     }
 
-    /// [`sample`](Self::sample) from 0.32 fractions:
-    /// `φ = 2π (c + ξₓ)/W`, `cos θ = cos θ_r + ξ_y (cos θ_{r+1} − cos θ_r)`, with `ξ` the
-    /// reused fractions of the column and row choices; `pdf = pmf(c, r) / Ω_r`.
+    /// Samples a direction from the 0.32 fractions `u`: the pixel `(c, r)` by
+    /// [`Discrete2D::sample_bits`], then `φ = 2π (c + ξₓ)/W`, `cos θ = cos θ_r + ξ_y (cos
+    /// θ_{r+1} − cos θ_r)`, with `ξ` the reused fractions of the column and row choices;
+    /// `pdf = pmf(c, r) / Ω_r`.
     pub fn sample_bits(&self, u: UVec2) -> EnvMapSample {
-        let (pixel, reused) = self.cells.sample_cell_bits(u);
+        let (pixel, reused) = self.cells.sample_index_and_reused_bits(u);
         let (column, row) = (pixel.x as usize, pixel.y as usize);
         let within = (
             reused.x as f64 * INV_2_POW_32,
@@ -405,6 +448,40 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
             pdf: self.pixel_pdf(column, row),
             pixel,
         }
+    }
+
+    /// Only the pixel `(column, row)` [`sample_bits`](Self::sample_bits)`(u)` draws its
+    /// direction from, without the direction and its pdf: the cheap path (to look the
+    /// radiance up first, say).
+    ///
+    /// ```
+    /// use glam::UVec2;
+    /// use vzorek::distribution::{EnvMap, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(4, 2)];
+    /// let env = EnvMap::new_in(4, 2, &[1.0; 8], &mut buffer[..]).unwrap();
+    /// let u = UVec2::new(0x9000_0000, 0x2000_0000);
+    /// assert_eq!(env.sample_index_bits(u), env.sample_bits(u).pixel);
+    /// ```
+    #[inline]
+    pub fn sample_index_bits(&self, u: UVec2) -> UVec2 {
+        self.cells.sample_index_bits(u)
+    }
+
+    /// The pixel `(column, row)` [`sample_bits`](Self::sample_bits)`(u)` draws its direction
+    /// from and the reused fractions inside it as 0.32 fractions (`x` along φ, `y` along
+    /// `cos θ`): `(pixel, reused)`, as [`Discrete2D::sample_index_and_reused_bits`].
+    ///
+    /// ```
+    /// use glam::UVec2;
+    /// use vzorek::distribution::{EnvMap, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(2, 1)];
+    /// let env = EnvMap::new_in(2, 1, &[1.0; 2], &mut buffer[..]).unwrap();
+    /// let (pixel, reused) = env.sample_index_and_reused_bits(UVec2::new(0xC000_0000, 0));
+    /// assert_eq!((pixel, reused.x), (UVec2::new(1, 0), 0x8000_0000));
+    /// ```
+    #[inline]
+    pub fn sample_index_and_reused_bits(&self, u: UVec2) -> (UVec2, UVec2) {
+        self.cells.sample_index_and_reused_bits(u)
     }
 
     /// The direction at fractions `within = (along φ, along cos θ)` of texel `(column, row)`,
@@ -546,7 +623,25 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     }
 }
 
-impl<const N: usize> EnvMapInner<heapless::Vec<u32, N>> {
+impl<const N: usize> EnvMap<heapless::Vec<u32, N>> {
+    /// Builds from luminance in owned storage of `N` words (at least
+    /// [`storage_words_2d`](super::storage_words_2d)`(width, height)`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
+    ///
+    /// ```
+    /// use vzorek::distribution::{EnvMapOwned, EnvMapView, storage_words_2d};
+    /// const WORDS: usize = storage_words_2d(4, 2);
+    /// let env = EnvMapOwned::<WORDS>::new_owned(4, 2, &[1.0; 8]).unwrap();
+    /// fn width(env: &EnvMapView) -> usize { env.width() }
+    /// assert_eq!(width(&env), 4);
+    /// ```
+    pub fn new_owned(width: usize, height: usize, luminance: &[f32]) -> Result<Self, Error> {
+        Self::new_in(width, height, luminance, heapless::Vec::new())
+    }
+
     /// The unsized view, independent of `N`.
     pub fn as_view(&self) -> &EnvMapView {
         self

@@ -4,31 +4,17 @@
 
 use glam::{UVec2, Vec2};
 
-use super::discrete1d::Discrete1DInner;
-use super::discrete2d::Discrete2DInner;
-use super::storage::CdfStorage;
+use super::discrete1d::Discrete1D;
+use super::discrete2d::Discrete2D;
+use super::piecewise_linear::{bin_of, position_in_bin};
+use super::storage::{CdfStorage, CdfStorageMut};
 use crate::Error;
-use crate::fixed::{ONE_MINUS_EPSILON, clamp_unit, from_f32, from_f64};
-
-/// 2⁻³² as `f64`.
-const INV_2_POW_32: f64 = 1.0 / 4_294_967_296.0;
-
-/// The bin of `x ∈ [0, 1)` among `n` equal bins: `min(⌊x · n⌋, n − 1)`.
-#[inline]
-fn bin_of(x: f32, n: usize) -> usize {
-    ((x as f64 * n as f64) as usize).min(n.saturating_sub(1))
-}
+use crate::fixed::{INV_2_POW_32, clamp_unit, from_f32, from_f64};
 
 /// `(index + reused · 2⁻³²) / n` as the `f32` nearest it whose [`bin_of`] is still `index`.
-fn position_in_bin(index: usize, reused: u32, n: usize) -> f32 {
-    let exact = (index as f64 + reused as f64 * INV_2_POW_32) / n as f64;
-    let mut x = (exact as f32).min(ONE_MINUS_EPSILON);
-    if bin_of(x, n) > index && x > 0.0 {
-        x = f32::from_bits(x.to_bits() - 1);
-    } else if bin_of(x, n) < index {
-        x = f32::from_bits(x.to_bits() + 1).min(ONE_MINUS_EPSILON);
-    }
-    x
+#[inline]
+fn position_of_reused(index: usize, reused: u32, n: usize) -> f32 {
+    position_in_bin(index, reused as f64 * INV_2_POW_32, n)
 }
 
 /// `x·n − ⌊x·n⌋` of a bin as a 0.32 fraction.
@@ -38,12 +24,21 @@ fn within_bits(x: f32, index: usize, n: usize) -> u32 {
 }
 
 /// A density on `[0, 1)` that is constant on each of `n` equal bins, `p(x) = f(i) / ∫f` for
-/// `x ∈ [i/n, (i+1)/n)` with `∫f = Σ f(i) / n`; use it as [`PiecewiseConstant1D<S>`].
+/// `x ∈ [i/n, (i+1)/n)` with `∫f = Σ f(i) / n`, stored in `S`.
 ///
 /// Sampling: the bin `i` by the fixed-point CDF of the values (see
 /// [`Discrete1D`](super::Discrete1D)), then `x = (i + reused) / n` with the bin's reused
 /// fraction, so `x` is a monotone function of `u` (the inverse CDF of `p`, exact up to the
-/// 2⁻³² resolution of the CDF), and [`invert`](Self::invert) is its inverse.
+/// 2⁻³² resolution of the CDF), and [`invert`](Self::invert) is its inverse. Storage:
+/// [`storage_words`](super::storage_words)`(n)` words.
+///
+/// # Storage
+///
+/// `S:` [`CdfStorage`] is where the words live: `&mut [u32]` ([`new_in`](Self::new_in)),
+/// owned const-capacity [`PiecewiseConstant1DOwned<N>`] ([`new_owned`](Self::new_owned), seen
+/// unsized as [`PiecewiseConstant1DView`]), `Vec<u32>` with feature `alloc`
+/// ([`from_values`](Self::from_values)), or a read-only `&[u32]` / `&'static [u32]` table
+/// written by an earlier build ([`from_table`](Self::from_table)).
 ///
 /// ```
 /// use vzorek::distribution::{PiecewiseConstant1D, storage_words};
@@ -57,51 +52,123 @@ fn within_bits(x: f32, index: usize, n: usize) -> u32 {
 /// assert!((p.invert(0.75) - 0.625).abs() < 1e-6);
 /// ```
 #[derive(Clone, Debug)]
-pub struct PiecewiseConstant1DInner<S: ?Sized> {
-    bins: Discrete1DInner<S>,
+pub struct PiecewiseConstant1D<S: ?Sized> {
+    bins: Discrete1D<S>,
 }
 
-/// The name to use for a [`PiecewiseConstant1DInner`] over storage `S`.
-pub type PiecewiseConstant1D<S> = PiecewiseConstant1DInner<S>;
+/// A [`PiecewiseConstant1D`] in owned, const-capacity storage of `N` words
+/// ([`storage_words`](super::storage_words)`(n)` for `n` values).
+pub type PiecewiseConstant1DOwned<const N: usize> = PiecewiseConstant1D<heapless::Vec<u32, N>>;
 
-impl<S: CdfStorage> PiecewiseConstant1DInner<S> {
+/// The unsized view of a [`PiecewiseConstant1DOwned`], independent of `N`.
+pub type PiecewiseConstant1DView = PiecewiseConstant1D<heapless::VecView<u32>>;
+
+impl<S: CdfStorageMut> PiecewiseConstant1D<S> {
     /// Builds the density of the tabulated non-negative `values` in `storage`
-    /// ([`storage_words`](super::storage_words)`(values.len())` words). Errors as
-    /// [`Discrete1D::new_in`](super::Discrete1DInner::new_in).
+    /// ([`storage_words`](super::storage_words)`(values.len())` words).
+    ///
+    /// # Errors
+    ///
+    /// - As [`Discrete1D::new_in`], naming `weights[index]`.
     pub fn new_in(values: &[f32], storage: S) -> Result<Self, Error> {
         Ok(Self {
-            bins: Discrete1DInner::new_in(values, storage)?,
+            bins: Discrete1D::new_in(values, storage)?,
         })
     }
 }
 
+impl<S: CdfStorage> PiecewiseConstant1D<S> {
+    /// Loads the density whose table another build wrote: the [`table`](Self::table) words of
+    /// `n` values (exactly [`storage_words`](super::storage_words)`(n)`), in any storage, a
+    /// read-only `&[u32]` or `&'static [u32]` included, checked as
+    /// [`Discrete1D::from_table`] checks one. The values' scale is not in the table:
+    /// [`integral`](Self::integral) is 1 (the values are taken to be the density).
+    ///
+    /// # Errors
+    ///
+    /// - As [`Discrete1D::from_table`].
+    ///
+    /// ```
+    /// use vzorek::distribution::{PiecewiseConstant1D, storage_words};
+    /// let mut buffer = [0u32; storage_words(2)];
+    /// let built = PiecewiseConstant1D::new_in(&[1.0, 3.0], &mut buffer[..]).unwrap();
+    /// let loaded = PiecewiseConstant1D::from_table(built.table()).unwrap();
+    /// assert_eq!((loaded.pdf(0.75), loaded.integral()), (1.5, 1.0));
+    /// ```
+    pub fn from_table(table: S) -> Result<Self, Error> {
+        let mut bins = Discrete1D::from_table(table)?;
+        bins.weight_sum = bins.len() as f64;
+        Ok(Self { bins })
+    }
+
+    /// The storage back.
+    pub fn into_storage(self) -> S {
+        self.bins.into_storage()
+    }
+}
+
+impl<const N: usize> PiecewiseConstant1D<heapless::Vec<u32, N>> {
+    /// Builds in owned storage of `N` words (at least
+    /// [`storage_words`](super::storage_words)`(values.len())`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
+    ///
+    /// ```
+    /// use vzorek::distribution::{PiecewiseConstant1DOwned, PiecewiseConstant1DView, storage_words};
+    /// let p = PiecewiseConstant1DOwned::<{ storage_words(2) }>::new_owned(&[1.0, 3.0]).unwrap();
+    /// fn density(p: &PiecewiseConstant1DView, x: f32) -> f32 { p.pdf(x) }
+    /// assert_eq!(density(&p, 0.75), 1.5);
+    /// ```
+    pub fn new_owned(values: &[f32]) -> Result<Self, Error> {
+        Self::new_in(values, heapless::Vec::new())
+    }
+
+    /// The unsized view, independent of `N`.
+    pub fn as_view(&self) -> &PiecewiseConstant1DView {
+        self
+    }
+}
+
 #[cfg(feature = "alloc")]
-impl PiecewiseConstant1DInner<alloc::vec::Vec<u32>> {
+impl PiecewiseConstant1D<alloc::vec::Vec<u32>> {
     /// Builds in a new `Vec` (feature `alloc`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn from_values(values: &[f32]) -> Result<Self, Error> {
         Self::new_in(values, alloc::vec::Vec::new())
     }
 }
 
-impl<S: CdfStorage + ?Sized> PiecewiseConstant1DInner<S> {
+impl<S: CdfStorage + ?Sized> PiecewiseConstant1D<S> {
     /// The bin distribution underneath.
-    pub fn bins(&self) -> &Discrete1DInner<S> {
+    pub fn bins(&self) -> &Discrete1D<S> {
         &self.bins
     }
 
-    /// `∫₀¹ f = Σ f(i) / n`.
+    /// The words of the table, exactly [`storage_words`](super::storage_words)`(n)` of them:
+    /// what [`from_table`](Self::from_table) loads back.
+    pub fn table(&self) -> &[u32] {
+        self.bins.table()
+    }
+
+    /// `∫₀¹ f = Σ f(i) / n` (1 for a density loaded by [`from_table`](Self::from_table)).
     pub fn integral(&self) -> f64 {
         self.bins.weight_sum() / self.bins.len() as f64
     }
 
-    /// Samples `x ∈ [0, 1)`; returns `(x, p(x))`. `u` is clamped by
-    /// [`clamp_unit`](crate::fixed::clamp_unit).
+    /// Samples `x ∈ [0, 1)` from `u ∈ [0, 1)` (clamped by
+    /// [`clamp_unit`](crate::fixed::clamp_unit)): `sample_bits(from_f32(u))`, `(x, p(x))`.
     #[inline]
     pub fn sample(&self, u: f32) -> (f32, f32) {
         self.sample_bits(from_f32(u))
     }
 
-    /// [`sample`](Self::sample) from a 0.32 fraction.
+    /// Samples `x ∈ [0, 1)` from the 0.32 fraction `u`: the bin `i` by the CDF, then
+    /// `x = (i + ξ)/n` with the bin's reused fraction `ξ`; returns `(x, p(x))`.
     ///
     /// ```
     /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
@@ -116,7 +183,37 @@ impl<S: CdfStorage + ?Sized> PiecewiseConstant1DInner<S> {
     pub fn sample_bits(&self, u: u32) -> (f32, f32) {
         let n = self.bins.len();
         let (index, reused) = self.bins.sample_index_and_reused_bits(u);
-        (position_in_bin(index, reused, n), self.bin_pdf(index))
+        (position_of_reused(index, reused, n), self.bin_pdf(index))
+    }
+
+    /// Only the bin [`sample_bits`](Self::sample_bits)`(u)` puts `x` in, without `x` and
+    /// its pdf: the cheap path.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use vzorek::distribution::PiecewiseConstant1D;
+    /// let p = PiecewiseConstant1D::from_values(&[1.0, 3.0]).unwrap();
+    /// assert_eq!(p.sample_index_bits(0x4000_0000), 1); // F(½) = ¼
+    /// # }
+    /// ```
+    #[inline]
+    pub fn sample_index_bits(&self, u: u32) -> usize {
+        self.bins.sample_index_bits(u)
+    }
+
+    /// The bin [`sample_bits`](Self::sample_bits)`(u)` puts `x` in and the reused 0.32
+    /// fraction `ξ` that places it there, `x = (i + ξ)/n`: `(i, ξ)`.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use vzorek::distribution::PiecewiseConstant1D;
+    /// let p = PiecewiseConstant1D::from_values(&[1.0, 1.0]).unwrap();
+    /// assert_eq!(p.sample_index_and_reused_bits(0xA000_0000), (1, 0x4000_0000));
+    /// # }
+    /// ```
+    #[inline]
+    pub fn sample_index_and_reused_bits(&self, u: u32) -> (usize, u32) {
+        self.bins.sample_index_and_reused_bits(u)
     }
 
     fn bin_pdf(&self, index: usize) -> f32 {
@@ -178,11 +275,20 @@ impl<S: CdfStorage + ?Sized> PiecewiseConstant1DInner<S> {
 
 /// A density on `[0, 1)²` constant on each cell of a `columns × rows` grid (row-major values,
 /// `x` along columns, `y` along rows): `p(x, y) = f(c, r) / ∫f` with `∫f = Σ f / (columns ·
-/// rows)`; use it as [`PiecewiseConstant2D<S>`].
+/// rows)`, stored in `S`.
 ///
 /// Sampling: `y` by the marginal `p(y) = ∫ p(x, y) dx`, then `x` by the conditional
 /// `p(x | y) = p(x, y) / p(y)` (the cell by [`Discrete2D`](super::Discrete2D), the position
-/// inside it from the reused fractions).
+/// inside it from the reused fractions). Storage:
+/// [`storage_words_2d`](super::storage_words_2d)`(columns, rows)` words.
+///
+/// # Storage
+///
+/// `S:` [`CdfStorage`] is where the words live: `&mut [u32]` ([`new_in`](Self::new_in)),
+/// owned const-capacity [`PiecewiseConstant2DOwned<N>`] ([`new_owned`](Self::new_owned), seen
+/// unsized as [`PiecewiseConstant2DView`]), `Vec<u32>` with feature `alloc`
+/// ([`from_values`](Self::from_values)), or a read-only `&[u32]` / `&'static [u32]` table
+/// written by an earlier build ([`from_table`](Self::from_table)).
 ///
 /// ```
 /// use glam::Vec2;
@@ -195,36 +301,102 @@ impl<S: CdfStorage + ?Sized> PiecewiseConstant1DInner<S> {
 /// assert!((p.invert(point) - Vec2::new(0.5, 0.5)).abs().max_element() < 1e-6);
 /// ```
 #[derive(Clone, Debug)]
-pub struct PiecewiseConstant2DInner<S: ?Sized> {
-    cells: Discrete2DInner<S>,
+pub struct PiecewiseConstant2D<S: ?Sized> {
+    cells: Discrete2D<S>,
 }
 
-/// The name to use for a [`PiecewiseConstant2DInner`] over storage `S`.
-pub type PiecewiseConstant2D<S> = PiecewiseConstant2DInner<S>;
+/// A [`PiecewiseConstant2D`] in owned, const-capacity storage of `N` words
+/// ([`storage_words_2d`](super::storage_words_2d)`(columns, rows)`).
+pub type PiecewiseConstant2DOwned<const N: usize> = PiecewiseConstant2D<heapless::Vec<u32, N>>;
 
-impl<S: CdfStorage> PiecewiseConstant2DInner<S> {
+/// The unsized view of a [`PiecewiseConstant2DOwned`], independent of `N`.
+pub type PiecewiseConstant2DView = PiecewiseConstant2D<heapless::VecView<u32>>;
+
+impl<S: CdfStorageMut> PiecewiseConstant2D<S> {
     /// Builds the density of the row-major `values` in `storage`
-    /// ([`storage_words_2d`](super::storage_words_2d) words). Errors as
-    /// [`Discrete2D::new_in`](super::Discrete2DInner::new_in).
+    /// ([`storage_words_2d`](super::storage_words_2d) words).
+    ///
+    /// # Errors
+    ///
+    /// - As [`Discrete2D::new_in`], naming `weights[index]`.
     pub fn new_in(columns: usize, rows: usize, values: &[f32], storage: S) -> Result<Self, Error> {
         Ok(Self {
-            cells: Discrete2DInner::new_in(columns, rows, values, storage)?,
+            cells: Discrete2D::new_in(columns, rows, values, storage)?,
         })
     }
 }
 
+impl<S: CdfStorage> PiecewiseConstant2D<S> {
+    /// Loads the `columns × rows` density whose table another build wrote: the
+    /// [`table`](Self::table) words (exactly
+    /// [`storage_words_2d`](super::storage_words_2d)`(columns, rows)`), in any storage, a
+    /// read-only `&[u32]` or `&'static [u32]` included, checked as
+    /// [`Discrete2D::from_table`] checks one.
+    ///
+    /// # Errors
+    ///
+    /// - As [`Discrete2D::from_table`].
+    ///
+    /// ```
+    /// use glam::Vec2;
+    /// use vzorek::distribution::{PiecewiseConstant2D, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(2, 2)];
+    /// let built = PiecewiseConstant2D::new_in(2, 2, &[1.0, 1.0, 1.0, 5.0], &mut buffer[..]).unwrap();
+    /// let loaded = PiecewiseConstant2D::from_table(2, 2, built.table()).unwrap();
+    /// assert_eq!(loaded.pdf(Vec2::new(0.75, 0.75)), 2.5);
+    /// ```
+    pub fn from_table(columns: usize, rows: usize, table: S) -> Result<Self, Error> {
+        Ok(Self {
+            cells: Discrete2D::from_table(columns, rows, table)?,
+        })
+    }
+
+    /// The storage back.
+    pub fn into_storage(self) -> S {
+        self.cells.into_storage()
+    }
+}
+
+impl<const N: usize> PiecewiseConstant2D<heapless::Vec<u32, N>> {
+    /// Builds in owned storage of `N` words (at least
+    /// [`storage_words_2d`](super::storage_words_2d)`(columns, rows)`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
+    pub fn new_owned(columns: usize, rows: usize, values: &[f32]) -> Result<Self, Error> {
+        Self::new_in(columns, rows, values, heapless::Vec::new())
+    }
+
+    /// The unsized view, independent of `N`.
+    pub fn as_view(&self) -> &PiecewiseConstant2DView {
+        self
+    }
+}
+
 #[cfg(feature = "alloc")]
-impl PiecewiseConstant2DInner<alloc::vec::Vec<u32>> {
+impl PiecewiseConstant2D<alloc::vec::Vec<u32>> {
     /// Builds in a new `Vec` (feature `alloc`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn from_values(columns: usize, rows: usize, values: &[f32]) -> Result<Self, Error> {
         Self::new_in(columns, rows, values, alloc::vec::Vec::new())
     }
 }
 
-impl<S: CdfStorage + ?Sized> PiecewiseConstant2DInner<S> {
+impl<S: CdfStorage + ?Sized> PiecewiseConstant2D<S> {
     /// The cell distribution underneath.
-    pub fn cells(&self) -> &Discrete2DInner<S> {
+    pub fn cells(&self) -> &Discrete2D<S> {
         &self.cells
+    }
+
+    /// The words of the table, exactly
+    /// [`storage_words_2d`](super::storage_words_2d)`(columns, rows)` of them: what
+    /// [`from_table`](Self::from_table) loads back.
+    pub fn table(&self) -> &[u32] {
+        self.cells.table()
     }
 
     /// `∫ f = Σ f / (columns · rows)`.
@@ -232,21 +404,50 @@ impl<S: CdfStorage + ?Sized> PiecewiseConstant2DInner<S> {
         self.cells.weight_sum() / (self.cells.columns() as f64 * self.cells.rows() as f64)
     }
 
-    /// Samples a point in `[0, 1)²` (`y` from `u.y`, `x` from `u.x`); returns `(p, pdf(p))`.
+    /// Samples a point in `[0, 1)²` from `u ∈ [0, 1)²` (each coordinate clamped by
+    /// [`clamp_unit`](crate::fixed::clamp_unit)): `sample_bits` of their 0.32 fractions, `y`
+    /// from `u.y` and `x` from `u.x`; returns `(p, pdf(p))`.
     #[inline]
     pub fn sample(&self, u: Vec2) -> (Vec2, f32) {
         self.sample_bits(UVec2::new(from_f32(u.x), from_f32(u.y)))
     }
 
-    /// [`sample`](Self::sample) from 0.32 fractions.
+    /// Samples a point in `[0, 1)²` from the 0.32 fractions `u`: the cell `(c, r)` by
+    /// [`Discrete2D::sample_bits`], then `p = ((c + ξₓ)/columns, (r + ξ_y)/rows)` with the
+    /// reused fractions `ξ`; returns `(p, pdf(p))`.
     pub fn sample_bits(&self, u: UVec2) -> (Vec2, f32) {
-        let (cell, reused) = self.cells.sample_cell_bits(u);
+        let (cell, reused) = self.cells.sample_index_and_reused_bits(u);
         let (columns, rows) = (self.cells.columns(), self.cells.rows());
         let point = Vec2::new(
-            position_in_bin(cell.x as usize, reused.x, columns),
-            position_in_bin(cell.y as usize, reused.y, rows),
+            position_of_reused(cell.x as usize, reused.x, columns),
+            position_of_reused(cell.y as usize, reused.y, rows),
         );
         (point, self.cell_pdf(cell.x as usize, cell.y as usize))
+    }
+
+    /// Only the cell `(column, row)` [`sample_bits`](Self::sample_bits)`(u)` puts the point
+    /// in, without the point and its pdf: the cheap path.
+    #[inline]
+    pub fn sample_index_bits(&self, u: UVec2) -> UVec2 {
+        self.cells.sample_index_bits(u)
+    }
+
+    /// The cell [`sample_bits`](Self::sample_bits)`(u)` puts the point in and the reused 0.32
+    /// fractions `ξ` that place it there: `(cell, ξ)`.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use glam::UVec2;
+    /// use vzorek::distribution::PiecewiseConstant2D;
+    /// let p = PiecewiseConstant2D::from_values(2, 2, &[1.0; 4]).unwrap();
+    /// let u = UVec2::new(0xC000_0000, 0x4000_0000);
+    /// assert_eq!(p.sample_index_bits(u), UVec2::new(1, 0));
+    /// assert_eq!(p.sample_index_and_reused_bits(u).1, UVec2::new(0x8000_0000, 0x8000_0000));
+    /// # }
+    /// ```
+    #[inline]
+    pub fn sample_index_and_reused_bits(&self, u: UVec2) -> (UVec2, UVec2) {
+        self.cells.sample_index_and_reused_bits(u)
     }
 
     fn cell_pdf(&self, column: usize, row: usize) -> f32 {

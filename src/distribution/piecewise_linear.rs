@@ -8,15 +8,13 @@
 //! reused fraction: monotone in `u`, invertible, and the pdf is the exact density of what is
 //! sampled (the interval's fixed-point probability times the linear density inside it).
 
-use super::discrete1d::{check_bins, words_for};
-use super::storage::CdfStorage;
-use super::table::{self, Header, ONE_FIXED, table_len};
+use super::storage::{CdfStorage, CdfStorageMut};
+use super::table::{self, Header, table_len};
+use super::validate::{
+    check_bin_support, check_bins, check_table, table_value, validate_vertices, words_for,
+};
 use crate::Error;
-use crate::error::check_weight;
-use crate::fixed::{ONE_MINUS_EPSILON, clamp_unit, from_f32};
-
-/// 2⁻³² as `f64`.
-pub(crate) const INV_2_POW_32: f64 = 1.0 / 4_294_967_296.0;
+use crate::fixed::{INV_2_POW_32, ONE_FIXED, ONE_MINUS_EPSILON, clamp_unit, from_f32};
 
 /// The bin of `x ∈ [0, 1)` among `n` equal bins: `min(⌊x · n⌋, n − 1)`.
 #[inline]
@@ -97,24 +95,6 @@ pub(crate) fn step_up_in_bin(x: f32, index: usize, n: usize) -> f32 {
     }
 }
 
-/// Validates vertex values (finite, ≥ 0) and returns the interval weights' total and the
-/// number of intervals of positive area, for intervals `[v(k), v(k + 1)]`.
-pub(crate) fn validate_vertices(what: &'static str, values: &[f32]) -> Result<(f64, u64), Error> {
-    for (index, &value) in values.iter().enumerate() {
-        check_weight(what, index, value)?;
-    }
-    let (mut total, mut positives) = (0.0f64, 0u64);
-    for pair in values.windows(2) {
-        let area = 0.5 * (pair[0] as f64 + pair[1] as f64);
-        total += area;
-        positives += (area > 0.0) as u64;
-    }
-    if positives == 0 {
-        return Err(Error::ZeroTotal { what });
-    }
-    Ok((total, positives))
-}
-
 /// Words of storage a [`PiecewiseLinear1D`] of `values` vertex values (`values − 1`
 /// intervals) needs: `2(values − 1) + 2` for the interval table and `values` for the values;
 /// 0 for fewer than two values (which the constructor rejects), `usize::MAX` on overflow.
@@ -136,8 +116,8 @@ pub const fn storage_words_linear(values: usize) -> usize {
 }
 
 /// A density on `[0, 1)` that is linear between `n + 1` equally spaced vertex values
-/// `v(0), …, v(n)` (at `x = k/n`): `p(x) ∝ lerp(v(k), v(k + 1), x·n − k)`; use it as
-/// [`PiecewiseLinear1D<S>`]. Smooth tabulated data (measured spectra, 1D profiles) sampled
+/// `v(0), …, v(n)` (at `x = k/n`): `p(x) ∝ lerp(v(k), v(k + 1), x·n − k)`, stored in `S`.
+/// Smooth tabulated data (measured spectra, 1D profiles) sampled
 /// without the staircase of [`PiecewiseConstant1D`](super::PiecewiseConstant1D).
 ///
 /// Sampling: the interval `k` by the fixed-point CDF of the trapezoid areas
@@ -146,6 +126,14 @@ pub const fn storage_words_linear(values: usize) -> usize {
 /// `pmf(k) · n · 2 lerp(v(k), v(k + 1), t) / (v(k) + v(k + 1))`, the exact density of that
 /// (equal to `p(x)` up to the 2⁻³² resolution of the interval CDF). Storage:
 /// [`storage_words_linear`]`(n + 1)` words.
+///
+/// # Storage
+///
+/// `S:` [`CdfStorage`] is where the words live: `&mut [u32]` ([`new_in`](Self::new_in)),
+/// owned const-capacity [`PiecewiseLinear1DOwned<N>`] ([`new_owned`](Self::new_owned), seen
+/// unsized as [`PiecewiseLinear1DView`]), `Vec<u32>` with feature `alloc`
+/// ([`from_values`](Self::from_values)), or a read-only `&[u32]` / `&'static [u32]` table
+/// written by an earlier build ([`from_table`](Self::from_table)).
 ///
 /// ```
 /// use vzorek::distribution::{PiecewiseLinear1D, storage_words_linear};
@@ -158,23 +146,31 @@ pub const fn storage_words_linear(values: usize) -> usize {
 /// assert!((p.pdf(0.75) - 1.5).abs() < 1e-6);
 /// ```
 #[derive(Clone, Debug)]
-pub struct PiecewiseLinear1DInner<S: ?Sized> {
+pub struct PiecewiseLinear1D<S: ?Sized> {
     intervals: usize,
     header: Header,
     total: f64,
     storage: S,
 }
 
-/// The name to use for a [`PiecewiseLinear1DInner`] over storage `S`.
-pub type PiecewiseLinear1D<S> = PiecewiseLinear1DInner<S>;
+/// A [`PiecewiseLinear1D`] in owned, const-capacity storage of `N` words
+/// ([`storage_words_linear`]`(values)`).
+pub type PiecewiseLinear1DOwned<const N: usize> = PiecewiseLinear1D<heapless::Vec<u32, N>>;
 
-impl<S: CdfStorage> PiecewiseLinear1DInner<S> {
+/// The unsized view of a [`PiecewiseLinear1DOwned`], independent of `N`.
+pub type PiecewiseLinear1DView = PiecewiseLinear1D<heapless::VecView<u32>>;
+
+impl<S: CdfStorageMut> PiecewiseLinear1D<S> {
     /// Builds the density of the vertex `values` in `storage`
     /// ([`storage_words_linear`]`(values.len())` words).
     ///
-    /// Errors: [`Error::Invalid`] for fewer than two values; [`Error::NonFinite`] /
-    /// [`Error::Negative`] naming the first bad `values[index]`; [`Error::ZeroTotal`] when
-    /// every interval has zero area; [`Error::CapacityExceeded`] when `storage` is too small.
+    /// # Errors
+    ///
+    /// - [`Error::Invalid`]: fewer than two values.
+    /// - [`Error::NonFinite`] / [`Error::Negative`]: naming the first bad `values[index]`.
+    /// - [`Error::ZeroTotal`]: every interval has zero area.
+    /// - [`Error::CapacityExceeded`]: `storage` holds fewer than
+    ///   [`storage_words_linear`]`(values.len())` words.
     ///
     /// ```
     /// use vzorek::{Error, distribution::PiecewiseLinear1D};
@@ -212,15 +208,111 @@ impl<S: CdfStorage> PiecewiseLinear1DInner<S> {
     }
 }
 
+impl<S: CdfStorage> PiecewiseLinear1D<S> {
+    /// Loads the density whose table another build wrote: the [`table`](Self::table) words of
+    /// `n + 1` vertex values (exactly [`storage_words_linear`]`(n + 1) = 3n + 3`, so `n` is
+    /// read from the length), in any storage, a read-only `&[u32]` or `&'static [u32]`
+    /// included. Nothing is written.
+    ///
+    /// Checked in O(n): the interval table as [`Discrete1D::from_table`](super::Discrete1D::from_table)
+    /// checks one, the stored values finite and non-negative, and an interval owning code
+    /// points exactly when its trapezoid area is positive; the integral is recomputed from the
+    /// values, as the build computed it.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::SizeMismatch`]: a length that is not `3n + 3` for some `n ≥ 1`.
+    /// - [`Error::CapacityExceeded`]: more than `u32::MAX` intervals.
+    /// - [`Error::BadTable`]: naming the first word that breaks an invariant, its value and
+    ///   the invariant.
+    ///
+    /// ```
+    /// use vzorek::distribution::{PiecewiseLinear1D, storage_words_linear};
+    /// let mut buffer = [0u32; storage_words_linear(3)];
+    /// let built = PiecewiseLinear1D::new_in(&[0.0, 1.0, 3.0], &mut buffer[..]).unwrap();
+    /// let loaded = PiecewiseLinear1D::from_table(built.table()).unwrap();
+    /// assert_eq!((loaded.sample(0.7), loaded.integral()), (built.sample(0.7), built.integral()));
+    /// ```
+    pub fn from_table(table: S) -> Result<Self, Error> {
+        let words = table.words();
+        let len = words.len();
+        if len < 6 || !len.is_multiple_of(3) {
+            return Err(Error::SizeMismatch {
+                what: "table",
+                expected: (len / 3).max(2) * 3,
+                actual: len,
+            });
+        }
+        let intervals = len / 3 - 1;
+        check_bins("table", intervals)?;
+        let table_words = 2 * intervals + 2;
+        check_table("table", words, intervals, 0)?;
+        let mut total = 0.0f64;
+        let mut previous = table_value("table", words, table_words)? as f64;
+        for k in 0..intervals {
+            let next = table_value("table", words, table_words + k + 1)? as f64;
+            let area = 0.5 * (previous + next);
+            check_bin_support("table", words, intervals, 0, k, area > 0.0)?;
+            total += area;
+            previous = next;
+        }
+        Ok(Self {
+            intervals,
+            header: Header::read(words, intervals),
+            total,
+            storage: table,
+        })
+    }
+
+    /// The storage back.
+    pub fn into_storage(self) -> S {
+        self.storage
+    }
+}
+
+impl<const N: usize> PiecewiseLinear1D<heapless::Vec<u32, N>> {
+    /// Builds in owned storage of `N` words (at least
+    /// [`storage_words_linear`]`(values.len())`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
+    ///
+    /// ```
+    /// use vzorek::distribution::{PiecewiseLinear1DOwned, PiecewiseLinear1DView, storage_words_linear};
+    /// let p = PiecewiseLinear1DOwned::<{ storage_words_linear(2) }>::new_owned(&[0.0, 1.0]).unwrap();
+    /// fn intervals(p: &PiecewiseLinear1DView) -> usize { p.intervals() }
+    /// assert_eq!(intervals(&p), 1);
+    /// ```
+    pub fn new_owned(values: &[f32]) -> Result<Self, Error> {
+        Self::new_in(values, heapless::Vec::new())
+    }
+
+    /// The unsized view, independent of `N`.
+    pub fn as_view(&self) -> &PiecewiseLinear1DView {
+        self
+    }
+}
+
 #[cfg(feature = "alloc")]
-impl PiecewiseLinear1DInner<alloc::vec::Vec<u32>> {
-    /// Builds in a new `Vec` (feature `alloc`). Errors as [`new_in`](Self::new_in).
+impl PiecewiseLinear1D<alloc::vec::Vec<u32>> {
+    /// Builds in a new `Vec` (feature `alloc`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn from_values(values: &[f32]) -> Result<Self, Error> {
         Self::new_in(values, alloc::vec::Vec::new())
     }
 }
 
-impl<S: CdfStorage + ?Sized> PiecewiseLinear1DInner<S> {
+impl<S: CdfStorage + ?Sized> PiecewiseLinear1D<S> {
+    /// The words of the table, exactly [`storage_words_linear`]`(n + 1)` of them: what
+    /// [`from_table`](Self::from_table) loads back.
+    pub fn table(&self) -> &[u32] {
+        &self.storage.words()[..storage_words_linear(self.intervals + 1)]
+    }
+
     /// The number of intervals, `n` (one less than the values).
     pub fn intervals(&self) -> usize {
         self.intervals
@@ -238,14 +330,16 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear1DInner<S> {
         f32::from_bits(words[2 * self.intervals + 2 + k]) as f64
     }
 
-    /// Samples `x ∈ [0, 1)`; returns `(x, pdf(x))`. `u` is clamped by
-    /// [`clamp_unit`](crate::fixed::clamp_unit).
+    /// Samples `x ∈ [0, 1)` from `u ∈ [0, 1)` (clamped by
+    /// [`clamp_unit`](crate::fixed::clamp_unit)): `sample_bits(from_f32(u))`, `(x, pdf(x))`.
     #[inline]
     pub fn sample(&self, u: f32) -> (f32, f32) {
         self.sample_bits(from_f32(u))
     }
 
-    /// [`sample`](Self::sample) from a 0.32 fraction; the pdf of the result is positive.
+    /// Samples `x ∈ [0, 1)` from the 0.32 fraction `u`: the interval `k` by the CDF, then
+    /// `x = (k + t)/n` with `t` the linear warp of the reused fraction; returns `(x, pdf(x))`,
+    /// the pdf positive.
     ///
     /// ```
     /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
@@ -276,6 +370,38 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear1DInner<S> {
             pdf = density(x);
         }
         (x, pdf)
+    }
+
+    /// Only the interval `k` [`sample_bits`](Self::sample_bits)`(u)` puts `x` in, without `x`
+    /// and its pdf: the cheap path.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use vzorek::distribution::PiecewiseLinear1D;
+    /// let p = PiecewiseLinear1D::from_values(&[1.0, 1.0, 3.0]).unwrap(); // areas 1, 2
+    /// assert_eq!((p.sample_index_bits(0x5000_0000), p.sample_index_bits(0x6000_0000)), (0, 1));
+    /// # }
+    /// ```
+    #[inline]
+    pub fn sample_index_bits(&self, u: u32) -> usize {
+        table::find_index_with(self.storage.words(), self.intervals, self.header, u)
+    }
+
+    /// The interval `k` [`sample_bits`](Self::sample_bits)`(u)` puts `x` in and the reused
+    /// 0.32 fraction `ξ` inside its CDF share, from which the linear warp places `x`:
+    /// `(k, ξ)`.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use vzorek::distribution::PiecewiseLinear1D;
+    /// let p = PiecewiseLinear1D::from_values(&[1.0, 1.0, 1.0]).unwrap();
+    /// assert_eq!(p.sample_index_and_reused_bits(0xC000_0000), (1, 0x8000_0000));
+    /// # }
+    /// ```
+    #[inline]
+    pub fn sample_index_and_reused_bits(&self, u: u32) -> (usize, u32) {
+        let found = table::find_with(self.storage.words(), self.intervals, self.header, u);
+        (found.index, found.reused_bits(u))
     }
 
     /// The density at `x`: `pmf(k) · n · 2 lerp(v(k), v(k+1), t)/(v(k) + v(k+1))` with

@@ -4,16 +4,18 @@
 
 use glam::{UVec2, Vec2};
 
-use super::discrete1d::{check_bins, words_for};
-use super::discrete2d::check_shape;
 use super::piecewise_linear::{
-    INV_2_POW_32, bin_of, code_point_midpoint, linear_cdf, linear_density, linear_position,
-    offset_in_bin, position_in_bin, step_up_in_bin, validate_vertices,
+    bin_of, code_point_midpoint, linear_cdf, linear_density, linear_position, offset_in_bin,
+    position_in_bin, step_up_in_bin,
 };
-use super::storage::CdfStorage;
-use super::table::{self, Header, ONE_FIXED, table_len};
+use super::storage::{CdfStorage, CdfStorageMut};
+use super::table::{self, Header, table_len};
+use super::validate::{
+    check_bin_support, check_bins, check_shape, check_table, check_table_len, table_value,
+    validate_f32, words_for,
+};
 use crate::Error;
-use crate::fixed::{clamp_unit_vec2, from_f32};
+use crate::fixed::{INV_2_POW_32, ONE_FIXED, clamp_unit_vec2, from_f32};
 
 /// Words of storage a [`PiecewiseLinear2D`] over a `columns × rows` grid of vertex values
 /// needs: the values, one running row integral per value (relative to the largest row
@@ -45,7 +47,7 @@ pub const fn storage_words_linear_2d(columns: usize, rows: usize) -> usize {
 
 /// A density on `[0, 1)²` that interpolates a `columns × rows` grid of vertex values
 /// bilinearly (row-major values, `x` along columns at `i/(columns − 1)`, `y` along rows at
-/// `j/(rows − 1)`): `p(x, y) ∝ f(x, y)`; use it as [`PiecewiseLinear2D<S>`]. For tabulated
+/// `j/(rows − 1)`): `p(x, y) ∝ f(x, y)`, stored in `S`. For tabulated
 /// data that is smooth (measured BRDF slices, textures' densities) where
 /// [`PiecewiseConstant2D`](super::PiecewiseConstant2D) would show its cells.
 ///
@@ -59,7 +61,16 @@ pub const fn storage_words_linear_2d(columns: usize, rows: usize) -> usize {
 /// negative rounding error in `Marginal2D::sample`), and the pdf returned is the density of
 /// exactly this procedure (the marginal's fixed-point interval probability, the
 /// interpolated conditional CDF's cell width, and the linear densities), which equals
-/// `f / ∫f` up to the rounding of the stored running integrals.
+/// `f / ∫f` up to the rounding of the stored running integrals. Storage:
+/// [`storage_words_linear_2d`]`(columns, rows)` words.
+///
+/// # Storage
+///
+/// `S:` [`CdfStorage`] is where the words live: `&mut [u32]` ([`new_in`](Self::new_in)),
+/// owned const-capacity [`PiecewiseLinear2DOwned<N>`] ([`new_owned`](Self::new_owned), seen
+/// unsized as [`PiecewiseLinear2DView`]), `Vec<u32>` with feature `alloc`
+/// ([`from_values`](Self::from_values)), or a read-only `&[u32]` / `&'static [u32]` table
+/// written by an earlier build ([`from_table`](Self::from_table)).
 ///
 /// ```
 /// use glam::Vec2;
@@ -73,7 +84,7 @@ pub const fn storage_words_linear_2d(columns: usize, rows: usize) -> usize {
 /// assert!((p.invert(point) - Vec2::new(0.3, 0.6)).abs().max_element() < 1e-6);
 /// ```
 #[derive(Clone, Debug)]
-pub struct PiecewiseLinear2DInner<S: ?Sized> {
+pub struct PiecewiseLinear2D<S: ?Sized> {
     columns: usize,
     rows: usize,
     header: Header,
@@ -81,18 +92,25 @@ pub struct PiecewiseLinear2DInner<S: ?Sized> {
     storage: S,
 }
 
-/// The name to use for a [`PiecewiseLinear2DInner`] over storage `S`.
-pub type PiecewiseLinear2D<S> = PiecewiseLinear2DInner<S>;
+/// A [`PiecewiseLinear2D`] in owned, const-capacity storage of `N` words
+/// ([`storage_words_linear_2d`]`(columns, rows)`).
+pub type PiecewiseLinear2DOwned<const N: usize> = PiecewiseLinear2D<heapless::Vec<u32, N>>;
 
-impl<S: CdfStorage> PiecewiseLinear2DInner<S> {
+/// The unsized view of a [`PiecewiseLinear2DOwned`], independent of `N`.
+pub type PiecewiseLinear2DView = PiecewiseLinear2D<heapless::VecView<u32>>;
+
+impl<S: CdfStorageMut> PiecewiseLinear2D<S> {
     /// Builds the density of the row-major vertex `values` (`columns × rows` of them) in
     /// `storage` ([`storage_words_linear_2d`] words).
     ///
-    /// Errors: [`Error::Invalid`] for a grid with fewer than two columns or two rows (zero
-    /// rows included); [`Error::SizeMismatch`] when `values.len() ≠ columns · rows`;
-    /// [`Error::NonFinite`] / [`Error::Negative`] naming the first bad `values[index]`;
-    /// [`Error::ZeroTotal`] when the interpolated density is zero everywhere;
-    /// [`Error::CapacityExceeded`] when `storage` is too small.
+    /// # Errors
+    ///
+    /// - [`Error::Invalid`]: fewer than two columns or two rows (zero rows included).
+    /// - [`Error::SizeMismatch`]: `values.len() ≠ columns · rows`.
+    /// - [`Error::NonFinite`] / [`Error::Negative`]: naming the first bad `values[index]`.
+    /// - [`Error::ZeroTotal`]: the interpolated density is zero everywhere.
+    /// - [`Error::CapacityExceeded`]: `storage` holds fewer than
+    ///   [`storage_words_linear_2d`]`(columns, rows)` words.
     ///
     /// ```
     /// use vzorek::{Error, distribution::PiecewiseLinear2D};
@@ -116,25 +134,9 @@ impl<S: CdfStorage> PiecewiseLinear2DInner<S> {
         }
         check_shape("values", columns, rows, values.len())?;
         check_bins("values", rows - 1)?;
-        for (row, chunk) in values.chunks_exact(columns).enumerate() {
-            // Finite and ≥ 0 (the first bad index is reported for the whole grid).
-            if let Err(error) = validate_vertices("values", chunk) {
-                return Err(match error {
-                    Error::NonFinite { what, index, value } => Error::NonFinite {
-                        what,
-                        index: row * columns + index,
-                        value,
-                    },
-                    Error::Negative { what, index, value } => Error::Negative {
-                        what,
-                        index: row * columns + index,
-                        value,
-                    },
-                    // A zero row is fine; only an all-zero grid is an error (below).
-                    _ => continue,
-                });
-            }
-        }
+        // Finite and ≥ 0, the first bad index reported; a zero row is fine, only an all-zero
+        // grid is an error (below).
+        validate_f32("values", values)?;
         let words = words_for(&mut storage, storage_words_linear_2d(columns, rows))?;
         let grid = columns * rows;
         let (value_words, rest) = words.split_at_mut(grid);
@@ -145,12 +147,6 @@ impl<S: CdfStorage> PiecewiseLinear2DInner<S> {
         // Running integrals C_j(k) = Σ_{i<k} (f(i, j) + f(i + 1, j))/2, divided by the largest
         // row integral (so that tiny values do not underflow the f32 store: only ratios of
         // them are used) and stored as f32.
-        let row_sum = |chunk: &[f32]| -> f64 {
-            chunk
-                .windows(2)
-                .map(|w| 0.5 * (w[0] as f64 + w[1] as f64))
-                .sum()
-        };
         let largest = values
             .chunks_exact(columns)
             .map(row_sum)
@@ -188,11 +184,169 @@ impl<S: CdfStorage> PiecewiseLinear2DInner<S> {
     }
 }
 
+impl<S: CdfStorage> PiecewiseLinear2D<S> {
+    /// Loads the `columns × rows` density whose table another build wrote: the
+    /// [`table`](Self::table) words (exactly [`storage_words_linear_2d`]`(columns, rows)`), in
+    /// any storage, a read-only `&[u32]` or `&'static [u32]` included. Nothing is written.
+    ///
+    /// Checked in O(columns · rows): the stored vertex values finite and non-negative; each
+    /// row's running integrals starting at 0, finite and non-decreasing, rising only over a
+    /// cell with a positive value; the marginal's table as
+    /// [`Discrete1D::from_table`](super::Discrete1D::from_table) checks one, a row interval
+    /// owning code points exactly when its area is positive. The integral is recomputed from
+    /// the stored values, as the build computed it.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::Invalid`]: fewer than two columns or two rows.
+    /// - [`Error::SizeMismatch`]: the table is not [`storage_words_linear_2d`]`(columns, rows)`
+    ///   words.
+    /// - [`Error::BadTable`]: naming the first word that breaks an invariant, its value and
+    ///   the invariant.
+    ///
+    /// ```
+    /// use glam::Vec2;
+    /// use vzorek::distribution::{PiecewiseLinear2D, storage_words_linear_2d};
+    /// let mut buffer = [0u32; storage_words_linear_2d(2, 2)];
+    /// let built = PiecewiseLinear2D::new_in(2, 2, &[0.0, 1.0, 1.0, 2.0], &mut buffer[..]).unwrap();
+    /// let loaded = PiecewiseLinear2D::from_table(2, 2, built.table()).unwrap();
+    /// let u = Vec2::new(0.3, 0.6);
+    /// assert_eq!((loaded.sample(u), loaded.integral()), (built.sample(u), built.integral()));
+    /// ```
+    pub fn from_table(columns: usize, rows: usize, table: S) -> Result<Self, Error> {
+        if columns < 2 || rows < 2 {
+            return Err(Error::Invalid {
+                what: "table",
+                reason: "a piecewise-linear grid needs at least 2 × 2 vertex values",
+            });
+        }
+        let words = table.words();
+        check_table_len("table", storage_words_linear_2d(columns, rows), words)?;
+        let grid = columns * rows;
+        let cells_y = rows - 1;
+        let mut largest = 0.0f64;
+        for row in 0..rows {
+            let base = row * columns;
+            for i in 0..columns {
+                table_value("table", words, base + i)?;
+            }
+            let chunk = |i: usize| f32::from_bits(words[base + i]);
+            let running = grid + base;
+            if words[running] != 0 {
+                return Err(bad_table(
+                    words,
+                    running,
+                    "a row's running integral does not start at 0",
+                ));
+            }
+            for i in 1..columns {
+                let previous = f32::from_bits(words[running + i - 1]);
+                let value = table_value("table", words, running + i)?;
+                let rises = value > previous;
+                if value < previous || (rises && chunk(i - 1) as f64 + chunk(i) as f64 <= 0.0) {
+                    return Err(bad_table(
+                        words,
+                        running + i,
+                        "a running integral falls, or rises over a cell of zero values",
+                    ));
+                }
+            }
+            let row_values: &[u32] = &words[base..base + columns];
+            largest = largest.max(row_sum_bits(row_values));
+        }
+        let marginal = &words[2 * grid..];
+        check_table("table", marginal, cells_y, 2 * grid)?;
+        let row_integral =
+            |j: usize| f32::from_bits(words[grid + j * columns + columns - 1]) as f64;
+        let mut total = 0.0f64;
+        for j in 0..cells_y {
+            let area = 0.5 * (row_integral(j) + row_integral(j + 1));
+            check_bin_support("table", marginal, cells_y, 2 * grid, j, area > 0.0)?;
+            total += area;
+        }
+        Ok(Self {
+            columns,
+            rows,
+            header: Header::read(marginal, cells_y),
+            total: total * largest,
+            storage: table,
+        })
+    }
+
+    /// The storage back.
+    pub fn into_storage(self) -> S {
+        self.storage
+    }
+}
+
+impl<const N: usize> PiecewiseLinear2D<heapless::Vec<u32, N>> {
+    /// Builds in owned storage of `N` words (at least
+    /// [`storage_words_linear_2d`]`(columns, rows)`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
+    pub fn new_owned(columns: usize, rows: usize, values: &[f32]) -> Result<Self, Error> {
+        Self::new_in(columns, rows, values, heapless::Vec::new())
+    }
+
+    /// The unsized view, independent of `N`.
+    pub fn as_view(&self) -> &PiecewiseLinear2DView {
+        self
+    }
+}
+
 #[cfg(feature = "alloc")]
-impl PiecewiseLinear2DInner<alloc::vec::Vec<u32>> {
-    /// Builds in a new `Vec` (feature `alloc`). Errors as [`new_in`](Self::new_in).
+impl PiecewiseLinear2D<alloc::vec::Vec<u32>> {
+    /// Builds in a new `Vec` (feature `alloc`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn from_values(columns: usize, rows: usize, values: &[f32]) -> Result<Self, Error> {
         Self::new_in(columns, rows, values, alloc::vec::Vec::new())
+    }
+}
+
+/// Where [`PiecewiseLinear2D::locate`] puts a sample: `y`, its marginal density and the row's
+/// reused fraction, the interpolated row there, its running integral `total`, the target
+/// `(u.x + ½ code point) · total` and the column cell `column` whose running integrals
+/// `[start, end)` hold it.
+struct Located<'a> {
+    y: f32,
+    marginal: f64,
+    reused_y: u32,
+    total: f64,
+    target: f64,
+    column: usize,
+    start: f64,
+    end: f64,
+    row: InterpolatedRow<'a>,
+}
+
+/// The integral of one row of vertex values, `Σ (f(i) + f(i + 1))/2`, summed in order in `f64`.
+fn row_sum(chunk: &[f32]) -> f64 {
+    chunk
+        .windows(2)
+        .map(|w| 0.5 * (w[0] as f64 + w[1] as f64))
+        .sum()
+}
+
+/// [`row_sum`] of values stored as `f32` bits (the same sum, term by term).
+fn row_sum_bits(chunk: &[u32]) -> f64 {
+    chunk
+        .windows(2)
+        .map(|w| 0.5 * (f32::from_bits(w[0]) as f64 + f32::from_bits(w[1]) as f64))
+        .sum()
+}
+
+/// An [`Error::BadTable`] for word `index` of `words`.
+fn bad_table(words: &[u32], index: usize, reason: &'static str) -> Error {
+    Error::BadTable {
+        what: "table",
+        index,
+        value: words[index],
+        reason,
     }
 }
 
@@ -237,7 +391,13 @@ impl InterpolatedRow<'_> {
     }
 }
 
-impl<S: CdfStorage + ?Sized> PiecewiseLinear2DInner<S> {
+impl<S: CdfStorage + ?Sized> PiecewiseLinear2D<S> {
+    /// The words of the table, exactly [`storage_words_linear_2d`]`(columns, rows)` of them:
+    /// what [`from_table`](Self::from_table) loads back.
+    pub fn table(&self) -> &[u32] {
+        &self.storage.words()[..storage_words_linear_2d(self.columns, self.rows)]
+    }
+
     /// Vertex columns.
     pub fn columns(&self) -> usize {
         self.columns
@@ -284,18 +444,84 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2DInner<S> {
         pmf * (self.rows - 1) as f64 * density
     }
 
-    /// Samples a point in `[0, 1)²` (`y` from `u.y`, `x` from `u.x`); returns `(p, pdf(p))`.
+    /// Samples a point in `[0, 1)²` from `u ∈ [0, 1)²` (each coordinate clamped by
+    /// [`clamp_unit`](crate::fixed::clamp_unit)): `sample_bits` of their 0.32 fractions, `y`
+    /// from `u.y` and `x` from `u.x`; returns `(p, pdf(p))`.
     #[inline]
     pub fn sample(&self, u: Vec2) -> (Vec2, f32) {
         self.sample_bits(UVec2::new(from_f32(u.x), from_f32(u.y)))
     }
 
-    /// [`sample`](Self::sample) from 0.32 fractions; the pdf of the result is positive.
+    /// Samples a point in `[0, 1)²` from the 0.32 fractions `u`: `y` by the marginal (its row
+    /// interval by the fixed-point CDF, then the linear warp), `x` by the conditional at that
+    /// `y` (its cell by the interpolated running integrals, then the linear warp); returns
+    /// `(p, pdf(p))`, the pdf positive.
     pub fn sample_bits(&self, u: UVec2) -> (Vec2, f32) {
+        let cells_x = self.columns - 1;
+        let at = self.locate(u);
+        let (i, start, end, total) = (at.column, at.start, at.end, at.total);
+        let r = ((at.target - start) / (end - start)).clamp(0.0, 1.0);
+        let (a, b) = (at.row.value(i), at.row.value(i + 1));
+        let mut x = position_in_bin(i, linear_position(a, b, r), cells_x);
+        // pdf(p), from the quantities at hand (the same formula, in the same order).
+        let marginal = at.marginal;
+        let conditional = |x: f32| {
+            let density = linear_density(a, b, offset_in_bin(x, i, cells_x));
+            (marginal * (end - start) / total * cells_x as f64 * density) as f32
+        };
+        let mut pdf = conditional(x);
+        if pdf <= 0.0 {
+            x = step_up_in_bin(x, i, cells_x);
+            pdf = conditional(x);
+        }
+        (Vec2::new(x, at.y), pdf)
+    }
+
+    /// Only the cell `(column, row)` of the vertex grid [`sample_bits`](Self::sample_bits)`(u)`
+    /// puts the point in, without the point and its pdf.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use glam::UVec2;
+    /// use vzorek::distribution::PiecewiseLinear2D;
+    /// let p = PiecewiseLinear2D::from_values(3, 2, &[1.0; 6]).unwrap(); // uniform, 2 × 1 cells
+    /// assert_eq!(p.sample_index_bits(UVec2::new(0xC000_0000, 0)), UVec2::new(1, 0));
+    /// # }
+    /// ```
+    pub fn sample_index_bits(&self, u: UVec2) -> UVec2 {
+        let at = self.locate(u);
+        UVec2::new(at.column as u32, at.row.j as u32)
+    }
+
+    /// The cell [`sample_bits`](Self::sample_bits)`(u)` puts the point in and the reused
+    /// 0.32 fractions `ξ` inside it (`x`: the share of the cell's conditional CDF, `y`: of its
+    /// row interval's marginal CDF), from which the linear warps place the point: `(cell, ξ)`.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use glam::UVec2;
+    /// use vzorek::distribution::PiecewiseLinear2D;
+    /// let p = PiecewiseLinear2D::from_values(3, 2, &[1.0; 6]).unwrap();
+    /// let (cell, reused) = p.sample_index_and_reused_bits(UVec2::new(0xC000_0000, 0x8000_0000));
+    /// assert_eq!((cell, reused.y), (UVec2::new(1, 0), 0x8000_0000));
+    /// assert!(reused.x.abs_diff(0x8000_0000) <= 1);
+    /// # }
+    /// ```
+    pub fn sample_index_and_reused_bits(&self, u: UVec2) -> (UVec2, UVec2) {
+        let at = self.locate(u);
+        let r = ((at.target - at.start) / (at.end - at.start)).clamp(0.0, 1.0);
+        let cell = UVec2::new(at.column as u32, at.row.j as u32);
+        (cell, UVec2::new(crate::fixed::from_f64(r), at.reused_y))
+    }
+
+    /// The first steps of [`sample_bits`](Self::sample_bits): `y` and its marginal density,
+    /// the interpolated row there, and the column cell of `u.x` in it.
+    fn locate(&self, u: UVec2) -> Located<'_> {
         let (cells_x, cells_y) = (self.columns - 1, self.rows - 1);
         let found = table::find_with(self.marginal_words(), cells_y, self.header, u.y);
         let j = found.index;
-        let r = code_point_midpoint(found.reused_bits(u.y));
+        let reused_y = found.reused_bits(u.y);
+        let r = code_point_midpoint(reused_y);
         let t = linear_position(self.row_integral(j), self.row_integral(j + 1), r);
         let mut y = position_in_bin(j, t, cells_y);
         let mut marginal = self.marginal_pdf(j, offset_in_bin(y, j, cells_y));
@@ -307,22 +533,19 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2DInner<S> {
         let row = self.row_at(j, offset_in_bin(y, j, cells_y));
         let total = row.running(cells_x);
         let target = code_point_midpoint(u.x) * total;
-        let i = row.find(target);
-        let (start, end) = (row.running(i), row.running(i + 1));
-        let r = ((target - start) / (end - start)).clamp(0.0, 1.0);
-        let (a, b) = (row.value(i), row.value(i + 1));
-        let mut x = position_in_bin(i, linear_position(a, b, r), cells_x);
-        // pdf(p), from the quantities at hand (the same formula, in the same order).
-        let conditional = |x: f32| {
-            let density = linear_density(a, b, offset_in_bin(x, i, cells_x));
-            (marginal * (end - start) / total * cells_x as f64 * density) as f32
-        };
-        let mut pdf = conditional(x);
-        if pdf <= 0.0 {
-            x = step_up_in_bin(x, i, cells_x);
-            pdf = conditional(x);
+        let column = row.find(target);
+        let (start, end) = (row.running(column), row.running(column + 1));
+        Located {
+            y,
+            marginal,
+            reused_y,
+            total,
+            target,
+            column,
+            start,
+            end,
+            row,
         }
-        (Vec2::new(x, y), pdf)
     }
 
     /// The density at `p` of [`sample`](Self::sample) (see the type's documentation), on

@@ -1,15 +1,17 @@
-//! Where a distribution keeps its `u32` words: one trait, implemented for the three kinds of
+//! Where a distribution keeps its `u32` words: two traits, implemented for the kinds of
 //! storage the crate supports (the shape of heapless 0.9's `VecInner<S>`).
 //!
-//! | storage | type | capacity |
-//! |---|---|---|
-//! | owned, const capacity | `heapless::Vec<u32, N>` | `N` words, checked at build time |
-//! | borrowed | `&mut [u32]` | the slice's length |
-//! | heap (feature `alloc`) | `alloc::vec::Vec<u32>` | grows as needed |
+//! | storage | type | capacity | [`CdfStorage`] (sample) | [`CdfStorageMut`] (build) |
+//! |---|---|---|---|---|
+//! | owned, const capacity | `heapless::Vec<u32, N>` | `N` words, checked at build time | yes | yes |
+//! | its unsized view | `heapless::VecView<u32>` | the `N` of the `Vec` it views | yes | yes |
+//! | borrowed, writable | `&mut [u32]` | the slice's length | yes | yes |
+//! | borrowed, read-only | `&[u32]`, `&'static [u32]` (a table in flash or `.rodata`) | the slice's length | yes | no: load it with `from_table` |
+//! | heap (feature `alloc`) | `alloc::vec::Vec<u32>` | grows as needed | yes | yes |
 //!
-//! and `heapless::VecView<u32>`, the unsized view a `heapless::Vec<u32, N>` coerces to, so a
-//! distribution built in owned storage can be passed around as `&Discrete1DView` without the
-//! callee being generic over `N`.
+//! A distribution built in owned storage can be passed around as `&Discrete1DView` (and the
+//! other `…View`s) without the callee being generic over `N`; a function taking "any light
+//! table" is generic over the storage: `fn f<S: CdfStorage + ?Sized>(d: &Discrete1D<S>)`.
 
 use heapless::vec::{VecInner, VecStorage};
 
@@ -17,14 +19,33 @@ mod sealed {
     pub trait Sealed {}
 }
 
-/// Storage for the `u32` words of a distribution's tables.
+/// Storage a distribution reads its `u32` words from (every distribution's `S`).
 ///
-/// Sealed: the distributions rely on the words they wrote staying as they left them, so only
-/// the crate's own implementations exist (`heapless::Vec<u32, N>`, `heapless::VecView<u32>`,
-/// `&mut [u32]`, and `Vec<u32>` with feature `alloc`).
+/// Sealed: the distributions rely on the words staying as they were written or validated
+/// while they hold the storage, so only the crate's own implementations exist
+/// (`heapless::Vec<u32, N>`, `heapless::VecView<u32>`, `&mut [u32]`, `&[u32]`, and
+/// `Vec<u32>` with feature `alloc`). A read-only `&[u32]` can only be loaded with a validated
+/// `from_table` constructor; the others can also be built into ([`CdfStorageMut`]).
+///
+/// ```
+/// use vzorek::distribution::{CdfStorage, Discrete1D, storage_words};
+/// // Any light table, whatever its storage.
+/// fn brightest<S: CdfStorage + ?Sized>(lights: &Discrete1D<S>) -> usize {
+///     (0..lights.len()).max_by_key(|&i| lights.pmf_bits(i)).unwrap_or(0)
+/// }
+/// let mut buffer = [0u32; storage_words(3)];
+/// let lights = Discrete1D::new_in(&[1.0, 5.0, 2.0], &mut buffer[..]).unwrap();
+/// assert_eq!(brightest(&lights), 1);
+/// ```
 pub trait CdfStorage: sealed::Sealed {
-    /// The words, as the distribution wrote them.
+    /// The words, as the distribution wrote or validated them.
     fn words(&self) -> &[u32];
+}
+
+/// Storage a distribution can be built into: [`CdfStorage`] that can be written and sized.
+///
+/// Sealed, as [`CdfStorage`]; every storage but a read-only `&[u32]` implements it.
+pub trait CdfStorageMut: CdfStorage {
     /// Makes at least `needed` words available and returns them; `Err(capacity)` when the
     /// storage cannot hold that many (nothing is changed then).
     fn words_for(&mut self, needed: usize) -> Result<&mut [u32], usize>;
@@ -37,7 +58,9 @@ impl<S: VecStorage<u32> + ?Sized> CdfStorage for VecInner<u32, usize, S> {
     fn words(&self) -> &[u32] {
         self.as_slice()
     }
+}
 
+impl<S: VecStorage<u32> + ?Sized> CdfStorageMut for VecInner<u32, usize, S> {
     fn words_for(&mut self, needed: usize) -> Result<&mut [u32], usize> {
         if needed > self.capacity() {
             return Err(self.capacity());
@@ -56,13 +79,24 @@ impl CdfStorage for &mut [u32] {
     fn words(&self) -> &[u32] {
         self
     }
+}
 
+impl CdfStorageMut for &mut [u32] {
     fn words_for(&mut self, needed: usize) -> Result<&mut [u32], usize> {
         if needed > self.len() {
             Err(self.len())
         } else {
             Ok(self)
         }
+    }
+}
+
+impl sealed::Sealed for &[u32] {}
+
+impl CdfStorage for &[u32] {
+    #[inline]
+    fn words(&self) -> &[u32] {
+        self
     }
 }
 
@@ -75,7 +109,10 @@ impl CdfStorage for alloc::vec::Vec<u32> {
     fn words(&self) -> &[u32] {
         self
     }
+}
 
+#[cfg(feature = "alloc")]
+impl CdfStorageMut for alloc::vec::Vec<u32> {
     fn words_for(&mut self, needed: usize) -> Result<&mut [u32], usize> {
         if self.len() < needed {
             let extra = needed - self.len();

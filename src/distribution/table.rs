@@ -26,8 +26,7 @@ use core::hint::select_unpredictable;
 
 pub(crate) use super::build::build_with_total;
 
-/// 2³² as `u64`: the end of the last positive bin.
-pub(crate) const ONE_FIXED: u64 = 1 << 32;
+use crate::fixed::ONE_FIXED;
 
 /// Words a table of `bins` bins needs: `2 · bins + 2`; `None` if that overflows `usize`.
 pub(crate) const fn table_len(bins: usize) -> Option<usize> {

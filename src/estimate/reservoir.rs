@@ -45,8 +45,7 @@
 
 use crate::ONE_MINUS_EPSILON;
 
-/// `2³²` as `f32` (exact).
-const TWO_POW_32: f32 = 4_294_967_296.0;
+use crate::fixed::TWO_POW_32_F32 as TWO_POW_32;
 
 /// A weighted reservoir holding one candidate of a stream, its weight, the stream's weight
 /// sum and its candidate count `M`.

@@ -11,8 +11,7 @@
 
 use crate::fixed;
 
-/// 2³² as `f64`.
-const TWO_POW_32: f64 = 4_294_967_296.0;
+use crate::fixed::TWO_POW_32_F64 as TWO_POW_32;
 
 /// `⌊r · 2³² / d⌋` and its remainder `r · 2³² mod d`, for `r < d < 2⁹⁶`, given
 /// `inv_d ≈ 1/d` to within a relative error of 2⁻⁴⁵.

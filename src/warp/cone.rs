@@ -18,8 +18,9 @@ use core::f32::consts::TAU;
 
 use glam::{Vec2, Vec3};
 
-use super::{spherical_direction, turn_fraction, unit_or_none};
+use super::{spherical_direction, turn_fraction};
 use crate::fixed::{clamp_unit, clamp_unit_vec2};
+use crate::frame::unit_direction;
 
 /// The smallest cap height used, 2⁻⁹⁰ ≈ 8·10⁻²⁸ (θ_max ≈ 4·10⁻¹⁴ rad), far above where
 /// `x² + y²` of a direction on its rim would underflow.
@@ -146,7 +147,7 @@ pub fn pdf_uniform_cap(w: Vec3, height: f32) -> f32 {
 /// ```
 #[inline]
 pub fn invert_uniform_cap(w: Vec3, height: f32) -> Vec2 {
-    let Some(w) = unit_or_none(w) else {
+    let Some(w) = unit_direction(w) else {
         return Vec2::ZERO;
     };
     let h = cap_height(height);

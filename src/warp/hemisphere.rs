@@ -27,10 +27,9 @@ use core::f32::consts::FRAC_1_PI;
 use glam::{Vec2, Vec3};
 
 use super::disk::{concentric_radius_angle, invert_uniform_disk_concentric};
-use super::{
-    SMALLEST_UNIT_STEP, TWO_PI, one_minus_z, spherical_direction, turn_fraction, unit_or_none,
-};
+use super::{SMALLEST_UNIT_STEP, TWO_PI, one_minus_z, spherical_direction, turn_fraction};
 use crate::fixed::{clamp_unit, clamp_unit_vec2};
+use crate::frame::unit_direction;
 
 /// `1/(2π)`.
 const INV_TWO_PI: f32 = 1.0 / TWO_PI;
@@ -89,7 +88,7 @@ pub fn pdf_uniform_hemisphere(w: Vec3) -> f32 {
 /// ```
 #[inline]
 pub fn invert_uniform_hemisphere(w: Vec3) -> Vec2 {
-    let Some(w) = unit_or_none(w) else {
+    let Some(w) = unit_direction(w) else {
         return Vec2::ZERO;
     };
     Vec2::new(clamp_unit(one_minus_z(w)), turn_fraction(w.y, w.x))
@@ -157,7 +156,7 @@ pub fn pdf_cosine_hemisphere(w: Vec3) -> f32 {
 /// ```
 #[inline]
 pub fn invert_cosine_hemisphere(w: Vec3) -> Vec2 {
-    let Some(w) = unit_or_none(w) else {
+    let Some(w) = unit_direction(w) else {
         return Vec2::ZERO;
     };
     invert_uniform_disk_concentric(Vec2::new(w.x, w.y))
@@ -201,7 +200,7 @@ pub fn sample_cosine_hemisphere_polar(u: Vec2) -> Vec3 {
 /// ```
 #[inline]
 pub fn invert_cosine_hemisphere_polar(w: Vec3) -> Vec2 {
-    let Some(w) = unit_or_none(w) else {
+    let Some(w) = unit_direction(w) else {
         return Vec2::ZERO;
     };
     let z = w.z.max(0.0);

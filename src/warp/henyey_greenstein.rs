@@ -25,8 +25,9 @@ use core::f32::consts::PI;
 
 use glam::{Vec2, Vec3};
 
-use super::{one_minus_z, spherical_direction, turn_fraction, unit_or_none};
+use super::{one_minus_z, spherical_direction, turn_fraction};
 use crate::fixed::{ONE_MINUS_EPSILON, clamp_unit, clamp_unit_vec2};
+use crate::frame::unit_direction;
 
 /// `g` as the Henyey–Greenstein functions use it.
 #[inline]
@@ -123,7 +124,7 @@ pub fn pdf_henyey_greenstein(g: f32, cos_theta: f32) -> f32 {
 /// ```
 #[inline]
 pub fn invert_henyey_greenstein(g: f32, w: Vec3) -> Vec2 {
-    let Some(w) = unit_or_none(w) else {
+    let Some(w) = unit_direction(w) else {
         return Vec2::ZERO;
     };
     let g = asymmetry(g);

@@ -143,9 +143,7 @@ use glam::{Vec2, Vec3};
 /// 2π as `f32`.
 pub(crate) const TWO_PI: f32 = core::f32::consts::TAU;
 
-/// 2⁻²⁴, the spacing of [`crate::fixed::to_f32`]'s outputs; the smallest positive `u` the
-/// warps that take a root or a logarithm of `u` work with.
-pub(crate) const SMALLEST_UNIT_STEP: f32 = 1.0 / 16_777_216.0;
+pub(crate) use crate::fixed::SMALLEST_UNIT_STEP;
 
 /// `(cos 2πu, sin 2πu)` for a clamped `u`.
 #[inline]
@@ -170,14 +168,6 @@ pub(crate) fn turn_fraction(y: f32, x: f32) -> f32 {
 pub(crate) fn spherical_direction(sin_theta: f32, cos_theta: f32, u_phi: f32) -> Vec3 {
     let ring = unit_circle_point(u_phi) * sin_theta;
     Vec3::new(ring.x, ring.y, cos_theta)
-}
-
-/// `w` scaled to unit length, or `None` when that is impossible (zero, NaN, infinite); also
-/// right for finite vectors whose squared length leaves the `f32` range
-/// ([`crate::frame::unit_direction`]).
-#[inline]
-pub(crate) fn unit_or_none(w: Vec3) -> Option<Vec3> {
-    crate::frame::unit_direction(w)
 }
 
 /// `1 − z` for a unit vector, computed without cancellation near `z = 1`: there it equals

@@ -14,8 +14,9 @@ use core::f32::consts::TAU;
 
 use glam::{Vec2, Vec3};
 
-use super::{SMALLEST_UNIT_STEP, spherical_direction, turn_fraction, unit_or_none};
+use super::{SMALLEST_UNIT_STEP, spherical_direction, turn_fraction};
 use crate::fixed::{clamp_unit, clamp_unit_vec2};
+use crate::frame::unit_direction;
 
 /// The largest exponent the lobe functions use, `10⁷`: larger ones (and `+∞`) are clamped to
 /// it; negative exponents and NaN are treated as 0.
@@ -103,7 +104,7 @@ pub fn pdf_phong_lobe(w: Vec3, exponent: f32) -> f32 {
 /// ```
 #[inline]
 pub fn invert_phong_lobe(w: Vec3, exponent: f32) -> Vec2 {
-    let Some(w) = unit_or_none(w) else {
+    let Some(w) = unit_direction(w) else {
         return Vec2::ZERO;
     };
     let u2 = turn_fraction(w.y, w.x);

@@ -4,8 +4,9 @@ use core::f32::consts::PI;
 
 use glam::{Vec2, Vec3};
 
-use super::{one_minus_z, spherical_direction, turn_fraction, unit_or_none};
+use super::{one_minus_z, spherical_direction, turn_fraction};
 use crate::fixed::{clamp_unit, clamp_unit_vec2};
+use crate::frame::unit_direction;
 
 /// A uniform direction on the unit sphere: `cos θ = 1 − 2u₁`, `φ = 2πu₂`.
 ///
@@ -59,7 +60,7 @@ pub fn pdf_uniform_sphere(w: Vec3) -> f32 {
 /// ```
 #[inline]
 pub fn invert_uniform_sphere(w: Vec3) -> Vec2 {
-    let Some(w) = unit_or_none(w) else {
+    let Some(w) = unit_direction(w) else {
         return Vec2::ZERO;
     };
     Vec2::new(clamp_unit(0.5 * one_minus_z(w)), turn_fraction(w.y, w.x))

@@ -20,8 +20,9 @@ use core::f32::consts::TAU;
 use glam::{Vec2, Vec3};
 
 use super::parameter::unit_away_from_zero;
-use super::{one_minus_z, spherical_direction, turn_fraction, unit_or_none};
+use super::{one_minus_z, spherical_direction, turn_fraction};
 use crate::fixed::clamp_unit;
+use crate::frame::unit_direction;
 
 /// The largest concentration the von Mises–Fisher functions use, `10³⁰`: up to it
 /// `1 − cos θ ≥ 6·10⁻⁸/κ` of the sharpest sample stays a normal `f32`.
@@ -115,7 +116,7 @@ pub fn pdf_von_mises_fisher(kappa: f32, w: Vec3) -> f32 {
 /// ```
 #[inline]
 pub fn invert_von_mises_fisher(kappa: f32, w: Vec3) -> Vec2 {
-    let Some(w) = unit_or_none(w) else {
+    let Some(w) = unit_direction(w) else {
         return Vec2::ZERO;
     };
     let kappa = concentration(kappa);
