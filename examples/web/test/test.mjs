@@ -70,13 +70,15 @@ try {
     `page "${shown.text}", Rust ${halton} → "${expectedText}"`);
   check('Halton N=256 discrepancy, all digits', shown.value === halton, `page ${shown.value}, Rust ${halton}`);
 
-  // 2. The image panel's histogram against its pdf: Independent samples, fixed seed.
+  // 2. The image panel's histogram against its pdf: Independent samples, fixed seed, as a
+  // flat image (Discrete2D) and as an environment map (EnvMap).
   const N = 1 << 18;
-  const img = await page.evaluate((n) => {
+  const sampleImage = (mode) => page.evaluate((n, m) => {
+    window.__vz.image.setMode(m);
     const r = window.__vz.image.run({ sampler: 0, n, seed: 1 });
-    return { width: r.width, height: r.height, block: r.block, n: r.n, hist: Array.from(r.hist), pmf: Array.from(r.pmf) };
-  }, N);
-  const blockSums = (values) => {
+    return { mode: r.mode, width: r.width, height: r.height, block: r.block, n: r.n, hist: Array.from(r.hist), pmf: Array.from(r.pmf) };
+  }, N, mode);
+  const blockSums = (img, values) => {
     const bw = Math.ceil(img.width / img.block), bh = Math.ceil(img.height / img.block), out = new Float64Array(bw * bh);
     for (let y = 0; y < img.height; y++) for (let x = 0; x < img.width; x++) out[Math.floor(y / img.block) * bw + Math.floor(x / img.block)] += values[y * img.width + x];
     return out;
@@ -94,14 +96,18 @@ try {
     const p = impossible ? 0 : await page.evaluate((s, d) => window.__vz.chi2Survival(s, d), stat, dof);
     return { stat, dof, p };
   };
-  const counts = blockSums(img.hist), probs = blockSums(img.pmf);
-  const good = await chi2(counts, probs, img.n);
-  check('image histogram χ² against the page pdf', img.n === N && good.p >= ALPHA,
-    `${img.width}×${img.height} image, ${img.n} samples in ${probs.length} blocks of ${img.block}², χ² = ${good.stat.toFixed(1)}, ${good.dof} dof, p = ${good.p.toExponential(3)} (α = ${ALPHA})`);
-  // The same test must reject a wrong pdf: 95 % of the page's pdf plus 5 % uniform.
-  const wrong = img.pmf.map((p) => 0.95 * p + 0.05 / img.pmf.length);
-  const bad = await chi2(counts, blockSums(wrong), img.n);
-  check('the χ² rejects a wrong pdf (0.95·pdf + 0.05·uniform)', bad.p < ALPHA, `χ² = ${bad.stat.toFixed(1)}, ${bad.dof} dof, p = ${bad.p.toExponential(3)}`);
+  for (const mode of [1, 0]) {
+    const img = await sampleImage(mode);
+    const what = mode ? 'EnvMap' : 'Discrete2D';
+    const counts = blockSums(img, img.hist), probs = blockSums(img, img.pmf);
+    const good = await chi2(counts, probs, img.n);
+    check(`image histogram χ² against the page pdf (${what})`, img.mode === mode && img.n === N && good.p >= ALPHA,
+      `${img.width}×${img.height} image, ${img.n} samples in ${probs.length} blocks of ${img.block}², χ² = ${good.stat.toFixed(1)}, ${good.dof} dof, p = ${good.p.toExponential(3)} (α = ${ALPHA})`);
+    // The same test must reject a wrong pdf: 95 % of the page's pdf plus 5 % uniform.
+    const wrong = img.pmf.map((p) => 0.95 * p + 0.05 / img.pmf.length);
+    const bad = await chi2(counts, blockSums(img, wrong), img.n);
+    check(`the χ² rejects a wrong pdf, 0.95·pdf + 0.05·uniform (${what})`, bad.p < ALPHA, `χ² = ${bad.stat.toFixed(1)}, ${bad.dof} dof, p = ${bad.p.toExponential(3)}`);
+  }
 
   // The warp panel's χ² (Independent, N = 4096): the r = u disk is rejected, concentric is not.
   const warp = async (kind) => page.evaluate(async (k) => {

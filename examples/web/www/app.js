@@ -185,9 +185,10 @@ function setupImage(vz) {
   let built = null;
   const build = () => {
     vz.f32(vz.x.vz_image_pixels_ptr(), image.w * image.h).set(image.lum);
-    const code = vz.x.vz_image_build(image.w, image.h);
+    const mode = +$('img-mode').value;
+    const code = vz.x.vz_image_build(image.w, image.h, mode);
     if (code !== 0) { built = null; $('img-stats').textContent = `Discrete2D::new_in rejected the image (error code ${code}: an all-black image?)`; return false; }
-    built = { w: image.w, h: image.h, pmf: vz.f32(vz.x.vz_image_pmf_ptr(), image.w * image.h).slice() };
+    built = { w: image.w, h: image.h, mode, pmf: vz.f32(vz.x.vz_image_pmf_ptr(), image.w * image.h).slice() };
     return true;
   };
   // Block sums of per-pixel arrays, for the χ² test and the histogram view.
@@ -201,7 +202,7 @@ function setupImage(vz) {
     const got = vz.x.vz_image_sample(sampler, n, seed);
     const hist = vz.u32(vz.x.vz_image_histogram_ptr(), built.w * built.h).slice();
     const shown = vz.f32(vz.x.vz_image_samples_ptr(), 2 * Math.min(got, 8192)).slice();
-    return { width: built.w, height: built.h, pmf: built.pmf, hist, shown, n: got, block: BLOCK };
+    return { width: built.w, height: built.h, mode: built.mode, pmf: built.pmf, hist, shown, n: got, block: BLOCK };
   };
   const draw = () => {
     if (!built && !build()) return;
@@ -245,11 +246,16 @@ function setupImage(vz) {
     // χ² over 8 × 8-pixel blocks.
     const t = chi2(vz, blocks(r.hist, w, h), blocks(r.pmf, w, h), r.n);
     const verdict = t.p >= 0.01 ? '<span class="pass">consistent</span>' : '<span class="fail">rejected</span>';
-    $('img-stats').innerHTML = `${w} × ${h} pixels, ${r.n} samples: χ² over ${BLOCK} × ${BLOCK}-pixel blocks = ${t.stat.toFixed(1)}, ${t.dof} dof, p = ${t.p.toExponential(2)}: ${verdict} at α = 0.01` +
+    $('img-stats').innerHTML = `${r.mode ? 'EnvMap' : 'Discrete2D'}, ${w} × ${h} pixels, ${r.n} samples: χ² over ${BLOCK} × ${BLOCK}-pixel blocks = ${t.stat.toFixed(1)}, ${t.dof} dof, p = ${t.p.toExponential(2)}: ${verdict} at α = 0.01` +
       `\npdf range ${Math.exp(hi - lo).toExponential(2)} : 1 (max : min positive); pixel pmf from Discrete2D::pmf`;
     hook.image.last = { chi2: t, width: w, height: h };
   };
-  hook.image = { run, blocks, useBuiltin: (name) => { image = builtinImage(name); built = null; draw(); } };
+  hook.image = {
+    run, blocks,
+    useBuiltin: (name) => { image = builtinImage(name); built = null; draw(); },
+    setMode: (mode) => { $('img-mode').value = String(mode); built = null; draw(); },
+  };
+  $('img-mode').addEventListener('input', () => { built = null; draw(); });
   $('img-builtin').addEventListener('input', () => hook.image.useBuiltin($('img-builtin').value));
   for (const id of ['img-n', 'img-sampler', 'img-seed']) $(id).addEventListener('input', debounce(draw, 60));
   const load = (file) => {
