@@ -22,6 +22,9 @@ chromium --version 2>/dev/null | head -1 || true
 node --version
 
 bash examples/web/build.sh
+# The module's host-side unit tests (FFT, integrals, warp densities; they share the
+# module's statics, so one thread).
+(cd examples/web/wasm && cargo test --release --locked -- --test-threads=1)
 mkdir -p target
 (cd examples/web/wasm && cargo run --release --locked --quiet --example reference) > target/web-reference.json
 cat target/web-reference.json

@@ -274,9 +274,9 @@ function setupImage(vz) {
 }
 
 // ---- 4 · convergence and error spectrum ----
-const PLOT_COLOURS = ['#888', '#e6194b', '#f58231', '#3cb44b', '#911eb4', '#4363d8', '#000', '#42d4f4'];
+const PLOT_COLOURS = ['#888', '#e6194b', '#f58231', '#3cb44b', '#911eb4', '#4363d8', '#000', '#0aa6c9'];
 function logPlot(canvas, series, { xLabel, yLabel }) {
-  const g = canvas.getContext('2d'), W = canvas.width, H = canvas.height, L = 48, B = 30, T = 8, R = 8;
+  const g = canvas.getContext('2d'), W = canvas.width, H = canvas.height, L = 58, B = 30, T = 8, R = 22;
   g.fillStyle = '#fff'; g.fillRect(0, 0, W, H);
   let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
   for (const s of series) for (const [x, y] of s.points) if (x > 0 && y > 0) {
@@ -288,9 +288,9 @@ function logPlot(canvas, series, { xLabel, yLabel }) {
   const px = (x) => L + (Math.log10(x) - x0) / (x1 - x0) * (W - L - R);
   const py = (y) => T + (y1 - Math.log10(y)) / (y1 - y0) * (H - T - B);
   g.strokeStyle = '#ddd'; g.fillStyle = '#444'; g.font = '11px sans-serif';
-  for (let e = y0; e <= y1; e++) { const y = py(10 ** e); g.beginPath(); g.moveTo(L, y); g.lineTo(W - R, y); g.stroke(); g.fillText(`1e${e}`, 4, y + 4); }
-  for (let e = Math.ceil(x0); e <= Math.floor(x1); e++) { const x = px(10 ** e); g.beginPath(); g.moveTo(x, T); g.lineTo(x, H - B); g.stroke(); g.fillText(`${10 ** e}`, x - 6, H - B + 14); }
-  g.fillText(xLabel, W / 2 - 10, H - 4); g.save(); g.translate(12, H / 2); g.rotate(-Math.PI / 2); g.fillText(yLabel, 0, 0); g.restore();
+  for (let e = y0; e <= y1; e++) { const y = py(10 ** e); g.beginPath(); g.moveTo(L, y); g.lineTo(W - R, y); g.stroke(); g.fillText(`1e${e}`, 20, y + 4); }
+  for (let e = Math.ceil(x0); e <= Math.floor(x1); e++) { const x = px(10 ** e); g.beginPath(); g.moveTo(x, T); g.lineTo(x, H - B); g.stroke(); g.fillText(`${10 ** e}`, x - 8, H - B + 14); }
+  g.fillText(xLabel, W / 2 - 10, H - 4); g.save(); g.translate(12, H / 2 + 16); g.rotate(-Math.PI / 2); g.fillText(yLabel, 0, 0); g.restore();
   series.forEach((s, i) => {
     g.strokeStyle = s.colour; g.lineWidth = s.width || 1.6; g.setLineDash(s.dash || []); g.beginPath();
     s.points.filter(([x, y]) => x > 0 && y > 0).forEach(([x, y], j) => (j ? g.lineTo(px(x), py(y)) : g.moveTo(px(x), py(y))));

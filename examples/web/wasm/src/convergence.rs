@@ -210,3 +210,58 @@ fn fft(re: &mut [f32], im: &mut [f32]) {
         len *= 2;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The FFT against the defining sum `X_k = Σ x_j e^{−2πi jk/n}`.
+    #[test]
+    fn fft_matches_the_dft() {
+        let n = 16;
+        let x: Vec<f32> = (0..n)
+            .map(|j| libm::sinf(j as f32 * 0.7) + 0.1 * j as f32)
+            .collect();
+        let (mut re, mut im) = (x.clone(), vec![0.0f32; n]);
+        fft(&mut re, &mut im);
+        for k in 0..n {
+            let (mut sr, mut si) = (0.0f64, 0.0f64);
+            for (j, &v) in x.iter().enumerate() {
+                let a = -core::f64::consts::TAU * (j * k) as f64 / n as f64;
+                sr += f64::from(v) * a.cos();
+                si += f64::from(v) * a.sin();
+            }
+            assert!(
+                (f64::from(re[k]) - sr).abs() < 1e-4,
+                "re[{k}] = {} vs {sr}",
+                re[k]
+            );
+            assert!(
+                (f64::from(im[k]) - si).abs() < 1e-4,
+                "im[{k}] = {} vs {si}",
+                im[k]
+            );
+        }
+    }
+
+    /// The integrands' exact values against a fine midpoint rule.
+    #[test]
+    fn exact_integrals() {
+        let m = 2000;
+        for which in 0..4 {
+            let mut sum = 0.0f64;
+            for y in 0..m {
+                for x in 0..m {
+                    let p = Vec2::new((x as f32 + 0.5) / m as f32, (y as f32 + 0.5) / m as f32);
+                    sum += f64::from(integrand(which, p));
+                }
+            }
+            let estimate = sum / (m * m) as f64;
+            assert!(
+                (estimate - exact(which)).abs() < 2e-3,
+                "integrand {which}: {estimate} vs {}",
+                exact(which)
+            );
+        }
+    }
+}

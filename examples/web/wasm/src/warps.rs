@@ -149,3 +149,44 @@ pub extern "C" fn vz_warp_cells(kind: u32, param: f32, res: u32) -> f32 {
         total
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every warp's projected density integrates to 1 over the disk: the `1 / z` conversion
+    /// from solid angle to projected area is right (the rim singularities of the Phong lobe
+    /// with exponent 1 and of GGX are integrable; the midpoint rule is within 2 % there).
+    #[test]
+    fn projected_densities_integrate_to_one() {
+        for (kind, param) in [
+            (0, 1.0),
+            (1, 1.0),
+            (2, 1.0),
+            (3, 1.0),
+            (4, 1.0),
+            (4, 50.0),
+            (5, 0.3),
+            (5, 1.0),
+        ] {
+            let total = vz_warp_cells(kind, param, 64);
+            assert!((total - 1.0).abs() < 0.02, "warp {kind} ({param}): {total}");
+        }
+    }
+
+    /// The warped points stay in the unit disk for every warp and sampler.
+    #[test]
+    fn warped_points_in_the_disk() {
+        for sampler in 0..8 {
+            assert_eq!(crate::points::vz_points(sampler, 1024, 3, 1), 1024);
+            for kind in 0..6 {
+                assert_eq!(vz_warp(kind, 1024, 0.5), 1024);
+                WARPED.with(|w| {
+                    for p in &w[..1024] {
+                        assert!(p.length_squared() <= 1.0 + 1e-5, "warp {kind}: {p}");
+                    }
+                });
+            }
+        }
+    }
+}
