@@ -185,9 +185,10 @@ function setupImage(vz) {
   let built = null;
   const build = () => {
     vz.f32(vz.x.vz_image_pixels_ptr(), image.w * image.h).set(image.lum);
-    const code = vz.x.vz_image_build(image.w, image.h);
+    const mode = +$('img-mode').value;
+    const code = vz.x.vz_image_build(image.w, image.h, mode);
     if (code !== 0) { built = null; $('img-stats').textContent = `Discrete2D::new_in rejected the image (error code ${code}: an all-black image?)`; return false; }
-    built = { w: image.w, h: image.h, pmf: vz.f32(vz.x.vz_image_pmf_ptr(), image.w * image.h).slice() };
+    built = { w: image.w, h: image.h, mode, pmf: vz.f32(vz.x.vz_image_pmf_ptr(), image.w * image.h).slice() };
     return true;
   };
   // Block sums of per-pixel arrays, for the χ² test and the histogram view.
@@ -201,7 +202,7 @@ function setupImage(vz) {
     const got = vz.x.vz_image_sample(sampler, n, seed);
     const hist = vz.u32(vz.x.vz_image_histogram_ptr(), built.w * built.h).slice();
     const shown = vz.f32(vz.x.vz_image_samples_ptr(), 2 * Math.min(got, 8192)).slice();
-    return { width: built.w, height: built.h, pmf: built.pmf, hist, shown, n: got, block: BLOCK };
+    return { width: built.w, height: built.h, mode: built.mode, pmf: built.pmf, hist, shown, n: got, block: BLOCK };
   };
   const draw = () => {
     if (!built && !build()) return;
@@ -245,11 +246,16 @@ function setupImage(vz) {
     // χ² over 8 × 8-pixel blocks.
     const t = chi2(vz, blocks(r.hist, w, h), blocks(r.pmf, w, h), r.n);
     const verdict = t.p >= 0.01 ? '<span class="pass">consistent</span>' : '<span class="fail">rejected</span>';
-    $('img-stats').innerHTML = `${w} × ${h} pixels, ${r.n} samples: χ² over ${BLOCK} × ${BLOCK}-pixel blocks = ${t.stat.toFixed(1)}, ${t.dof} dof, p = ${t.p.toExponential(2)}: ${verdict} at α = 0.01` +
+    $('img-stats').innerHTML = `${r.mode ? 'EnvMap' : 'Discrete2D'}, ${w} × ${h} pixels, ${r.n} samples: χ² over ${BLOCK} × ${BLOCK}-pixel blocks = ${t.stat.toFixed(1)}, ${t.dof} dof, p = ${t.p.toExponential(2)}: ${verdict} at α = 0.01` +
       `\npdf range ${Math.exp(hi - lo).toExponential(2)} : 1 (max : min positive); pixel pmf from Discrete2D::pmf`;
     hook.image.last = { chi2: t, width: w, height: h };
   };
-  hook.image = { run, blocks, useBuiltin: (name) => { image = builtinImage(name); built = null; draw(); } };
+  hook.image = {
+    run, blocks,
+    useBuiltin: (name) => { image = builtinImage(name); built = null; draw(); },
+    setMode: (mode) => { $('img-mode').value = String(mode); built = null; draw(); },
+  };
+  $('img-mode').addEventListener('input', () => { built = null; draw(); });
   $('img-builtin').addEventListener('input', () => hook.image.useBuiltin($('img-builtin').value));
   for (const id of ['img-n', 'img-sampler', 'img-seed']) $(id).addEventListener('input', debounce(draw, 60));
   const load = (file) => {
@@ -268,9 +274,9 @@ function setupImage(vz) {
 }
 
 // ---- 4 · convergence and error spectrum ----
-const PLOT_COLOURS = ['#888', '#e6194b', '#f58231', '#3cb44b', '#911eb4', '#4363d8', '#000', '#42d4f4'];
+const PLOT_COLOURS = ['#888', '#e6194b', '#f58231', '#3cb44b', '#911eb4', '#4363d8', '#000', '#0aa6c9'];
 function logPlot(canvas, series, { xLabel, yLabel }) {
-  const g = canvas.getContext('2d'), W = canvas.width, H = canvas.height, L = 48, B = 30, T = 8, R = 8;
+  const g = canvas.getContext('2d'), W = canvas.width, H = canvas.height, L = 58, B = 30, T = 8, R = 22;
   g.fillStyle = '#fff'; g.fillRect(0, 0, W, H);
   let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
   for (const s of series) for (const [x, y] of s.points) if (x > 0 && y > 0) {
@@ -282,9 +288,9 @@ function logPlot(canvas, series, { xLabel, yLabel }) {
   const px = (x) => L + (Math.log10(x) - x0) / (x1 - x0) * (W - L - R);
   const py = (y) => T + (y1 - Math.log10(y)) / (y1 - y0) * (H - T - B);
   g.strokeStyle = '#ddd'; g.fillStyle = '#444'; g.font = '11px sans-serif';
-  for (let e = y0; e <= y1; e++) { const y = py(10 ** e); g.beginPath(); g.moveTo(L, y); g.lineTo(W - R, y); g.stroke(); g.fillText(`1e${e}`, 4, y + 4); }
-  for (let e = Math.ceil(x0); e <= Math.floor(x1); e++) { const x = px(10 ** e); g.beginPath(); g.moveTo(x, T); g.lineTo(x, H - B); g.stroke(); g.fillText(`${10 ** e}`, x - 6, H - B + 14); }
-  g.fillText(xLabel, W / 2 - 10, H - 4); g.save(); g.translate(12, H / 2); g.rotate(-Math.PI / 2); g.fillText(yLabel, 0, 0); g.restore();
+  for (let e = y0; e <= y1; e++) { const y = py(10 ** e); g.beginPath(); g.moveTo(L, y); g.lineTo(W - R, y); g.stroke(); g.fillText(`1e${e}`, 20, y + 4); }
+  for (let e = Math.ceil(x0); e <= Math.floor(x1); e++) { const x = px(10 ** e); g.beginPath(); g.moveTo(x, T); g.lineTo(x, H - B); g.stroke(); g.fillText(`${10 ** e}`, x - 8, H - B + 14); }
+  g.fillText(xLabel, W / 2 - 10, H - 4); g.save(); g.translate(12, H / 2 + 16); g.rotate(-Math.PI / 2); g.fillText(yLabel, 0, 0); g.restore();
   series.forEach((s, i) => {
     g.strokeStyle = s.colour; g.lineWidth = s.width || 1.6; g.setLineDash(s.dash || []); g.beginPath();
     s.points.filter(([x, y]) => x > 0 && y > 0).forEach(([x, y], j) => (j ? g.lineTo(px(x), py(y)) : g.moveTo(px(x), py(y))));
