@@ -2,8 +2,8 @@
 #import vzorek::{vz_fraction_div, vz_scale_to_range, vz_to_f32, vz_u64_mul, vz_u64_round, vz_u64_to_f32, VZ_PI, VZ_TWO_PI}
 // vzorek_tables.wgsl: Discrete1D / Discrete2D / EnvMap lookups over the crate's own u32 tables.
 //
-// The tables are built on the CPU by the crate (`Discrete1D::new_in(weights, Vec::new())` and
-// `.into_storage()`, likewise Discrete2D and EnvMap) and uploaded as they are; one storage
+// The tables are built on the CPU by the crate (`Discrete1D::from_weights(weights)?.table()`,
+// likewise Discrete2D and EnvMap) and uploaded as they are; one storage
 // buffer may hold many tables, each addressed by its first word `base`. Sampling here gives the
 // same bin, the same cell and the same reused fraction bits as the CPU.
 //
@@ -86,7 +86,7 @@ fn vz_discrete1d_sample_bits(base: u32, n: u32, u: u32) -> VzDiscreteSample {
     return VzDiscreteSample(f.index, pmf, vz_to_f32(reused), reused);
 }
 
-// What Discrete2D::sample_cell_bits returns, with the cell's code-point widths.
+// What Discrete2D::sample_index_and_reused_bits returns, with the cell's code-point widths.
 struct VzCellSample {
     // (column, row)
     cell: vec2<u32>,
@@ -100,7 +100,7 @@ struct VzCellSample {
 // Discrete2D (src/distribution/discrete2d.rs) of columns × rows at `base`: the marginal table
 // (2·rows + 2 words), then per row its conditional table (2·columns + 2 words) and two words
 // of the row's weight sum.
-fn vz_discrete2d_sample_cell_bits(base: u32, columns: u32, rows: u32, u: vec2<u32>) -> VzCellSample {
+fn vz_discrete2d_sample_index_and_reused_bits(base: u32, columns: u32, rows: u32, u: vec2<u32>) -> VzCellSample {
     let row = vz_table_find(base, rows, u.y);
     let conditional = base + 2u * rows + 2u + row.index * (2u * columns + 4u);
     let column = vz_table_find(conditional, columns, u.x);
@@ -150,7 +150,7 @@ fn vz_envmap_boundary_cos(k: u32, height: u32) -> f32 {
 // within 2^-9 per component (gpu/README.md). The density is the CPU's pmf / Ω_row, to be
 // looked up by `pixel`.
 fn vz_envmap_sample_bits(base: u32, width: u32, height: u32, u: vec2<u32>) -> VzEnvMapSample {
-    let s = vz_discrete2d_sample_cell_bits(base, width, height, u);
+    let s = vz_discrete2d_sample_index_and_reused_bits(base, width, height, u);
     let within = vec2<f32>(vz_to_f32(s.reused.x), vz_to_f32(s.reused.y));
     let turn = (f32(s.cell.x) + within.x) / f32(width);
     let reduced = select(turn, turn - 1.0, turn >= 0.5);

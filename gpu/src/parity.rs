@@ -637,7 +637,7 @@ fn grids() -> Vec<(usize, usize, Vec<f32>)> {
     grids
 }
 
-/// `vz_discrete2d_sample_cell_bits` (cell, reused bits, widths) and `vz_cell_pmf` (its `f32`
+/// `vz_discrete2d_sample_index_and_reused_bits` (cell, reused bits, widths) and `vz_cell_pmf` (its `f32`
 /// bits) over the crate's own `Discrete2D` tables.
 pub fn discrete2d(gpu: &Gpu) -> Vec<Family> {
     let mut tables = Vec::new();
@@ -653,7 +653,7 @@ pub fn discrete2d(gpu: &Gpu) -> Vec<Family> {
         us.extend((0..4096).map(|_| UVec2::new(r.next_u32(), r.next_u32())));
         for &u in &us {
             input.extend([base, columns as u32, rows as u32, u.x, u.y]);
-            let (cell, reused) = d.sample_cell_bits(u);
+            let (cell, reused) = d.sample_index_and_reused_bits(u);
             let (rw, cw) = d.pmf_bits(cell.x as usize, cell.y as usize);
             cpu.extend([
                 cell.x,
@@ -671,7 +671,7 @@ pub fn discrete2d(gpu: &Gpu) -> Vec<Family> {
         tables.extend(d.into_storage());
     }
     let body = "let b = 5u * i;\n\
-        let s = vz_discrete2d_sample_cell_bits(input[b], input[b + 1u], input[b + 2u], vec2<u32>(input[b + 3u], input[b + 4u]));\n\
+        let s = vz_discrete2d_sample_index_and_reused_bits(input[b], input[b + 1u], input[b + 2u], vec2<u32>(input[b + 3u], input[b + 4u]));\n\
         let o = 9u * i;\n\
         output[o] = s.cell.x; output[o + 1u] = s.cell.y; output[o + 2u] = s.reused.x; output[o + 3u] = s.reused.y;\n\
         output[o + 4u] = s.row_width.x; output[o + 5u] = s.row_width.y;\n\
@@ -975,7 +975,7 @@ pub fn ggx(gpu: &Gpu) -> Family {
 }
 
 /// `vz_envmap_sample_bits` over the crate's own `EnvMap` tables: pixel and reused bits exact
-/// (against `EnvMap::cells().sample_cell_bits`), the direction within its tolerance.
+/// (against `EnvMap::sample_index_and_reused_bits`), the direction within its tolerance.
 pub fn envmap(gpu: &Gpu) -> Vec<Family> {
     let mut r = rng();
     let mut tables = Vec::new();
@@ -1000,7 +1000,7 @@ pub fn envmap(gpu: &Gpu) -> Vec<Family> {
         for _ in 0..4096 {
             let u = UVec2::new(r.next_u32(), r.next_u32());
             input.extend([base, *w as u32, *h as u32, u.x, u.y]);
-            let (cell, reused) = env.cells().sample_cell_bits(u);
+            let (cell, reused) = env.sample_index_and_reused_bits(u);
             let s = env.sample_bits(u);
             assert_eq!(s.pixel, cell);
             cpu_ints.extend([cell.x, cell.y, reused.x, reused.y]);
