@@ -6,6 +6,9 @@
 #   bash .ci/mutants.sh --full       the seeded, file-stratified sample of TESTING.md (300 mutants, seed 13)
 #   bash .ci/mutants.sh --full GROUP ...   only these groups of the sample (names below)
 #   bash .ci/mutants.sh --list       the sample, without running it
+#   bash .ci/mutants.sh --names FILE GROUP   the mutants named in FILE (one a line, e.g. a sample drawn
+#                                    at another commit and mapped by .ci/mutants_map.py), GROUP's tests;
+#                                    results in target/mutants-out/GROUP-names
 #   MUTANTS_SHARD=K/N bash .ci/mutants.sh --full GROUP ...   shard K (from 0) of N of each group
 #                                    (cargo-mutants' --shard; results in target/mutants-out/GROUP-shardK)
 #
@@ -114,6 +117,12 @@ case "${1:-}" in
       [[ -n $names ]] || continue
       run_group "$g" "$g${MUTANTS_SHARD:+-shard${MUTANTS_SHARD%/*}}" "$(names_regex <<< "$names")"
     done
+    ;;
+  --names)
+    [[ $# == 3 && -n ${GROUP_FILES[$3]:-} ]] || { echo "usage: $0 --names FILE GROUP" >&2; exit 2; }
+    names=$(group_names "$3" < "$2")
+    [[ -n $names ]] || { echo "no mutant of group $3 in $2" >&2; exit 1; }
+    run_group "$3" "$3-names" "$(names_regex <<< "$names")"
     ;;
   "")
     # The smoke shard: one cargo-mutants run over the mutants of .ci/mutants-smoke.txt (one
