@@ -632,3 +632,25 @@ fn next_4d_advances_four_dimensions_for_every_sampler() {
         );
     }
 }
+
+/// Every sampler reports the sample count it was built with: itself, through `&mut` and
+/// through `Box<dyn …>` (the forwarding impls). #13's mutation sample found that nothing
+/// checked it (`samples_per_pixel` replaced by 1 in `IndependentPattern` and in
+/// `impl Sampler for &mut S` survived).
+#[test]
+fn samplers_report_their_samples_per_pixel_through_every_forwarding_impl() {
+    fn through<S: Sampler>(sampler: S) -> u32 {
+        sampler.samples_per_pixel()
+    }
+    for samples_per_pixel in [16u32, 64] {
+        for (name, mut sampler) in all_samplers(samples_per_pixel, 5) {
+            assert_eq!(sampler.samples_per_pixel(), samples_per_pixel, "{name}");
+            assert_eq!(
+                through(&mut *sampler),
+                samples_per_pixel,
+                "{name} through &mut"
+            );
+            assert_eq!(through(sampler), samples_per_pixel, "{name} through Box");
+        }
+    }
+}
