@@ -172,6 +172,11 @@ for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
   (cd "$root/examples/cortex-m" && timeout 600 cargo run --release --target "$target" --bin minimal)
 done
 
+step "Cortex-M: a Discrete1D table in .rodata (Discrete1D::from_table over &'static [u32])"
+for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
+  (cd "$root/examples/cortex-m" && timeout 600 cargo run --release --target "$target" --bin table)
+done
+
 step "Cortex-M4F image: hardware single-precision FPU used, but no fused multiply-add"
 m4_elf=$root/examples/cortex-m/target/thumbv7em-none-eabihf/release/vzorek-cortex-m
 fpu_ops=$("$objdump_tool" -d --no-show-raw-insn "$m4_elf" | grep -cE '\sv(mul|add|sub|div|sqrt)\.f32' || true)
@@ -185,7 +190,7 @@ for module in vzorek vzorek_envmap vzorek_golden; do
 done
 section_size() { "$size_tool" -A "$1" | awk -v s="$2" '$1 == s { print $2 }'; }
 for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
-  for bin in vzorek-cortex-m minimal; do
+  for bin in vzorek-cortex-m minimal table; do
     elf=$root/examples/cortex-m/target/$target/release/$bin
     printf '%-44s %8s B (.rodata %s B)\n' "$target $bin .text" \
       "$(section_size "$elf" .text)" "$(section_size "$elf" .rodata)"

@@ -483,3 +483,207 @@ fn samples_at_texel_corners_stay_in_their_texel() {
         }
     }
 }
+
+/// A rotation about a tilted axis and Mitsuba's mirrored frame, the orientations below.
+fn orientations() -> [vzorek::frame::Frame; 3] {
+    use vzorek::frame::Frame;
+    let tilted = Frame::from_normal(Vec3::new(0.3, -0.5, 0.8));
+    [
+        tilted,
+        vzorek::distribution::MITSUBA_TO_WORLD,
+        Frame::from_normal(-Vec3::Y),
+    ]
+}
+
+/// `frame.to_local(v)` in `f64`, independently of the library.
+fn to_map_f64(frame: &vzorek::frame::Frame, v: Vec3) -> Wide {
+    let d = Wide::of(v);
+    let dot = |a: Vec3| d.x * a.x as f64 + d.y * a.y as f64 + d.z * a.z as f64;
+    Wide {
+        x: dot(frame.x),
+        y: dot(frame.y),
+        z: dot(frame.z),
+    }
+}
+
+/// χ² at α = 0.01 over a 48 × 24 (φ, cos θ) histogram of the *map* coordinates of the world
+/// directions an oriented map samples (2¹⁸ samples per orientation, seed 52; 32 × 16
+/// log-normal map with a bright polar texel): expected counts from the unoriented map's pdf.
+/// Binning the world directions without undoing the orientation is rejected, so the test
+/// sees an orientation that sampling ignored.
+#[test]
+fn chi2_accepts_oriented_env_map_directions_in_map_coordinates() {
+    let (width, height) = (32, 16);
+    let mut luminance = log_normal_weights(width * height, 5);
+    luminance[7] = 5000.0;
+    let env = EnvMap::from_luminance(width, height, &luminance).unwrap();
+    let (cells_phi, cells_z) = (48, 24);
+    let samples = 1 << 18;
+    let true_z = |r: usize| (PI * r as f64 / height as f64).cos();
+    let pdf = |c: usize, r: usize| {
+        let phi = 2.0 * PI * (c as f64 + 0.5) / width as f64;
+        let z = (PI * (r as f64 + 0.5) / height as f64).cos();
+        env.pdf(direction(phi, z)) as f64
+    };
+    let expected = expected_counts(
+        (width, height),
+        (cells_phi, cells_z),
+        samples as f64,
+        &true_z,
+        &pdf,
+    );
+    let bin = |d: &Wide, observed: &mut [f64]| {
+        let phi = d.y.atan2(d.x).rem_euclid(2.0 * PI);
+        let i = ((phi / (2.0 * PI) * cells_phi as f64) as usize).min(cells_phi - 1);
+        let j = (((d.z + 1.0) / 2.0 * cells_z as f64) as usize).min(cells_z - 1);
+        observed[j * cells_phi + i] += 1.0;
+    };
+    for frame in orientations() {
+        let oriented = env.clone().with_orientation(frame).unwrap();
+        let mut in_map = vec![0.0; cells_phi * cells_z];
+        let mut in_world = vec![0.0; cells_phi * cells_z];
+        let mut rng = Pcg32::new(52, 0);
+        for _ in 0..samples {
+            let s = oriented.sample_bits(UVec2::new(rng.next_u32(), rng.next_u32()));
+            assert_eq!(oriented.pdf(s.direction), s.pdf);
+            bin(&to_map_f64(&frame, s.direction), &mut in_map);
+            bin(&Wide::of(s.direction), &mut in_world);
+        }
+        let p = chi2_p_value(&in_map, &expected);
+        assert!(p > ALPHA, "{frame:?}: p = {p}");
+        assert!(chi2_p_value(&in_world, &expected) < ALPHA, "{frame:?}");
+    }
+}
+
+#[test]
+fn orientation_moves_directions_and_keeps_densities() {
+    let (width, height) = (16, 8);
+    let luminance = log_normal_weights(width * height, 9);
+    let env = EnvMap::from_luminance(width, height, &luminance).unwrap();
+    // The identity orientation is the unoriented map, bit for bit.
+    let same = env
+        .clone()
+        .with_orientation(vzorek::frame::Frame::IDENTITY)
+        .unwrap();
+    let mut rng = Pcg32::new(53, 0);
+    for _ in 0..2000 {
+        let u = UVec2::new(rng.next_u32(), rng.next_u32());
+        let s = env.sample_bits(u);
+        assert_eq!(same.sample_bits(u), s);
+        assert_eq!(
+            same.pdf(s.direction).to_bits(),
+            env.pdf(s.direction).to_bits()
+        );
+        assert_eq!(same.invert(s.direction), env.invert(s.direction));
+    }
+    for frame in orientations() {
+        let oriented = env.clone().with_orientation(frame).unwrap();
+        assert_eq!(oriented.orientation(), frame);
+        for _ in 0..2000 {
+            let u = UVec2::new(rng.next_u32(), rng.next_u32());
+            let (s, r) = (env.sample_bits(u), oriented.sample_bits(u));
+            // Same texel, same density; the direction is the map's, carried to the world.
+            assert_eq!((r.pixel, r.pdf), (s.pixel, s.pdf));
+            assert!((r.direction - frame.to_world(s.direction)).length() < 1e-5);
+            assert_eq!(oriented.pixel(r.direction), Some(r.pixel));
+            let back = oriented.invert(r.direction);
+            assert!((oriented.sample(back).direction - r.direction).length() < 1e-4);
+            // The radiance of a world direction is read at the texel the sample came from.
+            let index = oriented.texel_index(oriented.pixel(r.direction).unwrap());
+            assert_eq!(index, r.pixel.y as usize * width + r.pixel.x as usize);
+        }
+        // The texel centres: world directions through them look their texel up.
+        for (c, row) in [(0, 0), (5, 3), (15, 7)] {
+            let centre = Vec2::new(c as f32 + 0.5, row as f32 + 0.5);
+            let d = oriented.texel_direction(centre);
+            assert!((d - frame.to_world(env.texel_direction(centre))).length() < 1e-6);
+            assert_eq!(oriented.pixel(d), Some(UVec2::new(c, row)));
+            assert!((oriented.texel_position(d).unwrap() - centre).length() < 1e-4);
+        }
+        // Huge and tiny world directions are directions too.
+        for scale in [f32::MAX, 1e-30] {
+            let w = Vec3::new(0.3, -0.5, 0.8);
+            assert_eq!(oriented.pdf(w * scale), oriented.pdf(w), "{scale}");
+        }
+        assert_eq!(oriented.pdf(Vec3::ZERO), 0.0);
+        assert_eq!(oriented.pdf(Vec3::new(f32::NAN, 0.0, 1.0)), 0.0);
+    }
+}
+
+#[test]
+fn oriented_pdf_integrates_to_one_over_the_world_sphere() {
+    let (width, height) = (64, 32);
+    let luminance = log_normal_weights(width * height, 8);
+    for frame in orientations() {
+        let env = EnvMap::from_luminance(width, height, &luminance)
+            .unwrap()
+            .with_orientation(frame)
+            .unwrap();
+        let n = 512;
+        let mut integral = 0.0;
+        for j in 0..n {
+            let z = -1.0 + 2.0 * (j as f64 + 0.5) / n as f64;
+            for i in 0..n {
+                let phi = 2.0 * PI * (i as f64 + 0.5) / n as f64;
+                integral += env.pdf(direction(phi, z)) as f64;
+            }
+        }
+        integral *= 2.0 * PI / n as f64 * 2.0 / n as f64;
+        assert!((integral - 1.0).abs() < 5e-3, "{frame:?}: {integral}");
+    }
+}
+
+#[test]
+fn mitsuba_orientation_is_the_path_tracers_world_to_map() {
+    // examples/pathtracer/src/env.rs: world (x, y, z) is the map's (−z, x, y).
+    let world_to_map = |d: Vec3| Vec3::new(-d.z, d.x, d.y);
+    let luminance = log_normal_weights(32, 10);
+    let env = EnvMap::from_luminance(8, 4, &luminance).unwrap();
+    let oriented = env
+        .clone()
+        .with_orientation(vzorek::distribution::MITSUBA_TO_WORLD)
+        .unwrap();
+    let mut rng = Pcg32::new(54, 0);
+    for _ in 0..1000 {
+        let d = Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 2.0 - Vec3::ONE;
+        assert_eq!(oriented.pixel(d), env.pixel(world_to_map(d)), "{d}");
+        assert_eq!(oriented.pdf(d), env.pdf(world_to_map(d)), "{d}");
+    }
+}
+
+#[test]
+fn a_frame_that_is_not_orthonormal_is_an_error_naming_the_quantity() {
+    use vzorek::frame::Frame;
+    let env = EnvMap::from_luminance(4, 2, &[1.0; 8]).unwrap();
+    let long_x = Frame {
+        x: Vec3::X * 2.0,
+        y: Vec3::Y,
+        z: Vec3::Z,
+    };
+    assert!(matches!(
+        env.clone().with_orientation(long_x),
+        Err(Error::OutOfRange {
+            what: "to_world",
+            index: 0,
+            value: 2.0,
+            ..
+        })
+    ));
+    let skew = Frame {
+        x: Vec3::X,
+        y: Vec3::new(0.6, 0.8, 0.0),
+        z: Vec3::Z,
+    };
+    assert!(matches!(
+        env.clone().with_orientation(skew),
+        Err(Error::OutOfRange { index: 3, .. })
+    ));
+    let nan = Frame {
+        x: Vec3::X,
+        y: Vec3::Y,
+        z: Vec3::new(0.0, 0.0, f32::NAN),
+    };
+    let mut kept = env.clone();
+    assert!(kept.set_orientation(nan).is_err());
+    assert_eq!(kept.orientation(), Frame::IDENTITY);
+}

@@ -280,3 +280,24 @@ fn corrupted_continuous_tables_never_give_a_sample_without_density() {
         }
     }
 }
+
+/// The light table `examples/cortex-m` keeps in `.rodata` (`src/light_table.rs`, checked
+/// in): it must be the table the light powers build, word for word. On a mismatch the
+/// message is the file's new contents.
+mod light_table {
+    include!("../examples/cortex-m/src/light_table.rs");
+}
+
+#[test]
+fn the_cortex_m_light_table_is_the_table_its_powers_build() {
+    use light_table::{LIGHT_POWER, LIGHT_TABLE};
+    let built = Discrete1D::from_weights(&LIGHT_POWER).unwrap();
+    let words: Vec<String> = built.table().iter().map(|w| format!("{w:#010x}")).collect();
+    assert_eq!(
+        built.table(),
+        &LIGHT_TABLE[..],
+        "regenerate examples/cortex-m/src/light_table.rs with LIGHT_TABLE = [{}]",
+        words.join(", ")
+    );
+    assert!(Discrete1D::from_table(&LIGHT_TABLE[..]).is_ok());
+}

@@ -1,6 +1,6 @@
 //! [`EnvMap`]: importance sampling of directions by a latitude–longitude environment map.
 //!
-//! See [`EnvMap`] for the conventions.
+//! See [`EnvMap`] for the conventions and the frames.
 
 use core::f64::consts::PI;
 
@@ -12,22 +12,43 @@ use super::storage::{CdfStorage, CdfStorageMut};
 use super::validate::{check_shape, offset_index, pixel_of_channel, validate_f32, validate_pixels};
 use crate::Error;
 use crate::fixed::{INV_2_POW_32, from_f32};
+use crate::frame::{Frame, unit_direction};
 
 /// What [`EnvMap::sample`] returns.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EnvMapSample {
-    /// The unit direction sampled (pointing away from the origin, towards the environment).
+    /// The unit direction sampled, in the world frame (pointing away from the origin, towards
+    /// the environment).
     pub direction: Vec3,
     /// Density of `direction` per steradian.
     pub pdf: f32,
-    /// The pixel `(column, row)` it came from: look the radiance up there.
+    /// The pixel `(column, row)` it came from: look the radiance up there, at
+    /// [`EnvMap::texel_index`]`(pixel)` of a row-major image.
     pub pixel: UVec2,
 }
 
 /// Importance sampling of directions by a `width × height` latitude–longitude map, stored in
-/// `S`.
+/// `S`, oriented in the world by a [`Frame`].
 ///
-/// # Conventions
+/// # Frames
+///
+/// Three frames meet at an environment map; each function works in one of them:
+///
+/// | frame | what it is | functions |
+/// |---|---|---|
+/// | **world** | the renderer's scene frame | every method taking or returning a direction: [`sample`](Self::sample), [`sample_bits`](Self::sample_bits), [`pdf`](Self::pdf), [`invert`](Self::invert), [`pixel`](Self::pixel), [`texel_direction`](Self::texel_direction), [`texel_position`](Self::texel_position) |
+/// | **map** | the lat-long convention below (+z up, φ from +x toward +y) | the free functions [`latlong_texel_direction`] / [`latlong_texel_position`] (no map, no orientation yet) |
+/// | **shading** | a surface's local frame, z = normal | none: the map knows no surface. A caller with a BRDF sample in local coordinates moves it to the world first (`frame.to_world(wi)`), then asks [`pdf`](Self::pdf) |
+///
+/// The map's orientation ([`with_orientation`](Self::with_orientation), identity by
+/// default) is Mitsuba 3's `to_world` / PBRT-v4's `renderFromLight` for the map: it takes
+/// map directions to world ones (`world = x·m.x + y·m.y + z·m.z` with the frame's axes), and
+/// any orthonormal frame is allowed, mirrored ones included. A rotation or mirror keeps solid
+/// angle, so the pdf per steradian of a world direction is the map's pdf of the map direction
+/// it comes from: `pdf(to_world(m)) = pdf_map(m)`. [`MITSUBA_TO_WORLD`] is the orientation
+/// that reads a lat-long image as Mitsuba 3's `envmap` (and Blender) do, with y up.
+///
+/// # Conventions (in the map frame)
 ///
 /// * **Up is +z.** `θ ∈ [0, π]` is the polar angle from +z, `z = cos θ`.
 /// * **φ** `= atan2(y, x)` wrapped into `[0, 2π)`: φ = 0 on +x, increasing towards +y
@@ -36,10 +57,9 @@ pub struct EnvMapSample {
 ///   the viewer's *left* (this is pbrt-v3's frame). Mitsuba 3's `envmap` (and Blender's
 ///   equirectangular lookup) grow u to the right: its frame is this one mirrored, with its
 ///   direction `(x, y, z)` (y up, u = 0 toward −z, u = ¼ toward +x) at this map's
-///   `(−z, x, y)`. Any orthogonal world ↔ map transform, proper or not, keeps densities per
-///   steradian, so a renderer composes one with
-///   [`texel_direction`](Self::texel_direction) / [`texel_position`](Self::texel_position)
-///   (or [`latlong_texel_direction`] before a map exists) rather than restating the angles.
+///   `(−z, x, y)`: the orientation [`MITSUBA_TO_WORLD`]. Any orthogonal world ↔ map
+///   transform, proper or not, keeps densities per steradian, so a renderer gives the map its
+///   orientation rather than restating the angles.
 /// * **Pixel `(column, row)`** of a `width × height` map, row-major with row 0 at the top,
 ///   covers `φ ∈ [2π·column/W, 2π·(column+1)/W)` and `θ ∈ [π·row/H, π·(row+1)/H]`. Its centre
 ///   is at `((column + ½)/W, (row + ½)/H)` in `(φ/2π, θ/π)`: texel *centres* sit half a texel
@@ -86,7 +106,59 @@ pub struct EnvMapSample {
 /// ```
 #[derive(Clone, Debug)]
 pub struct EnvMap<S: ?Sized> {
+    /// Map → world; `None` for the identity, which then costs nothing and keeps every
+    /// direction's bits.
+    to_world: Option<Frame>,
     cells: Discrete2D<S>,
+}
+
+/// The orientation (map → world, for [`EnvMap::with_orientation`]) that reads a lat-long
+/// image as Mitsuba 3's `envmap` plugin and Blender's equirectangular lookup do, with world
+/// +y up: the map's +z (up) is world +y, its φ = 0 (+x) is world −z, and its φ = π/2 (+y) is
+/// world +x. A mirror (`x × y = −z`): Mitsuba's u grows to the right seen from inside, this
+/// map's φ to the left.
+///
+/// ```
+/// use glam::{Vec2, Vec3};
+/// use vzorek::distribution::{EnvMap, MITSUBA_TO_WORLD, storage_words_2d};
+/// let mut buffer = [0u32; storage_words_2d(8, 4)];
+/// let env = EnvMap::new_in(8, 4, &[1.0; 32], &mut buffer[..]).unwrap()
+///     .with_orientation(MITSUBA_TO_WORLD).unwrap();
+/// // The top edge of the image is up (+y); its left edge, at mid height, is −z; a quarter of
+/// // the way across is +x (Mitsuba's u = ¼).
+/// assert!((env.texel_direction(Vec2::new(3.0, 0.0)) - Vec3::Y).length() < 1e-6);
+/// assert!((env.texel_direction(Vec2::new(0.0, 2.0)) + Vec3::Z).length() < 1e-6);
+/// assert!((env.texel_direction(Vec2::new(2.0, 2.0)) - Vec3::X).length() < 1e-6);
+/// ```
+pub const MITSUBA_TO_WORLD: Frame = Frame {
+    x: Vec3::NEG_Z,
+    y: Vec3::X,
+    z: Vec3::Y,
+};
+
+/// Checks that `frame` is orthonormal (unit axes, pairwise orthogonal, within 10⁻⁵), naming
+/// the first bad quantity: `to_world[0..3]` the axes' lengths, `to_world[3..6]` the dot
+/// products `x·y`, `x·z`, `y·z`.
+fn check_orientation(frame: &Frame) -> Result<(), Error> {
+    const TOLERANCE: f32 = 1e-5;
+    let (x, y, z) = (frame.x, frame.y, frame.z);
+    let lengths = [x.length(), y.length(), z.length()];
+    let dots = [x.dot(y), x.dot(z), y.dot(z)];
+    for (index, &value) in lengths.iter().chain(dots.iter()).enumerate() {
+        let target = if index < 3 { 1.0 } else { 0.0 };
+        // NaN fails `is_some_and`, as an axis that is not finite must.
+        let close = (value - target).abs();
+        if !close.partial_cmp(&TOLERANCE).is_some_and(|o| o.is_le()) {
+            return Err(Error::OutOfRange {
+                what: "to_world",
+                index,
+                value,
+                min: target - TOLERANCE,
+                max: target + TOLERANCE,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// An [`EnvMap`] in owned, const-capacity storage of `N` words
@@ -186,7 +258,10 @@ impl<S: CdfStorageMut> EnvMap<S> {
             columns: width,
         };
         let cells = Discrete2D::from_grid(width, height, storage, &grid, row_factor(height))?;
-        Ok(Self { cells })
+        Ok(Self {
+            to_world: None,
+            cells,
+        })
     }
 
     /// Builds from linear RGB pixels (row-major); the weight is the Rec. 709 luminance
@@ -209,11 +284,47 @@ impl<S: CdfStorageMut> EnvMap<S> {
             columns: width,
         };
         let cells = Discrete2D::from_grid(width, height, storage, &grid, row_factor(height))?;
-        Ok(Self { cells })
+        Ok(Self {
+            to_world: None,
+            cells,
+        })
     }
 }
 
 impl<S: CdfStorage> EnvMap<S> {
+    /// The map oriented in the world by `to_world` (map → world: the map's `x`, `y`, `z`
+    /// axes go to the frame's), as Mitsuba 3's `to_world` or PBRT-v4's `renderFromLight`:
+    /// from then on every direction the map takes or returns is a world direction (see
+    /// [Frames](Self#frames)). The densities per steradian do not change; the identity frame
+    /// gives back the unrotated map, bit for bit.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::OutOfRange`]: the frame is not orthonormal within 10⁻⁵ (`to_world[0..3]`
+    ///   the axes' lengths, `to_world[3..6]` their dot products `x·y`, `x·z`, `y·z`); the map
+    ///   is dropped then.
+    ///
+    /// ```
+    /// use glam::{Vec2, Vec3};
+    /// use vzorek::distribution::{EnvMap, storage_words_2d};
+    /// use vzorek::frame::Frame;
+    /// // A sky brighter above than below, in a y-up world: the map's +z goes to world +y.
+    /// let y_up = Frame { x: Vec3::X, y: Vec3::NEG_Z, z: Vec3::Y };
+    /// let mut buffer = [0u32; storage_words_2d(4, 2)];
+    /// let sky = EnvMap::new_in(4, 2, &[4.0, 4.0, 4.0, 4.0, 1.0, 1.0, 1.0, 1.0], &mut buffer[..])
+    ///     .unwrap()
+    ///     .with_orientation(y_up)
+    ///     .unwrap();
+    /// let s = sky.sample(Vec2::new(0.3, 0.1)); // the bright upper half
+    /// assert!(s.direction.y > 0.0);
+    /// assert_eq!(sky.pdf(s.direction), s.pdf);
+    /// assert!(sky.pdf(Vec3::Y) > sky.pdf(Vec3::NEG_Y));
+    /// ```
+    pub fn with_orientation(mut self, to_world: Frame) -> Result<Self, Error> {
+        self.set_orientation(to_world)?;
+        Ok(self)
+    }
+
     /// Loads the `width × height` map whose table another build wrote: the
     /// [`table`](Self::table) words (exactly
     /// [`storage_words_2d`](super::storage_words_2d)`(width, height)`), in any storage, a
@@ -236,7 +347,10 @@ impl<S: CdfStorage> EnvMap<S> {
     /// ```
     pub fn from_table(width: usize, height: usize, table: S) -> Result<Self, Error> {
         let cells = Discrete2D::from_table_with(width, height, table, row_factor(height))?;
-        Ok(Self { cells })
+        Ok(Self {
+            to_world: None,
+            cells,
+        })
     }
 
     /// The storage back.
@@ -367,6 +481,81 @@ impl<S: CdfStorageMut + ?Sized> EnvMap<S> {
 }
 
 impl<S: CdfStorage + ?Sized> EnvMap<S> {
+    /// Sets the orientation (map → world) in place; see
+    /// [`with_orientation`](Self::with_orientation).
+    ///
+    /// # Errors
+    ///
+    /// - As [`with_orientation`](Self::with_orientation); the orientation is left as it was.
+    pub fn set_orientation(&mut self, to_world: Frame) -> Result<(), Error> {
+        check_orientation(&to_world)?;
+        self.to_world = (to_world != Frame::IDENTITY).then_some(to_world);
+        Ok(())
+    }
+
+    /// The orientation, map → world ([`Frame::IDENTITY`] unless set).
+    pub fn orientation(&self) -> Frame {
+        self.to_world.unwrap_or(Frame::IDENTITY)
+    }
+
+    /// A world direction in the map frame.
+    #[inline]
+    fn to_map(&self, direction: Vec3) -> Vec3 {
+        match &self.to_world {
+            // Unit length first: the dot products of a direction near `f32::MAX` would
+            // overflow (the unrotated path measures lengths in f64).
+            Some(frame) => frame.to_local(unit_direction(direction).unwrap_or(direction)),
+            None => direction,
+        }
+    }
+
+    /// A map direction in the world frame.
+    #[inline]
+    fn to_world(&self, direction: Vec3) -> Vec3 {
+        match &self.to_world {
+            Some(frame) => frame.to_world(direction),
+            None => direction,
+        }
+    }
+
+    /// The flat index `row · W + column` of `pixel` in a row-major `W × H` image, with the
+    /// pixel clamped into the map (so indexing a `W · H` slice never panics): keep the
+    /// radiance beside the distribution and read it there.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use glam::{Vec2, Vec3};
+    /// use vzorek::distribution::EnvMap;
+    /// /// An environment light: the RGB radiance, and the distribution built from it.
+    /// struct Sky {
+    ///     radiance: Vec<[f32; 3]>,
+    ///     map: EnvMap<Vec<u32>>,
+    /// }
+    /// impl Sky {
+    ///     fn new(width: usize, height: usize, radiance: Vec<[f32; 3]>) -> Sky {
+    ///         let map = EnvMap::from_rgb(width, height, &radiance).unwrap();
+    ///         Sky { radiance, map }
+    ///     }
+    ///     /// Radiance arriving from the world direction `d` (the texel the sampler uses).
+    ///     fn radiance(&self, d: Vec3) -> [f32; 3] {
+    ///         self.map.pixel(d).map_or([0.0; 3], |p| self.radiance[self.map.texel_index(p)])
+    ///     }
+    /// }
+    /// let mut texels = vec![[0.5f32; 3]; 8 * 4];
+    /// texels[9] = [20.0, 18.0, 15.0]; // a sun in pixel (1, 1)
+    /// let sky = Sky::new(8, 4, texels);
+    /// let s = sky.map.sample(Vec2::new(0.3, 0.4));
+    /// let weight = sky.radiance[sky.map.texel_index(s.pixel)][0] / s.pdf; // L / pdf
+    /// assert_eq!(sky.radiance(s.direction)[0] / s.pdf, weight);
+    /// assert_eq!(sky.map.texel_index(glam::UVec2::new(1, 1)), 9);
+    /// # }
+    /// ```
+    #[inline]
+    pub fn texel_index(&self, pixel: UVec2) -> usize {
+        let (width, height) = (self.width(), self.height());
+        (pixel.y as usize).min(height - 1) * width + (pixel.x as usize).min(width - 1)
+    }
+
     /// Width `W` (columns, along φ).
     pub fn width(&self) -> usize {
         self.cells.columns()
@@ -431,7 +620,7 @@ impl<S: CdfStorage + ?Sized> EnvMap<S> {
             reused.x as f64 * INV_2_POW_32,
             reused.y as f64 * INV_2_POW_32,
         );
-        let mut direction = self.direction_in_texel(column, row, within);
+        let mut direction = self.to_world(self.direction_in_texel(column, row, within));
         // Rounding the direction to f32 can carry a point at a texel's edge into the
         // neighbour, and a point exactly on a pole has no azimuth; then `pdf(direction)`
         // would read another texel. Pull such points towards the texel centre (the pdf is
@@ -441,7 +630,8 @@ impl<S: CdfStorage + ?Sized> EnvMap<S> {
                 break;
             }
             let pull = |w: f64| 0.5 + (w - 0.5) * (1.0 - 2.0 * shrink);
-            direction = self.direction_in_texel(column, row, (pull(within.0), pull(within.1)));
+            let pulled = self.direction_in_texel(column, row, (pull(within.0), pull(within.1)));
+            direction = self.to_world(pulled);
         }
         EnvMapSample {
             direction,
@@ -507,9 +697,9 @@ impl<S: CdfStorage + ?Sized> EnvMap<S> {
         (pmf / self.pixel_solid_angle(row)) as f32
     }
 
-    /// `(φ / 2π · W, cos θ)` of a direction, or `None` if it is zero or not finite.
+    /// `(φ / 2π · W, cos θ)` of a world direction, or `None` if it is zero or not finite.
     fn spherical(&self, direction: Vec3) -> Option<(f64, f64)> {
-        spherical(direction, self.width())
+        spherical(self.to_map(direction), self.width())
     }
 
     fn pixel_of(&self, column: f64, cos_theta: f64) -> UVec2 {
@@ -521,15 +711,16 @@ impl<S: CdfStorage + ?Sized> EnvMap<S> {
         )
     }
 
-    /// The unit direction, in the map's frame, through the point `texel` of the map in
+    /// The unit direction, in the world frame (the map's
+    /// [orientation](Self::with_orientation) applied), through the point `texel` of the map in
     /// continuous texel coordinates: `(0, 0)` is the top-left corner of pixel (0, 0),
     /// `(W, H)` the bottom-right corner of the last one, so pixel `(c, r)`'s centre is
     /// `(c + ½, r + ½)`. `φ = 2π·texel.x/W`, `θ = π·texel.y/H` (clamped to `[0, π]`):
     /// `(sin θ cos φ, sin θ sin φ, cos θ)`. A non-finite coordinate counts as 0.
     ///
-    /// This is the map's convention in one place: a renderer whose world is not this frame
-    /// (y up, say, or Mitsuba's `envmap`, which is this frame mirrored) composes it with an
-    /// orthogonal world ↔ map transform instead of writing the angles out again.
+    /// This is the map's convention in one place: a renderer whose world is not the map frame
+    /// (y up, say, or Mitsuba's `envmap`, which is this frame mirrored) gives the map its
+    /// orientation instead of writing the angles out again.
     ///
     /// ```
     /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
@@ -545,11 +736,11 @@ impl<S: CdfStorage + ?Sized> EnvMap<S> {
     /// # }
     /// ```
     pub fn texel_direction(&self, texel: Vec2) -> Vec3 {
-        latlong_texel_direction(texel, self.width(), self.height())
+        self.to_world(latlong_texel_direction(texel, self.width(), self.height()))
     }
 
     /// The inverse of [`texel_direction`](Self::texel_direction): the continuous texel
-    /// coordinates `(φ/2π · W, θ/π · H)` of `direction` (any length), with `x ∈ [0, W)`
+    /// coordinates `(φ/2π · W, θ/π · H)` of the world `direction` (any length), with `x ∈ [0, W)`
     /// and `y ∈ [0, H]`; `None` for a zero or non-finite direction. Its floor is
     /// [`pixel`](Self::pixel) (up to the last row and column, which include their far edge).
     ///
@@ -565,17 +756,17 @@ impl<S: CdfStorage + ?Sized> EnvMap<S> {
     /// # }
     /// ```
     pub fn texel_position(&self, direction: Vec3) -> Option<Vec2> {
-        latlong_texel_position(direction, self.width(), self.height())
+        latlong_texel_position(self.to_map(direction), self.width(), self.height())
     }
 
-    /// The pixel `(column, row)` a direction looks up (any length; `None` for zero or
+    /// The pixel `(column, row)` a world direction looks up (any length; `None` for zero or
     /// non-finite directions): `⌊φ/2π · W⌋, ⌊θ/π · H⌋`.
     pub fn pixel(&self, direction: Vec3) -> Option<UVec2> {
         let (column, cos_theta) = self.spherical(direction)?;
         Some(self.pixel_of(column, cos_theta))
     }
 
-    /// The density per steradian with which [`sample`](Self::sample) picks `direction`
+    /// The density per steradian with which [`sample`](Self::sample) picks the world `direction`
     /// (any length; 0 for zero or non-finite directions).
     ///
     /// ```
@@ -597,7 +788,8 @@ impl<S: CdfStorage + ?Sized> EnvMap<S> {
         }
     }
 
-    /// The `u` with `sample(u) ≈ direction` (`(0, 0)` for a zero or non-finite direction).
+    /// The `u` with `sample(u) ≈ direction`, a world direction (`(0, 0)` for a zero or
+    /// non-finite direction).
     ///
     /// ```
     /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`

@@ -61,7 +61,8 @@ pub use discrete2d::{
     Discrete2D, Discrete2DOwned, Discrete2DSample, Discrete2DView, storage_words_2d,
 };
 pub use envmap::{
-    EnvMap, EnvMapOwned, EnvMapSample, EnvMapView, latlong_texel_direction, latlong_texel_position,
+    EnvMap, EnvMapOwned, EnvMapSample, EnvMapView, MITSUBA_TO_WORLD, latlong_texel_direction,
+    latlong_texel_position,
 };
 pub use piecewise::{
     PiecewiseConstant1D, PiecewiseConstant1DOwned, PiecewiseConstant1DView, PiecewiseConstant2D,
