@@ -11,7 +11,18 @@ dist="$here/dist"
 rm -rf "$dist"
 mkdir -p "$dist"
 cp "$here"/www/*.html "$here"/www/*.js "$here"/www/*.css "$dist/"
-cp "$here/wasm/target/wasm32-unknown-unknown/release/vzorek_web.wasm" "$dist/"
+module="$here/wasm/target/wasm32-unknown-unknown/release/vzorek_web.wasm"
+# Binaryen's wasm-opt (Debian's `binaryen`) shrinks the module by about 14 %; without it the
+# page works the same with the larger module. The feature flags are those rustc enables for
+# wasm32-unknown-unknown by default.
+if command -v wasm-opt >/dev/null 2>&1; then
+  wasm-opt -Oz --enable-bulk-memory --enable-sign-ext --enable-nontrapping-float-to-int \
+    --enable-mutable-globals --enable-multivalue --enable-reference-types \
+    "$module" -o "$dist/vzorek_web.wasm"
+else
+  echo "note: wasm-opt not found (apt-get install binaryen): the module is not post-optimised" >&2
+  cp "$module" "$dist/"
+fi
 cp "$root/scenes/cornell-box.json" "$dist/"
 # Transfer sizes: raw, and gzip -9 as a server would send them.
 total=0; total_gz=0
@@ -21,3 +32,10 @@ for f in "$dist"/*; do
   printf '  %-20s %7d B  (gzip %6d B)\n' "$(basename "$f")" "$size" "$gz"
 done
 printf '  %-20s %7d B  (gzip %6d B)\n' "total" "$total" "$total_gz"
+# The goals of issue #21: the module at most 150 KB, the page at most 400 KB in all (raw
+# bytes, before any compression).
+wasm_size=$(stat -c %s "$dist/vzorek_web.wasm")
+if ((wasm_size > 150000 || total > 400000)); then
+  echo "error: over the size budget (wasm $wasm_size B of 150000, page $total B of 400000)" >&2
+  exit 1
+fi

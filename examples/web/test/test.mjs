@@ -117,10 +117,24 @@ try {
     await new Promise((r) => setTimeout(r, 200));
     return window.__vz.warps;
   }, kind);
-  const wrongDisk = await warp(0), concentric = await warp(2);
+  const wrongDisk = await warp(0);
   check('warp panel: r = u disk rejected', wrongDisk.kind === 0 && wrongDisk.chi2.p < ALPHA, `p = ${wrongDisk.chi2.p.toExponential(3)}`);
-  check('warp panel: concentric disk consistent', concentric.kind === 2 && concentric.chi2.p >= ALPHA, `p = ${concentric.chi2.p.toExponential(3)}`);
+  const names = ['', 'polar disk', 'concentric disk', 'cosine hemisphere', 'Phong lobe, exponent 101', 'GGX visible normals, α = 0.525'];
+  for (const kind of [1, 2, 3, 4, 5]) {
+    const w = await warp(kind);
+    check(`warp panel: ${names[kind]} consistent with its pdf`, w.kind === kind && w.chi2.p >= ALPHA, `χ² = ${w.chi2.stat.toFixed(1)}, ${w.chi2.dof} dof, p = ${w.chi2.p.toExponential(3)}`);
+  }
   await warp(3);
+
+  // A dropped image: the file input with docs/cornell.png, then the same χ² on it.
+  const input = await page.$('#img-file');
+  await input.uploadFile(path.join(here, '..', '..', '..', 'docs', 'cornell.png'));
+  await page.waitForFunction(() => window.__vz.image.last && window.__vz.image.last.width === 128 && window.__vz.image.last.height === 128, { timeout: 20000 });
+  const dropped = await sampleImage(0);
+  const droppedChi2 = await chi2(blockSums(dropped, dropped.hist), blockSums(dropped, dropped.pmf), dropped.n);
+  check('image from a file (docs/cornell.png, downsampled to 128²): histogram χ²', dropped.width === 128 && droppedChi2.p >= ALPHA,
+    `${dropped.n} samples, χ² = ${droppedChi2.stat.toFixed(1)}, ${droppedChi2.dof} dof, p = ${droppedChi2.p.toExponential(3)}`);
+  await page.evaluate(() => window.__vz.image.useBuiltin('sky'));
 
   // 3. The progressive render: k passes of Sobol at 128², mean RGB within 2 % of the native render.
   const k = 16;

@@ -51,7 +51,7 @@ function setupPoints(vz) {
   const grid = $('pts-grid');
   const canvases = SAMPLERS.map((name, k) => {
     const fig = document.createElement('figure');
-    fig.innerHTML = `<canvas id="pts-canvas-${k}" width="170" height="170"></canvas><figcaption>${name}<br><span id="pts-d-${k}" class="dstar"></span></figcaption>`;
+    fig.innerHTML = `<canvas id="pts-canvas-${k}" width="170" height="170"></canvas><figcaption>${name}<br><span id="pts-d-${k}" class="dstar"></span><br><span id="pts-l2-${k}" class="l2"></span></figcaption>`;
     grid.append(fig);
     return fig.querySelector('canvas');
   });
@@ -74,6 +74,7 @@ function setupPoints(vz) {
       const d = vz.x.vz_discrepancy();
       hook.points.values[k] = d;
       $(`pts-d-${k}`).textContent = `D* = ${d.toPrecision(6)}`;
+      $(`pts-l2-${k}`).textContent = `T = ${vz.x.vz_l2_discrepancy().toPrecision(4)}`;
     }
   };
   const later = debounce(update, 120);
