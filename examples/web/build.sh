@@ -35,7 +35,12 @@ printf '  %-20s %7d B  (gzip %6d B)\n' "total" "$total" "$total_gz"
 # The goals of issue #21: the module at most 150 KB, the page at most 400 KB in all (raw
 # bytes, before any compression).
 wasm_size=$(stat -c %s "$dist/vzorek_web.wasm")
+# The budget holds for the optimised module (CI installs binaryen); a build without wasm-opt
+# only warns.
 if ((wasm_size > 150000 || total > 400000)); then
-  echo "error: over the size budget (wasm $wasm_size B of 150000, page $total B of 400000)" >&2
-  exit 1
+  if command -v wasm-opt >/dev/null 2>&1; then
+    echo "error: over the size budget (wasm $wasm_size B of 150000, page $total B of 400000)" >&2
+    exit 1
+  fi
+  echo "warning: over the size budget without wasm-opt (wasm $wasm_size B of 150000, page $total B of 400000)" >&2
 fi

@@ -124,7 +124,8 @@ function setupWarps(vz) {
         if (!(v > 0)) continue;
         const [r, gg, b] = colour(v / top);
         g.fillStyle = `rgb(${r},${gg},${b})`;
-        g.fillRect(col * cell, (RES - 1 - row) * cell, Math.ceil(cell), Math.ceil(cell));
+        const x0 = Math.round(col * cell), y0 = Math.round((RES - 1 - row) * cell);
+        g.fillRect(x0, y0, Math.round((col + 1) * cell) - x0, Math.round((RES - row) * cell) - y0);
       }
     }
     const t = chi2(vz, counts, probs, n);
