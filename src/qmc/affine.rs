@@ -298,22 +298,31 @@ static PRIME_CONSTANTS: [PrimeConstants; TABULATED_PRIMES] = {
 /// the LCG and the scaled shift, and one multiplication for the cell midpoint, where the
 /// runtime-base path divides three times and tests the multiplier's GCD. Bases 3–13 keep
 /// their block tables. `prime` must be in `1..PRIME_COUNT`.
-#[inline]
+#[inline(always)]
 pub(crate) fn radical_inverse_affine_prime(prime: usize, index: u64, seed: u32) -> u32 {
+    if (6..TABULATED_PRIMES).contains(&prime) {
+        affine_in_tabulated_base(&PRIME_CONSTANTS[prime], index, seed)
+    } else {
+        affine_in_untabulated_prime(prime, index, seed)
+    }
+}
+
+/// [`radical_inverse_affine_prime`] for the primes with block tables or past the table.
+#[inline(never)]
+fn affine_in_untabulated_prime(prime: usize, index: u64, seed: u32) -> u32 {
     match prime {
         1 => radical_inverse_affine(3, index, seed),
         2 => radical_inverse_affine(5, index, seed),
         3 => radical_inverse_affine(7, index, seed),
         4 => radical_inverse_affine(11, index, seed),
         5 => radical_inverse_affine(13, index, seed),
-        6..TABULATED_PRIMES => affine_in_tabulated_base(&PRIME_CONSTANTS[prime], index, seed),
         _ => radical_inverse_affine(crate::qmc::PRIMES[prime], index, seed),
     }
 }
 
 /// [`affine_in_runtime_base`] for a tabulated prime (so `M = m₀`, always a unit, and
 /// `b < 2¹⁶`: every intermediate fits 32 bits).
-#[inline]
+#[inline(always)]
 fn affine_in_tabulated_base(constants: &PrimeConstants, index: u64, seed: u32) -> u32 {
     let PrimeConstants {
         divisor,
