@@ -9,7 +9,7 @@
 //!   a stratified or quasi-Monte Carlo pattern stay compact and neighbouring, so the
 //!   pattern's low discrepancy survives the warp. It is also the map pbrt-v4 and Mitsuba 3
 //!   use.
-//! * [`sample_cosine_hemisphere_polar`] is the lecture's formula, `φ = 2πu₂`,
+//! * [`sample_cosine_hemisphere_polar`] is the formula of Křivánek's notes, `φ = 2πu₂`,
 //!   `cos θ = √u₁`, `sin θ = √(1 − u₁)`. It is the polar disk lifted (with `r = √(1 − u₁)`),
 //!   so a row of strata becomes a thin ring and a column a thin wedge that all meet at
 //!   the pole; for independent random `u` the two are equally good.
@@ -27,10 +27,9 @@ use core::f32::consts::FRAC_1_PI;
 use glam::{Vec2, Vec3};
 
 use super::disk::{concentric_radius_angle, invert_uniform_disk_concentric};
-use super::{
-    SMALLEST_UNIT_STEP, TWO_PI, one_minus_z, spherical_direction, turn_fraction, unit_or_none,
-};
+use super::{SMALLEST_UNIT_STEP, TWO_PI, one_minus_z, spherical_direction, turn_fraction};
 use crate::fixed::{clamp_unit, clamp_unit_vec2};
+use crate::frame::unit_direction;
 
 /// `1/(2π)`.
 const INV_TWO_PI: f32 = 1.0 / TWO_PI;
@@ -89,7 +88,7 @@ pub fn pdf_uniform_hemisphere(w: Vec3) -> f32 {
 /// ```
 #[inline]
 pub fn invert_uniform_hemisphere(w: Vec3) -> Vec2 {
-    let Some(w) = unit_or_none(w) else {
+    let Some(w) = unit_direction(w) else {
         return Vec2::ZERO;
     };
     Vec2::new(clamp_unit(one_minus_z(w)), turn_fraction(w.y, w.x))
@@ -157,13 +156,13 @@ pub fn pdf_cosine_hemisphere(w: Vec3) -> f32 {
 /// ```
 #[inline]
 pub fn invert_cosine_hemisphere(w: Vec3) -> Vec2 {
-    let Some(w) = unit_or_none(w) else {
+    let Some(w) = unit_direction(w) else {
         return Vec2::ZERO;
     };
     invert_uniform_disk_concentric(Vec2::new(w.x, w.y))
 }
 
-/// A cosine-weighted direction by the lecture's formula: `φ = 2πu₂`, `cos θ = √u₁`,
+/// A cosine-weighted direction by the formula of Křivánek's notes: `φ = 2πu₂`, `cos θ = √u₁`,
 /// `sin θ = √(1 − u₁)`; density [`pdf_cosine_hemisphere`].
 ///
 /// Derivation: the marginal density of `θ` is `2 cos θ sin θ`, whose CDF is `sin² θ`, or
@@ -201,7 +200,7 @@ pub fn sample_cosine_hemisphere_polar(u: Vec2) -> Vec3 {
 /// ```
 #[inline]
 pub fn invert_cosine_hemisphere_polar(w: Vec3) -> Vec2 {
-    let Some(w) = unit_or_none(w) else {
+    let Some(w) = unit_direction(w) else {
         return Vec2::ZERO;
     };
     let z = w.z.max(0.0);
