@@ -2,7 +2,7 @@
 # The browser playground (examples/web): builds the page (its wasm module and static files),
 # computes the native reference values, and runs the headless test: Debian's chromium
 # driven by puppeteer-core from npm (pinned in examples/web/package-lock.json; it downloads
-# no browser), against the built page on a loopback server. About a minute on a warm cache, 107 s cold.
+# no browser), against the built page on a loopback server. 55 s on a warm cache, 137 s cold.
 #
 #   bash .ci/web.sh                          # screenshots to target/web-screenshots
 #   WEB_SCREENSHOTS=docs bash .ci/web.sh     # refresh the README's docs/web-*.png
