@@ -67,7 +67,8 @@
 //! * a warp: its own file in `src/warp/`, as a `sample_`/`pdf_`/`invert_` trio, plus one
 //!   entry in the test-side warp table `tests/support/warps.rs` (χ², round trips, ∫pdf and
 //!   special floats walk it);
-//! * a distribution: `src/distribution/`, on top of the fixed-point CDF table in `table.rs`;
+//! * a distribution: `src/distribution/`, on top of the fixed-point CDF table in `table.rs`
+//!   (the module documentation of [`distribution`] lists what it implements);
 //! * a sampler: `src/sampler/`, as a pure [`sampler::SamplePattern`] keyed by
 //!   (pixel, index, dimension), with the stateful [`sampler::Sampler`] layer on top;
 //! * a BRDF: `src/brdf/`, with `eval`, `sample`, `pdf` and an unbiasedness test against a
@@ -81,6 +82,7 @@
 //! | `alloc` | off | `Vec`-backed distribution storage, the χ² harness |
 //! | `std` | off | implies `alloc` |
 //! | `rand_core` | off | `Pcg32: rand_core::Rng`; any `rand_core::Rng` as a bit source |
+//! | `rand` | off | `rand::distr::Distribution` for the distributions and common warps (`distr`); implies `rand_core` |
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
@@ -94,6 +96,8 @@ pub mod brdf;
 pub mod chi2;
 pub mod continuous;
 pub mod discrepancy;
+#[cfg(feature = "rand")]
+pub mod distr;
 pub mod distribution;
 pub mod error;
 pub mod estimate;
