@@ -297,27 +297,30 @@ static PRIME_CONSTANTS: [PrimeConstants; TABULATED_PRIMES] = {
 /// table: per digit two multiply-high steps (digit and affine map, each `n − b·⌊c·n/2⁶⁴⌋`),
 /// the LCG and the scaled shift, and one multiplication for the cell midpoint, where the
 /// runtime-base path divides three times and tests the multiplier's GCD. Bases 3–13 keep
-/// their block tables. `prime` must be in `1..PRIME_COUNT`.
-#[inline(always)]
-pub(crate) fn radical_inverse_affine_prime(prime: usize, index: u64, seed: u32) -> u32 {
-    if (6..TABULATED_PRIMES).contains(&prime) {
-        affine_in_tabulated_base(&PRIME_CONSTANTS[prime], index, seed)
+/// their block tables. `prime` must be in `1..PRIME_COUNT`. (The sampler calls the two
+/// halves itself, so that the block-table bases inline as before.)
+#[cfg(test)]
+fn radical_inverse_affine_prime(prime: usize, index: u64, seed: u32) -> u32 {
+    if is_tabulated(prime) {
+        radical_inverse_affine_tabulated(prime, index, seed)
     } else {
-        affine_in_untabulated_prime(prime, index, seed)
+        radical_inverse_affine(crate::qmc::PRIMES[prime], index, seed)
     }
 }
 
-/// [`radical_inverse_affine_prime`] for the primes with block tables or past the table.
+/// Whether `PRIMES[prime]` has a table entry for [`radical_inverse_affine_tabulated`]
+/// (bases 3–13 keep their block tables in [`radical_inverse_affine`]).
+#[inline(always)]
+pub(crate) const fn is_tabulated(prime: usize) -> bool {
+    prime >= 6 && prime < TABULATED_PRIMES
+}
+
+/// `radical_inverse_affine(PRIMES[prime], index, seed)` for a prime with
+/// [`is_tabulated`] (panics otherwise: a table index out of bounds). Not inlined, so that
+/// the sampler's dispatch stays small enough for the block-table bases to inline.
 #[inline(never)]
-fn affine_in_untabulated_prime(prime: usize, index: u64, seed: u32) -> u32 {
-    match prime {
-        1 => radical_inverse_affine(3, index, seed),
-        2 => radical_inverse_affine(5, index, seed),
-        3 => radical_inverse_affine(7, index, seed),
-        4 => radical_inverse_affine(11, index, seed),
-        5 => radical_inverse_affine(13, index, seed),
-        _ => radical_inverse_affine(crate::qmc::PRIMES[prime], index, seed),
-    }
+pub(crate) fn radical_inverse_affine_tabulated(prime: usize, index: u64, seed: u32) -> u32 {
+    affine_in_tabulated_base(&PRIME_CONSTANTS[prime], index, seed)
 }
 
 /// [`affine_in_runtime_base`] for a tabulated prime (so `M = m₀`, always a unit, and

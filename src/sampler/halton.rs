@@ -4,7 +4,7 @@ use super::hash::{dimension_hash, fold_seed, pixel_key, salt};
 use super::strata::Strata;
 use super::{SamplePattern, Stream, check_samples_per_pixel};
 use crate::Error;
-use crate::qmc::affine::radical_inverse_affine_prime;
+use crate::qmc::affine::{is_tabulated, radical_inverse_affine_tabulated};
 use crate::qmc::{
     PRIMES, owen_scramble_reversed, radical_inverse, radical_inverse_affine, radical_inverse_owen,
     radical_inverse_permuted,
@@ -240,8 +240,8 @@ impl HaltonPattern {
             1 => self.scrambled(3, key.over_three_k, seed),
             d => {
                 let prime = wrapped_prime_index(d);
-                if self.scramble == HaltonScramble::BlockAffine {
-                    radical_inverse_affine_prime(prime, key.global, seed)
+                if self.scramble == HaltonScramble::BlockAffine && is_tabulated(prime) {
+                    radical_inverse_affine_tabulated(prime, key.global, seed)
                 } else {
                     self.scrambled(PRIMES[prime], key.global, seed)
                 }
