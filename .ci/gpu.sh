@@ -2,7 +2,8 @@
 # The GPU parity test (gpu/, issue #20): vzorek.wgsl on a real Vulkan driver against the Rust
 # crate. On a machine without a GPU the driver is Mesa's lavapipe (llvmpipe), a Vulkan 1.3
 # implementation on the CPU, from Debian's mesa-vulkan-drivers. No adapter is a failure, not a
-# skip. About 5 min on a fresh machine (building wgpu), 30 s once built.
+# skip. Building wgpu, naga and naga_oil takes about 156 CPU-seconds on a fresh machine
+# (5 min 49 s wall clock measured on a loaded 2-core machine); 40 s once built.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
