@@ -352,20 +352,31 @@ fn vz_independent_key(seed: vec2<u32>, pixel: vec2<u32>, index: u32) -> u32 {
     return vz_sample_key(vz_pixel_key(vz_fold_seed(seed, VZ_SALT_INDEPENDENT), pixel), index);
 }
 
-fn vz_independent_1d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> u32 {
-    return vz_dimension_hash(vz_independent_key(seed, pixel, index), dimension);
+// The values at `dimension` from the key q = vz_independent_key(seed, pixel, index).
+fn vz_independent_keyed_1d_bits(q: u32, dimension: u32) -> u32 {
+    return vz_dimension_hash(q, dimension);
 }
 
-fn vz_independent_2d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> vec2<u32> {
-    let q = vz_independent_key(seed, pixel, index);
+fn vz_independent_keyed_2d_bits(q: u32, dimension: u32) -> vec2<u32> {
     return vec2<u32>(vz_dimension_hash(q, dimension), vz_dimension_hash(q, dimension + 1u));
 }
 
-fn vz_independent_4d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> vec4<u32> {
-    let q = vz_independent_key(seed, pixel, index);
+fn vz_independent_keyed_4d_bits(q: u32, dimension: u32) -> vec4<u32> {
     return vec4<u32>(
         vz_dimension_hash(q, dimension), vz_dimension_hash(q, dimension + 1u),
         vz_dimension_hash(q, dimension + 2u), vz_dimension_hash(q, dimension + 3u));
+}
+
+fn vz_independent_1d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> u32 {
+    return vz_independent_keyed_1d_bits(vz_independent_key(seed, pixel, index), dimension);
+}
+
+fn vz_independent_2d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> vec2<u32> {
+    return vz_independent_keyed_2d_bits(vz_independent_key(seed, pixel, index), dimension);
+}
+
+fn vz_independent_4d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> vec4<u32> {
+    return vz_independent_keyed_4d_bits(vz_independent_key(seed, pixel, index), dimension);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -383,23 +394,36 @@ fn vz_sobol_request(key: vec2<u32>, dimension: u32) -> vec2<u32> {
     return vec2<u32>(vz_owen_scramble_reversed(key.y, h), h ^ VZ_SALT_SOBOL_COORDINATES);
 }
 
-fn vz_sobol_1d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> u32 {
-    let rg = vz_sobol_request(vz_sobol_key(seed, pixel, index), dimension);
+// The values at `dimension` from the key vz_sobol_key(seed, pixel, index).
+fn vz_sobol_keyed_1d_bits(key: vec2<u32>, dimension: u32) -> u32 {
+    let rg = vz_sobol_request(key, dimension);
     return reverseBits(vz_owen_scramble_reversed(reverseBits(rg.x), rg.y));
 }
 
-// Conformance: = Sobol::new(_, seed) at (pixel, index), the 2D value drawn at `dimension`.
-fn vz_sobol_2d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> vec2<u32> {
-    let rg = vz_sobol_request(vz_sobol_key(seed, pixel, index), dimension);
+fn vz_sobol_keyed_2d_bits(key: vec2<u32>, dimension: u32) -> vec2<u32> {
+    let rg = vz_sobol_request(key, dimension);
     return vz_scramble_pair(vz_sobol_reversed_01(rg.x), rg.y, vz_rotate_right(rg.y, 8u));
 }
 
-fn vz_sobol_4d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> vec4<u32> {
-    let rg = vz_sobol_request(vz_sobol_key(seed, pixel, index), dimension);
+fn vz_sobol_keyed_4d_bits(key: vec2<u32>, dimension: u32) -> vec4<u32> {
+    let rg = vz_sobol_request(key, dimension);
     let g = rg.y;
     let a = vz_scramble_pair(vz_sobol_reversed_01(rg.x), g, vz_rotate_right(g, 8u));
     let b = vz_scramble_pair(vz_sobol_reversed_23(rg.x), vz_rotate_right(g, 16u), vz_rotate_right(g, 24u));
     return vec4<u32>(a, b);
+}
+
+fn vz_sobol_1d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> u32 {
+    return vz_sobol_keyed_1d_bits(vz_sobol_key(seed, pixel, index), dimension);
+}
+
+// Conformance: = Sobol::new(_, seed) at (pixel, index), the 2D value drawn at `dimension`.
+fn vz_sobol_2d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> vec2<u32> {
+    return vz_sobol_keyed_2d_bits(vz_sobol_key(seed, pixel, index), dimension);
+}
+
+fn vz_sobol_4d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u32) -> vec4<u32> {
+    return vz_sobol_keyed_4d_bits(vz_sobol_key(seed, pixel, index), dimension);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -490,22 +514,162 @@ fn vz_zsobol_request(p: VzZSobol, key: vec3<u32>, dimension: u32) -> vec2<u32> {
     return vec2<u32>(vz_zsobol_reversed_index(p, key, h), h ^ VZ_SALT_SOBOL_COORDINATES);
 }
 
-fn vz_zsobol_1d_bits(p: VzZSobol, pixel: vec2<u32>, index: u32, dimension: u32) -> u32 {
-    let rg = vz_zsobol_request(p, vz_zsobol_key(p, pixel, index), dimension);
+// The values at `dimension` from the key vz_zsobol_key(p, pixel, index).
+fn vz_zsobol_keyed_1d_bits(p: VzZSobol, key: vec3<u32>, dimension: u32) -> u32 {
+    let rg = vz_zsobol_request(p, key, dimension);
     return reverseBits(vz_owen_scramble_reversed(reverseBits(rg.x), rg.y));
 }
 
-fn vz_zsobol_2d_bits(p: VzZSobol, pixel: vec2<u32>, index: u32, dimension: u32) -> vec2<u32> {
-    let rg = vz_zsobol_request(p, vz_zsobol_key(p, pixel, index), dimension);
+fn vz_zsobol_keyed_2d_bits(p: VzZSobol, key: vec3<u32>, dimension: u32) -> vec2<u32> {
+    let rg = vz_zsobol_request(p, key, dimension);
     return vz_scramble_pair(vz_sobol_reversed_01(rg.x), rg.y, vz_rotate_right(rg.y, 8u));
 }
 
-fn vz_zsobol_4d_bits(p: VzZSobol, pixel: vec2<u32>, index: u32, dimension: u32) -> vec4<u32> {
-    let rg = vz_zsobol_request(p, vz_zsobol_key(p, pixel, index), dimension);
+fn vz_zsobol_keyed_4d_bits(p: VzZSobol, key: vec3<u32>, dimension: u32) -> vec4<u32> {
+    let rg = vz_zsobol_request(p, key, dimension);
     let g = rg.y;
     let a = vz_scramble_pair(vz_sobol_reversed_01(rg.x), g, vz_rotate_right(g, 8u));
     let b = vz_scramble_pair(vz_sobol_reversed_23(rg.x), vz_rotate_right(g, 16u), vz_rotate_right(g, 24u));
     return vec4<u32>(a, b);
+}
+
+fn vz_zsobol_1d_bits(p: VzZSobol, pixel: vec2<u32>, index: u32, dimension: u32) -> u32 {
+    return vz_zsobol_keyed_1d_bits(p, vz_zsobol_key(p, pixel, index), dimension);
+}
+
+fn vz_zsobol_2d_bits(p: VzZSobol, pixel: vec2<u32>, index: u32, dimension: u32) -> vec2<u32> {
+    return vz_zsobol_keyed_2d_bits(p, vz_zsobol_key(p, pixel, index), dimension);
+}
+
+fn vz_zsobol_4d_bits(p: VzZSobol, pixel: vec2<u32>, index: u32, dimension: u32) -> vec4<u32> {
+    return vz_zsobol_keyed_4d_bits(p, vz_zsobol_key(p, pixel, index), dimension);
+}
+
+// ---------------------------------------------------------------------------------------
+// Streams (src/sampler/stream.rs): the samplers as a renderer consumes them, like
+// `Sampler`: start at (pixel, index) with dimension 0; each next_1d takes one dimension,
+// next_2d two, next_4d four. The key is derived once per start.
+// ---------------------------------------------------------------------------------------
+
+struct VzIndependentStream {
+    key: u32,
+    dimension: u32,
+}
+
+// Independent::new(_, seed), start_pixel_sample(pixel, index).
+fn vz_independent_stream(seed: vec2<u32>, pixel: vec2<u32>, index: u32) -> VzIndependentStream {
+    return VzIndependentStream(vz_independent_key(seed, pixel, index), 0u);
+}
+
+fn vz_independent_next_bits(s: ptr<function, VzIndependentStream>) -> u32 {
+    let bits = vz_independent_keyed_1d_bits((*s).key, (*s).dimension);
+    (*s).dimension = (*s).dimension + 1u;
+    return bits;
+}
+
+fn vz_independent_next_2d_bits(s: ptr<function, VzIndependentStream>) -> vec2<u32> {
+    let bits = vz_independent_keyed_2d_bits((*s).key, (*s).dimension);
+    (*s).dimension = (*s).dimension + 2u;
+    return bits;
+}
+
+fn vz_independent_next_4d_bits(s: ptr<function, VzIndependentStream>) -> vec4<u32> {
+    let bits = vz_independent_keyed_4d_bits((*s).key, (*s).dimension);
+    (*s).dimension = (*s).dimension + 4u;
+    return bits;
+}
+
+fn vz_independent_next_1d(s: ptr<function, VzIndependentStream>) -> f32 {
+    return vz_to_f32(vz_independent_next_bits(s));
+}
+
+fn vz_independent_next_2d(s: ptr<function, VzIndependentStream>) -> vec2<f32> {
+    return vz_to_f32_2(vz_independent_next_2d_bits(s));
+}
+
+fn vz_independent_next_4d(s: ptr<function, VzIndependentStream>) -> vec4<f32> {
+    return vz_to_f32_4(vz_independent_next_4d_bits(s));
+}
+
+struct VzSobolStream {
+    key: vec2<u32>,
+    dimension: u32,
+}
+
+// Sobol::new(_, seed), start_pixel_sample(pixel, index).
+fn vz_sobol_stream(seed: vec2<u32>, pixel: vec2<u32>, index: u32) -> VzSobolStream {
+    return VzSobolStream(vz_sobol_key(seed, pixel, index), 0u);
+}
+
+fn vz_sobol_next_bits(s: ptr<function, VzSobolStream>) -> u32 {
+    let bits = vz_sobol_keyed_1d_bits((*s).key, (*s).dimension);
+    (*s).dimension = (*s).dimension + 1u;
+    return bits;
+}
+
+fn vz_sobol_next_2d_bits(s: ptr<function, VzSobolStream>) -> vec2<u32> {
+    let bits = vz_sobol_keyed_2d_bits((*s).key, (*s).dimension);
+    (*s).dimension = (*s).dimension + 2u;
+    return bits;
+}
+
+fn vz_sobol_next_4d_bits(s: ptr<function, VzSobolStream>) -> vec4<u32> {
+    let bits = vz_sobol_keyed_4d_bits((*s).key, (*s).dimension);
+    (*s).dimension = (*s).dimension + 4u;
+    return bits;
+}
+
+fn vz_sobol_next_1d(s: ptr<function, VzSobolStream>) -> f32 {
+    return vz_to_f32(vz_sobol_next_bits(s));
+}
+
+fn vz_sobol_next_2d(s: ptr<function, VzSobolStream>) -> vec2<f32> {
+    return vz_to_f32_2(vz_sobol_next_2d_bits(s));
+}
+
+fn vz_sobol_next_4d(s: ptr<function, VzSobolStream>) -> vec4<f32> {
+    return vz_to_f32_4(vz_sobol_next_4d_bits(s));
+}
+
+struct VzZSobolStream {
+    params: VzZSobol,
+    key: vec3<u32>,
+    dimension: u32,
+}
+
+// ZSobol (parameters from vz_zsobol / vz_zsobol_default), start_pixel_sample(pixel, index).
+fn vz_zsobol_stream(p: VzZSobol, pixel: vec2<u32>, index: u32) -> VzZSobolStream {
+    return VzZSobolStream(p, vz_zsobol_key(p, pixel, index), 0u);
+}
+
+fn vz_zsobol_next_bits(s: ptr<function, VzZSobolStream>) -> u32 {
+    let bits = vz_zsobol_keyed_1d_bits((*s).params, (*s).key, (*s).dimension);
+    (*s).dimension = (*s).dimension + 1u;
+    return bits;
+}
+
+fn vz_zsobol_next_2d_bits(s: ptr<function, VzZSobolStream>) -> vec2<u32> {
+    let bits = vz_zsobol_keyed_2d_bits((*s).params, (*s).key, (*s).dimension);
+    (*s).dimension = (*s).dimension + 2u;
+    return bits;
+}
+
+fn vz_zsobol_next_4d_bits(s: ptr<function, VzZSobolStream>) -> vec4<u32> {
+    let bits = vz_zsobol_keyed_4d_bits((*s).params, (*s).key, (*s).dimension);
+    (*s).dimension = (*s).dimension + 4u;
+    return bits;
+}
+
+fn vz_zsobol_next_1d(s: ptr<function, VzZSobolStream>) -> f32 {
+    return vz_to_f32(vz_zsobol_next_bits(s));
+}
+
+fn vz_zsobol_next_2d(s: ptr<function, VzZSobolStream>) -> vec2<f32> {
+    return vz_to_f32_2(vz_zsobol_next_2d_bits(s));
+}
+
+fn vz_zsobol_next_4d(s: ptr<function, VzZSobolStream>) -> vec4<f32> {
+    return vz_to_f32_4(vz_zsobol_next_4d_bits(s));
 }
 
 // ---------------------------------------------------------------------------------------

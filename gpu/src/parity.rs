@@ -483,6 +483,103 @@ pub fn zsobol(gpu: &Gpu) -> Family {
     )
 }
 
+/// The stream structs (`vz_*_stream`, `vz_*_next_*`) against the crate's `Sampler` over
+/// `Stream`: per case the sequence `next_bits, next_2d_bits, next_4d_bits, next_1d, next_2d,
+/// next_4d, next_bits` (15 words, the floats as bits), for Independent, Sobol and ZSobol.
+pub fn streams(gpu: &Gpu) -> Family {
+    use vzorek::sampler::{Sampler, Stream};
+    fn sequence<P: SamplePattern>(stream: &mut Stream<P>, pixel: UVec2, index: u32) -> Vec<u32> {
+        stream.start_pixel_sample(pixel, index);
+        let mut words = vec![stream.next_bits()];
+        words.extend(stream.next_2d_bits().to_array());
+        words.extend(stream.next_4d_bits().to_array());
+        words.push(stream.next_1d().to_bits());
+        words.extend(stream.next_2d().to_array().map(f32::to_bits));
+        words.extend(stream.next_4d().to_array().map(f32::to_bits));
+        words.push(stream.next_bits());
+        words
+    }
+    let mut r = rng();
+    let mut input = Vec::new();
+    let mut cpu = Vec::new();
+    let mut labels = Vec::new();
+    for kind in 0..3u32 {
+        for &seed in &SEEDS {
+            for _ in 0..256 {
+                let pixel = UVec2::new(r.next_u32() % 2048, r.next_u32() % 2048);
+                let index = match r.next_u32() % 4 {
+                    0 => r.next_u32(),
+                    _ => r.next_u32() % 64,
+                };
+                let spp = [1u32, 16, 100][(r.next_u32() % 3) as usize];
+                input.extend([
+                    kind,
+                    seed as u32,
+                    (seed >> 32) as u32,
+                    pixel.x,
+                    pixel.y,
+                    index,
+                    spp,
+                ]);
+                cpu.extend(match kind {
+                    0 => sequence(&mut Independent::new(spp, seed).unwrap(), pixel, index),
+                    1 => sequence(&mut Sobol::new(spp, seed).unwrap(), pixel, index),
+                    _ => sequence(
+                        &mut vzorek::sampler::ZSobol::new(spp, seed).unwrap(),
+                        pixel,
+                        index,
+                    ),
+                });
+                labels.push(format!(
+                    "kind {kind} seed {seed:#x} pixel {pixel} index {index} spp {spp}"
+                ));
+            }
+        }
+    }
+    let body = "let b = 7u * i;\n\
+        let seed = vec2<u32>(input[b + 1u], input[b + 2u]);\n\
+        let pixel = vec2<u32>(input[b + 3u], input[b + 4u]);\n\
+        let index = input[b + 5u];\n\
+        var w: array<u32, 15>;\n\
+        if (input[b] == 0u) {\n\
+            var s = vz_independent_stream(seed, pixel, index);\n\
+            w[0] = vz_independent_next_bits(&s);\n\
+            let a = vz_independent_next_2d_bits(&s); w[1] = a.x; w[2] = a.y;\n\
+            let c = vz_independent_next_4d_bits(&s); w[3] = c.x; w[4] = c.y; w[5] = c.z; w[6] = c.w;\n\
+            w[7] = bitcast<u32>(vz_independent_next_1d(&s));\n\
+            let e = bitcast<vec2<u32>>(vz_independent_next_2d(&s)); w[8] = e.x; w[9] = e.y;\n\
+            let f = bitcast<vec4<u32>>(vz_independent_next_4d(&s)); w[10] = f.x; w[11] = f.y; w[12] = f.z; w[13] = f.w;\n\
+            w[14] = vz_independent_next_bits(&s);\n\
+        } else if (input[b] == 1u) {\n\
+            var s = vz_sobol_stream(seed, pixel, index);\n\
+            w[0] = vz_sobol_next_bits(&s);\n\
+            let a = vz_sobol_next_2d_bits(&s); w[1] = a.x; w[2] = a.y;\n\
+            let c = vz_sobol_next_4d_bits(&s); w[3] = c.x; w[4] = c.y; w[5] = c.z; w[6] = c.w;\n\
+            w[7] = bitcast<u32>(vz_sobol_next_1d(&s));\n\
+            let e = bitcast<vec2<u32>>(vz_sobol_next_2d(&s)); w[8] = e.x; w[9] = e.y;\n\
+            let f = bitcast<vec4<u32>>(vz_sobol_next_4d(&s)); w[10] = f.x; w[11] = f.y; w[12] = f.z; w[13] = f.w;\n\
+            w[14] = vz_sobol_next_bits(&s);\n\
+        } else {\n\
+            var s = vz_zsobol_stream(vz_zsobol_default(seed, input[b + 6u]), pixel, index);\n\
+            w[0] = vz_zsobol_next_bits(&s);\n\
+            let a = vz_zsobol_next_2d_bits(&s); w[1] = a.x; w[2] = a.y;\n\
+            let c = vz_zsobol_next_4d_bits(&s); w[3] = c.x; w[4] = c.y; w[5] = c.z; w[6] = c.w;\n\
+            w[7] = bitcast<u32>(vz_zsobol_next_1d(&s));\n\
+            let e = bitcast<vec2<u32>>(vz_zsobol_next_2d(&s)); w[8] = e.x; w[9] = e.y;\n\
+            let f = bitcast<vec4<u32>>(vz_zsobol_next_4d(&s)); w[10] = f.x; w[11] = f.y; w[12] = f.z; w[13] = f.w;\n\
+            w[14] = vz_zsobol_next_bits(&s);\n\
+        }\n\
+        for (var k = 0u; k < 15u; k = k + 1u) { output[15u * i + k] = w[k]; }";
+    let n = labels.len();
+    let out = gpu.run(body, n as u32, &input, &[], 15 * n);
+    Family::exact(
+        "streams (vz_*_stream, next_{bits,2d_bits,4d_bits,1d,2d,4d})",
+        &out,
+        &cpu,
+        |k| format!("{} word {}", labels[k / 15], k % 15),
+    )
+}
+
 /// PCG32: `vz_pcg32_new`, `_from_seed`, `_next_u32`, `_advance`.
 pub fn pcg32(gpu: &Gpu) -> Family {
     let mut r = rng();
@@ -1064,6 +1161,7 @@ pub fn all(gpu: &Gpu) -> Vec<Family> {
     families.push(independent(gpu));
     families.push(sobol(gpu));
     families.push(zsobol(gpu));
+    families.push(streams(gpu));
     families.push(pcg32(gpu));
     families.push(discrete1d(gpu));
     families.extend(discrete2d(gpu));

@@ -124,6 +124,11 @@ fn zsobol_sampler_is_bit_identical() {
 }
 
 #[test]
+fn sampler_streams_are_bit_identical() {
+    assert_matches(&[parity::streams(gpu())]);
+}
+
+#[test]
 fn pcg32_is_bit_identical() {
     assert_matches(&[parity::pcg32(gpu())]);
 }
