@@ -26,6 +26,7 @@
 //! | [`logistic`] | [`sample_logistic`], [`sample_trimmed_logistic`] on `[a, b]` | length |
 //! | [`smoothstep`] | [`sample_smoothstep`] on `[a, b]` | length |
 //! | [`wavelength`] | [`sample_visible_wavelength`], nm on `[360, 830]` | nm |
+//! | [`around`] | world-space forms with a normal or axis: [`sample_cosine_hemisphere_around`], [`sample_uniform_hemisphere_around`], [`sample_phong_lobe_around`] | solid angle |
 //!
 //! The 1D warps take their parameters first (`sample_linear(a, b, u)`, as the names of the
 //! issue that asked for them). Their parameters are free, so each clamps them as its module
@@ -50,7 +51,10 @@
 //!   (`φ = 0`, the poles, the disk's centre).
 //!
 //! Local frame: directions are expressed with `+z` as the normal (or lobe axis); use
-//! [`crate::frame::Frame`] to move them into the world.
+//! [`crate::frame::Frame`] to move them into the world, or the `_around(n, …)` forms of
+//! [`around`] (`sample_cosine_hemisphere_around(n, u)`, `pdf_cosine_hemisphere_around(n, wi)`,
+//! the same for the uniform hemisphere and the Phong lobe), which take and return world
+//! directions. The local trios stay the primitives; the world forms are one `Frame` away.
 //!
 //! ## Adding a warp
 //!
@@ -66,6 +70,7 @@
 //! `tests/properties_warp.rs`, a fuzz target in `fuzz/`, golden values in
 //! `examples/golden/src/warp*.rs`, and a criterion group against its peers in `benches/`.
 
+pub mod around;
 pub mod cone;
 pub mod disk;
 pub mod exponential;
@@ -85,6 +90,11 @@ pub mod triangle;
 pub mod von_mises_fisher;
 pub mod wavelength;
 
+pub use around::{
+    invert_cosine_hemisphere_around, invert_phong_lobe_around, invert_uniform_hemisphere_around,
+    pdf_cosine_hemisphere_around, pdf_phong_lobe_around, pdf_uniform_hemisphere_around,
+    sample_cosine_hemisphere_around, sample_phong_lobe_around, sample_uniform_hemisphere_around,
+};
 pub use cone::{
     cap_height_from_angle, cap_height_from_sin_squared, invert_uniform_cap, invert_uniform_cone,
     pdf_uniform_cap, pdf_uniform_cone, sample_uniform_cap, sample_uniform_cone,
