@@ -82,6 +82,21 @@ impl Frame {
     }
 }
 
+/// `n` turned toward `toward`: `−n` when `n · toward < 0`, else `n` (also for NaN). The
+/// normal a one-sided BRDF of [`crate::brdf`] is bound at to make a surface two-sided: with
+/// `n = face_forward(n, wo)`, `wo` is never below the surface.
+///
+/// ```
+/// use glam::Vec3;
+/// use vzorek::frame::face_forward;
+/// assert_eq!(face_forward(Vec3::Z, Vec3::new(0.3, 0.0, -0.9)), -Vec3::Z);
+/// assert_eq!(face_forward(Vec3::Z, Vec3::new(0.3, 0.0, 0.9)), Vec3::Z);
+/// ```
+#[inline]
+pub fn face_forward(n: Vec3, toward: Vec3) -> Vec3 {
+    if n.dot(toward) < 0.0 { -n } else { n }
+}
+
 /// 2¹⁰⁰, the rescaling [`unit_direction`] applies when `|v|²` leaves the normal range.
 const TWO_POW_100: f32 = f32::from_bits((127 + 100) << 23);
 

@@ -1,6 +1,39 @@
-//! BRDFs: the physically plausible Phong model and its component-selection strategies, and
-//! the GGX rough conductor [`RoughConductor`] (bound to a shading point with
-//! [`RoughConductor::at`]).
+//! BRDFs, each bound to a shading point before use: the physically plausible Phong model
+//! ([`Phong`], with its component-selection strategies [`Selection`]), the Lambertian diffuse
+//! BRDF ([`Lambertian`]) and the GGX rough conductor ([`RoughConductor`]).
+//!
+//! ## One shape
+//!
+//! Every BRDF is built once by a validating `new` (a typed [`crate::Error`] naming the bad
+//! parameter) and bound to a shading point by `at(wo, n) -> Option<XAt>`, as PBRT-v4 binds a
+//! BxDF to a shading frame: the frame, `wo` and everything that depends only on them are
+//! computed once. `None` means `wo` (or `n`) is degenerate or `wo` is on or below the surface:
+//! that point reflects nothing. The bound value has
+//!
+//! * `eval(wi) -> Vec3`: the BRDF `f_r(ω_o, ω_i)` per channel, not multiplied by the cosine;
+//! * `pdf(wi, …) -> f32`: the density per unit solid angle with which `sample` returns `wi`;
+//! * `sample(…, u) -> Option<BrdfSample>`: a direction with its `pdf`, `value` and cosine.
+//!
+//! | BRDF | bound | `pdf` | `sample` |
+//! |---|---|---|---|
+//! | [`Lambertian`] | [`LambertianAt`] | `pdf(wi)` | `sample(u)` |
+//! | [`Phong`] | [`PhongAt`] | `pdf(wi, selection)` | `sample(u_select, u, selection)` |
+//! | [`RoughConductor`] | [`RoughConductorAt`] | `pdf(wi)` | `sample(u)` |
+//!
+//! No trait ties them together: their `sample` arguments differ (Phong's selection needs a
+//! third number and a strategy), a renderer dispatches over its own material enum, and the
+//! microfacet model has the same shape without one. [`Phong`]'s `eval(wo, wi, n)` and its
+//! siblings are one-line forwards to [`PhongAt`] for one-off calls.
+//!
+//! Surfaces are one-sided: `n` is the side that reflects. For a two-sided surface (the usual
+//! case for a path tracer's geometric normals) bind at [`crate::frame::face_forward`]`(n, wo)`,
+//! the normal turned toward `wo`.
+//!
+//! The estimator of the reflected radiance is always `value · cos θ_i / pdf · L_i(ω_i)`
+//! ([`BrdfSample::weight`]). [`BrdfSample::pdf`] is the density of `wi` for every BRDF and
+//! strategy except [`Selection::Value`], where it is a reciprocal contribution weight: the
+//! sample says which ([`BrdfSample::pdf_is_density`], [`BrdfSample::density`]), and MIS
+//! weights take `pdf(wi, …)` of the bound BRDF.
 //!
 //! [`Phong`] is the modified Phong BRDF of Lafortune & Willems (1994) / Lewis (1994),
 //!
@@ -11,18 +44,14 @@
 //!
 //! with `ρ_d + ρ_s ≤ 1` per channel. A path tracer shoots one secondary ray, so a sample
 //! picks *one* component (diffuse or glossy) and samples only it; [`Selection`] names the
-//! three ways of picking offered here, each with an unbiased estimator (proved by the
-//! tests in `tests/brdf_*.rs`):
+//! three ways of picking offered here, each with an unbiased estimator (derived in
+//! [`selection`], proved by the tests in `tests/brdf_*.rs`):
 //!
 //! | strategy | picks | [`BrdfSample::pdf`] |
 //! |---|---|---|
-//! | [`Selection::Reflectance`] | by `max ρ_d : max ρ_s` | combined density, equal to [`Phong::pdf`] |
-//! | [`Selection::ReflectanceWithAbsorption`] | Russian roulette on `max ρ_d`, `max ρ_s` | combined (sub-)density, equal to [`Phong::pdf`] |
-//! | [`Selection::Value`] | resampling between one candidate per component | reciprocal contribution weight (see [`Selection::Value`]) |
-//!
-//! The estimator of the reflected radiance is always
-//! `value · cos θ_i / pdf · L_i(ω_i)` with `value` = the whole BRDF at `ω_i`
-//! (not multiplied by the cosine, not divided by the pdf); see [`BrdfSample::weight`].
+//! | [`Selection::Reflectance`] (the default) | by `max ρ_d : max ρ_s` | combined density, equal to [`PhongAt::pdf`] |
+//! | [`Selection::ReflectanceWithAbsorption`] | Russian roulette on `max ρ_d`, `max ρ_s` | combined (sub-)density, equal to [`PhongAt::pdf`] |
+//! | [`Selection::Value`] | resampling between one candidate per component | reciprocal contribution weight, not a density |
 //!
 //! ```
 //! use glam::{Vec2, Vec3};
@@ -31,103 +60,35 @@
 //! let plastic = Phong::new(Vec3::splat(0.5), Vec3::splat(0.3), 40.0)?;
 //! let n = Vec3::Z;
 //! let wo = Vec3::new(0.6, 0.0, 0.8);
-//! if let Some(s) = plastic.sample(wo, n, 0.7, Vec2::new(0.3, 0.9), Selection::Reflectance) {
+//! let at = plastic.at(wo, n).expect("wo is above the surface");
+//! if let Some(s) = at.sample(0.7, Vec2::new(0.3, 0.9), Selection::Reflectance) {
 //!     assert!(s.pdf > 0.0 && s.wi.dot(n) > 0.0);
-//!     assert_eq!(s.pdf, plastic.pdf(wo, s.wi, n, Selection::Reflectance));
+//!     assert_eq!(s.density(), Some(at.pdf(s.wi, Selection::Reflectance)));
 //!     let throughput = s.weight(); // value · cos θ_i / pdf
 //!     assert!(throughput.is_finite());
 //! }
 //! # Ok::<(), vzorek::Error>(())
 //! ```
-
-//! A new BRDF goes in its own file here with `eval`, `pdf` and `sample` side by side (the
-//! density per unit solid angle, the value not multiplied by the cosine), a validating
-//! constructor, and χ², albedo and unbiasedness tests in `tests/brdf_*.rs`.
+//!
+//! A new BRDF goes in its own file here with that shape (`new`, `at`, and `eval`, `pdf`,
+//! `sample` on the bound value, side by side), and χ², albedo and unbiasedness tests in
+//! `tests/brdf_*.rs`.
 
 mod albedo;
 mod fresnel;
+mod lambertian;
 mod phong;
 mod rough_conductor;
-mod selection;
+pub mod selection;
 
 pub use albedo::{glossy_albedo, glossy_fraction_below_horizon};
 pub use fresnel::Fresnel;
-pub use phong::Phong;
+pub use lambertian::{Lambertian, LambertianAt};
+pub use phong::{Phong, PhongAt};
 pub use rough_conductor::{Masking, NormalSampling, RoughConductor, RoughConductorAt};
+pub use selection::Selection;
 
 use glam::Vec3;
-
-/// How [`Phong::sample`] chooses between the diffuse and the glossy component.
-///
-/// With `m_d = max(ρ_d.rgb)` and `m_s = max(ρ_s.rgb)` (the slide's `pd`, `ps`):
-///
-/// * [`Reflectance`](Selection::Reflectance) and
-///   [`ReflectanceWithAbsorption`](Selection::ReflectanceWithAbsorption) pick component k
-///   with a fixed probability `c_k`, sample `ω ~ p_k` and return the *combined* density
-///   `p(ω) = c_d p_d(ω) + c_s p_s(ω)` with the whole BRDF as `value`. This is Veach's
-///   one-sample model with the balance heuristic: the weight `m_k = c_k p_k / p` turns
-///   `m_k f cos / (c_k p_k)` into `f cos / p`, whichever component was drawn, so
-///   `E[value · cos / pdf] = ∫ f cos dω` wherever `p > 0`, and `p > 0` wherever `f > 0`.
-/// * [`Value`](Selection::Value) resamples: see its own documentation.
-///
-/// A glossy direction under the tangent plane has BRDF value 0 and is counted as absorbed:
-/// the reflectance strategies return `None`, and `Value` gives that candidate weight 0 (so
-/// it is never chosen, and `None` only if the other candidate has weight 0 too). Since `p`
-/// counts only directions that are returned, the estimators stay unbiased: the lost lobe
-/// mass contributes 0, and it would have contributed `f cos = 0` anyway. How much of the
-/// lobe is lost is [`glossy_fraction_below_horizon`]; the tests measure it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Selection {
-    /// `c_d = m_d / (m_d + m_s)`, `c_s = 1 − c_d`: `u_select < c_d` picks diffuse. Never
-    /// absorbs, except the glossy directions that fall under the horizon.
-    Reflectance,
-    /// Russian roulette: `u_select < m_d` picks diffuse, `u_select < m_d + m_s` glossy, and
-    /// otherwise the path is absorbed (`None`). So `c_d = m_d`, `c_s = m_s` — the only
-    /// reading under which the slide's "pdf × pd" is right. (When `m_d + m_s > 1`, possible
-    /// for coloured materials such as ρ_d = (1,0,0), ρ_s = (0,1,0), both are divided by
-    /// `m_d + m_s` and nothing is absorbed.) `pdf` integrates to `c_d + c_s ≤ 1`: it is the
-    /// density of the directions returned, the rest of the probability being absorption.
-    ReflectanceWithAbsorption,
-    /// The selection of Embree's example renderer: draw one candidate direction from *every*
-    /// component (`X_d ~ p_d`, `X_s ~ p_s`, both from the same `u`), give each the weight
-    /// of its own one-sample estimate in its own direction, on the channel sum `L`,
-    ///
-    /// ```text
-    /// w_k = L(f_k(X_k)) cos θ(X_k) / p_k(X_k)      (0 when X_k is under the horizon),
-    /// ```
-    ///
-    /// and pick `J = k` with probability `w_k / (w_d + w_s)` (by `u_select`).
-    ///
-    /// **Derivation of the unbiased weight** (generalised resampled importance sampling,
-    /// Talbot et al. 2005; Lin et al. 2022, "Generalized Resampled Importance Sampling").
-    /// Take the target `ĝ(ω) = L(f(ω)) cos θ` and the MIS weights
-    /// `m_k(ω) = L(f_k(ω)) / L(f(ω))`, which are ≥ 0 and sum to 1 wherever `f > 0`
-    /// because `L` is linear; then `w_k = m_k(X_k) ĝ(X_k) / p_k(X_k)`. Returning
-    /// `Y = X_J` with the contribution weight `W = (w_d + w_s) / ĝ(Y)`, any integrand h
-    /// with support inside `ĝ > 0` satisfies
-    ///
-    /// ```text
-    /// E[h(Y) W] = E[ Σ_k (w_k / Σw) · h(X_k) Σw / ĝ(X_k) ] = Σ_k E[ m_k(X_k) h(X_k) / p_k(X_k) ]
-    ///           = Σ_k ∫ m_k h dω = ∫ h dω,
-    /// ```
-    ///
-    /// using only the marginals of `X_d`, `X_s` (so reusing one `u` for both is fine). With
-    /// `h = f cos` per channel, `value · cos / pdf = f(Y) cos θ_Y · W` is unbiased when
-    /// `pdf = 1 / W = L(f(Y)) cos θ_Y / (w_d + w_s)`. For a grey material every channel of
-    /// the estimate is `(w_d + w_s)/3 = ρ_d + ρ_s (n+2)/(n+1) cos θ(X_s)` (the cosine taken as 0
-    /// under the horizon) whichever candidate
-    /// is chosen: the sum of both one-component estimates, which is why its variance is low.
-    ///
-    /// **What `pdf` means here.** [`BrdfSample::pdf`] is `1 / W`: a per-sample quantity that
-    /// depends on the discarded candidate, so it is *not* the density of `wi` (that marginal
-    /// density, `p_k(ω) E[w_k / Σw | X_k = ω]` summed over k, has no closed form). It is
-    /// right for `value · cos / pdf`, and `h · W` is unbiased for any integrand h, including
-    /// MIS-weighted ones. [`Phong::pdf`] with `Value` returns a deterministic stand-in for
-    /// MIS weights: the mixture `c_d p_d + c_s p_s` with `c_k ∝ L(ρ_k)`. Balance-heuristic
-    /// weights computed from it on both sides sum to one, so MIS stays unbiased; use that
-    /// function, not `BrdfSample::pdf`, inside the MIS weight.
-    Value,
-}
 
 /// The BRDF component a sample came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -140,15 +101,25 @@ pub enum Component {
 
 /// One sampled direction of a BRDF, with what an estimator needs.
 ///
-/// Whenever [`Phong::sample`] returns one: `wi` is a unit vector with `cos_theta > 0`,
-/// `pdf` is finite and > 0, `value` is finite and ≥ 0.
+/// Whenever a `sample` of this module returns one: `wi` is a unit vector with
+/// `cos_theta > 0`, `pdf` is finite and > 0, `value` is finite and ≥ 0.
+///
+/// **`pdf` is not always a density.** Under [`Selection::Value`] it is the reciprocal of an
+/// unbiased contribution weight, right for `value · cos / pdf` but wrong inside an MIS weight
+/// (it biases the estimate). [`BrdfSample::pdf_is_density`] says which (PBRT-v4's
+/// `pdfIsProportional`, inverted), and [`BrdfSample::density`] returns the pdf only when it is
+/// one; otherwise take the bound BRDF's `pdf(wi, …)` for MIS.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BrdfSample {
     /// The sampled direction `ω_i`, unit length, pointing away from the surface.
     pub wi: Vec3,
-    /// The density the estimator divides by, per unit solid angle (see [`Selection`] for
-    /// what it is under each strategy).
+    /// What the estimator divides by, per unit solid angle: the density of `wi` when
+    /// [`pdf_is_density`](BrdfSample::pdf_is_density) is true, else a reciprocal contribution
+    /// weight (see [`Selection::Value`]).
     pub pdf: f32,
+    /// Whether `pdf` is the density with which `wi` was drawn (and equals the bound BRDF's
+    /// `pdf(wi, …)`, so it may go into MIS weights): false only under [`Selection::Value`].
+    pub pdf_is_density: bool,
     /// The whole BRDF `f_r(ω_o, ω_i)`: not multiplied by the cosine, not divided by `pdf`.
     pub value: Vec3,
     /// `ω_i · N` with the normalised normal.
@@ -158,6 +129,28 @@ pub struct BrdfSample {
 }
 
 impl BrdfSample {
+    /// `Some(pdf)` when `pdf` is the density of `wi` (usable in MIS weights), `None` when it
+    /// is not ([`Selection::Value`]: use the bound BRDF's `pdf(wi, selection)` instead).
+    ///
+    /// ```
+    /// use glam::{Vec2, Vec3};
+    /// use vzorek::brdf::{Phong, Selection};
+    /// let p = Phong::new(Vec3::splat(0.4), Vec3::splat(0.4), 20.0)?;
+    /// let at = p.at(Vec3::new(0.6, 0.0, 0.8), Vec3::Z).unwrap();
+    /// let (u_select, u) = (0.3, Vec2::new(0.4, 0.7));
+    /// let s = at.sample(u_select, u, Selection::Reflectance).unwrap();
+    /// assert_eq!(s.density(), Some(at.pdf(s.wi, Selection::Reflectance)));
+    /// let v = at.sample(u_select, u, Selection::Value).unwrap();
+    /// assert_eq!(v.density(), None);
+    /// let mis_pdf = v.density().unwrap_or_else(|| at.pdf(v.wi, Selection::Value));
+    /// assert!(mis_pdf > 0.0);
+    /// # Ok::<(), vzorek::Error>(())
+    /// ```
+    #[inline]
+    pub fn density(&self) -> Option<f32> {
+        self.pdf_is_density.then_some(self.pdf)
+    }
+
     /// The path-throughput factor `value · cos θ_i / pdf`, an unbiased one-sample estimate
     /// of the directional albedo (and of the reflected radiance when multiplied by `L_i`).
     ///
@@ -178,4 +171,16 @@ impl BrdfSample {
         }
         self.value * self.cos_theta / self.pdf
     }
+}
+
+/// `v` itself if its squared length is within `1e-5` of 1, else `v` normalised; `None` when
+/// that is impossible (zero, NaN, infinite). Directions a sampler returned pass unchanged,
+/// so `pdf(s.wi, …)` sees the very bits `sample` used.
+#[inline]
+pub(super) fn unit_within_tolerance(v: Vec3) -> Option<Vec3> {
+    let length_squared = v.length_squared();
+    if (length_squared - 1.0).abs() <= 1e-5 {
+        return Some(v);
+    }
+    crate::frame::unit_direction(v)
 }

@@ -8,12 +8,11 @@ use core::f32::consts::FRAC_1_PI;
 use glam::{Vec2, Vec3};
 
 use super::albedo::glossy_albedo;
-use super::{Component, Selection};
+use super::{Component, Selection, unit_within_tolerance};
 use crate::Error;
-use crate::frame::Frame;
 use crate::warp::{
-    PHONG_EXPONENT_MAX, pdf_cosine_hemisphere, pdf_phong_lobe, sample_cosine_hemisphere,
-    sample_phong_lobe,
+    PHONG_EXPONENT_MAX, pdf_cosine_hemisphere, pdf_phong_lobe, sample_cosine_hemisphere_around,
+    sample_phong_lobe_around,
 };
 
 /// The physically plausible (modified, normalised) Phong BRDF of Lafortune & Willems 1994:
@@ -29,6 +28,10 @@ use crate::warp::{
 /// offset `|ω_i − ω_r|²` is computed in a form symmetric in `ω_o`, `ω_i` (see
 /// `lobe_offset_squared`), so `eval(wo, wi) == eval(wi, wo)` bit for bit (reciprocity), and
 /// precisely enough for exponents up to 10⁷.
+///
+/// Bind it to a shading point with [`Phong::at`] (the shape of every BRDF of
+/// [`crate::brdf`]); `eval`, `pdf`, `albedo`, `sample` and the `_component` functions of
+/// `Phong` itself are one-line forwards to [`PhongAt`] for one-off calls.
 ///
 /// All methods take any `wo`, `wi`, `n`: `n` is normalised; `wo` and `wi` are used as they
 /// are when their squared length is within `1e-5` of 1 and normalised otherwise (the same
@@ -51,8 +54,19 @@ pub struct Phong {
     absorbs: bool,
 }
 
+/// A [`Phong`] BRDF bound to one shading point ([`Phong::at`]): the normal, `wo` and the
+/// mirror direction `ω_r` are computed once, and every method takes only what varies.
+///
+/// `wi` arguments follow the rule of [`Phong`]: used as given when their squared length is
+/// within `1e-5` of 1, normalised otherwise, 0 (or `None`) when zero or not finite.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PhongAt {
+    brdf: Phong,
+    shading: Shading,
+}
+
 /// The shading geometry of one `(wo, n)` pair with `wo` above the surface.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Shading {
     pub(super) n: Vec3,
     pub(super) wo: Vec3,
@@ -70,18 +84,6 @@ pub(super) struct Densities {
     pub(super) diffuse_pdf: f32,
     /// `pdf_phong_lobe` of `wi` around `ω_r`: `(n+1)/(2π) cosⁿ α`, 0 for `cos α ≤ 0`.
     pub(super) glossy_pdf: f32,
-}
-
-/// `v` itself if its squared length is within `1e-5` of 1, else `v` normalised; `None` when
-/// that is impossible (zero, NaN, infinite). Directions a sampler returned pass unchanged,
-/// so `pdf(wo, s.wi, …)` sees the very bits `sample` used.
-#[inline]
-fn unit_within_tolerance(v: Vec3) -> Option<Vec3> {
-    let length_squared = v.length_squared();
-    if (length_squared - 1.0).abs() <= 1e-5 {
-        return Some(v);
-    }
-    crate::frame::unit_direction(v)
 }
 
 /// A unit vector at angle `acos(cos)` from `+z`, for the warps' pdfs (which read `z`).
@@ -256,55 +258,43 @@ impl Phong {
         }
     }
 
-    /// `f_r(ω_o, ω_i)` per channel (see [`Phong`]); 0 when either direction is on or below
-    /// the surface, or an argument is degenerate.
+    /// The BRDF at the shading point with normal `n` (normalised here) seen from `wo`: the
+    /// frame is built once, and [`PhongAt::eval`], [`PhongAt::pdf`] and [`PhongAt::sample`]
+    /// take only `wi` (or the random numbers). `None` when `wo` or `n` is zero or not finite, or
+    /// `wo` is on or below the surface (`wo · n ≤ 0`): such a point reflects nothing. For a
+    /// two-sided surface pass `n` turned toward `wo`, [`crate::frame::face_forward`]`(n, wo)`.
     ///
     /// ```
-    /// use glam::Vec3;
-    /// use vzorek::brdf::Phong;
-    /// let p = Phong::new(Vec3::splat(0.5), Vec3::splat(0.5), 10.0)?;
-    /// let wo = Vec3::new(0.6, 0.0, 0.8);
-    /// let mirror = Vec3::new(-0.6, 0.0, 0.8);
-    /// let peak = 0.5 / core::f32::consts::PI + 0.5 * 12.0 / core::f32::consts::TAU;
-    /// assert!((p.eval(wo, mirror, Vec3::Z).x - peak).abs() < 1e-5);
-    /// assert_eq!(p.eval(wo, -mirror, Vec3::Z), Vec3::ZERO); // below the surface
-    /// # Ok::<(), vzorek::Error>(())
-    /// ```
-    pub fn eval(&self, wo: Vec3, wi: Vec3, n: Vec3) -> Vec3 {
-        match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
-            Some(d) => self.diffuse_value() + self.glossy_value(d.glossy_pdf),
-            None => Vec3::ZERO,
-        }
-    }
-
-    /// The density with which [`Phong::sample`] returns `wi` under `selection`, per unit
-    /// solid angle: `c_d cos θ_i/π + c_s (n+1)/(2π) cosⁿ α` with the `(c_d, c_s)` of
-    /// [`Phong::selection_probabilities`], 0 below the surface. For the two reflectance
-    /// strategies this is bit for bit the `pdf` of the sample that produced `wi`; for
-    /// [`Selection::Value`] it is the deterministic MIS stand-in described there.
-    ///
-    /// ```
-    /// use glam::Vec3;
+    /// use glam::{Vec2, Vec3};
     /// use vzorek::brdf::{Phong, Selection};
-    /// let p = Phong::new(Vec3::splat(0.5), Vec3::splat(0.5), 10.0)?;
-    /// let (wo, mirror) = (Vec3::new(0.6, 0.0, 0.8), Vec3::new(-0.6, 0.0, 0.8));
-    /// // At the mirror direction: ½ · cos θ/π + ½ · (n+1)/(2π).
-    /// let expected = 0.5 * 0.8 / core::f32::consts::PI + 0.5 * 11.0 / core::f32::consts::TAU;
-    /// assert!((p.pdf(wo, mirror, Vec3::Z, Selection::Reflectance) - expected).abs() < 1e-5);
-    /// assert_eq!(p.pdf(wo, -mirror, Vec3::Z, Selection::Reflectance), 0.0);
+    /// let plastic = Phong::new(Vec3::splat(0.5), Vec3::splat(0.3), 40.0)?;
+    /// let at = plastic.at(Vec3::new(0.6, 0.0, 0.8), Vec3::Z).expect("wo is above the surface");
+    /// let s = at.sample(0.7, Vec2::new(0.3, 0.9), Selection::Reflectance).unwrap();
+    /// assert_eq!(s.pdf, at.pdf(s.wi, Selection::Reflectance));
+    /// assert_eq!(s.value, at.eval(s.wi));
+    /// assert!(plastic.at(Vec3::new(0.6, 0.0, -0.8), Vec3::Z).is_none()); // wo below
     /// # Ok::<(), vzorek::Error>(())
     /// ```
-    pub fn pdf(&self, wo: Vec3, wi: Vec3, n: Vec3, selection: Selection) -> f32 {
-        match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
-            Some(d) => self.combined_pdf(&d, selection),
-            None => 0.0,
-        }
+    #[inline]
+    pub fn at(&self, wo: Vec3, n: Vec3) -> Option<PhongAt> {
+        Some(PhongAt {
+            brdf: *self,
+            shading: Shading::new(wo, n)?,
+        })
     }
 
-    /// The directional albedo `∫ f_r(ω_o, ω_i) cos θ_i dω_i = ρ_d + ρ_s G(n, θ_o)`, with
-    /// the lobe's clipped albedo `G` from the deterministic quadrature of
-    /// [`glossy_albedo`](super::glossy_albedo) (≤ 1, equal to 1 at normal incidence). 0 for
-    /// `wo` on or below the surface.
+    /// `f_r(ω_o, ω_i)`: [`PhongAt::eval`] at `self.at(wo, n)`, 0 where that is `None`.
+    pub fn eval(&self, wo: Vec3, wi: Vec3, n: Vec3) -> Vec3 {
+        self.at(wo, n).map_or(Vec3::ZERO, |at| at.eval(wi))
+    }
+
+    /// The density of `wi` under `selection`: [`PhongAt::pdf`] at `self.at(wo, n)`, 0 where
+    /// that is `None`.
+    pub fn pdf(&self, wo: Vec3, wi: Vec3, n: Vec3, selection: Selection) -> f32 {
+        self.at(wo, n).map_or(0.0, |at| at.pdf(wi, selection))
+    }
+
+    /// The directional albedo: [`PhongAt::albedo`] at `self.at(wo, n)`, 0 where that is `None`.
     ///
     /// ```
     /// use glam::Vec3;
@@ -315,40 +305,22 @@ impl Phong {
     /// # Ok::<(), vzorek::Error>(())
     /// ```
     pub fn albedo(&self, wo: Vec3, n: Vec3) -> Vec3 {
-        match Shading::new(wo, n) {
-            Some(s) => self.diffuse + self.specular * glossy_albedo(self.exponent, s.cos_o),
-            None => Vec3::ZERO,
-        }
+        self.at(wo, n).map_or(Vec3::ZERO, |at| at.albedo())
     }
 
-    /// One component's BRDF term: `ρ_d/π` or `ρ_s (n+2)/(2π) cosⁿ α`, 0 where [`Phong::eval`]
-    /// is 0. The two sum to `eval`.
+    /// One component's term: [`PhongAt::eval_component`] at `self.at(wo, n)`.
     pub fn eval_component(&self, component: Component, wo: Vec3, wi: Vec3, n: Vec3) -> Vec3 {
-        match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
-            Some(d) => match component {
-                Component::Diffuse => self.diffuse_value(),
-                Component::Glossy => self.glossy_value(d.glossy_pdf),
-            },
-            None => Vec3::ZERO,
-        }
+        self.at(wo, n)
+            .map_or(Vec3::ZERO, |at| at.eval_component(component, wi))
     }
 
-    /// One component's sampling density at `wi`: `cos θ_i/π` or `(n+1)/(2π) cosⁿ α`, 0 below
-    /// the surface (where its sampler's directions are dropped).
+    /// One component's density: [`PhongAt::pdf_component`] at `self.at(wo, n)`.
     pub fn pdf_component(&self, component: Component, wo: Vec3, wi: Vec3, n: Vec3) -> f32 {
-        match Shading::new(wo, n).and_then(|s| self.densities(&s, wi)) {
-            Some(d) => match component {
-                Component::Diffuse => d.diffuse_pdf,
-                Component::Glossy => d.glossy_pdf,
-            },
-            None => 0.0,
-        }
+        self.at(wo, n)
+            .map_or(0.0, |at| at.pdf_component(component, wi))
     }
 
-    /// A direction from one component's sampler: the cosine-weighted hemisphere around `n`
-    /// or the Phong lobe around `ω_r`. `None` when `wo` is on or below the surface or the
-    /// glossy direction falls under the tangent plane. For callers who compose their own
-    /// selection (the tests use it for the slide's variants).
+    /// One component's direction: [`PhongAt::sample_component`] at `self.at(wo, n)`.
     pub fn sample_component(
         &self,
         component: Component,
@@ -356,8 +328,7 @@ impl Phong {
         n: Vec3,
         u: Vec2,
     ) -> Option<Vec3> {
-        let shading = Shading::new(wo, n)?;
-        self.draw(component, &shading, u).map(|d| d.wi)
+        self.at(wo, n)?.sample_component(component, u)
     }
 
     /// The direction of `component`'s sampler for `u`, with its densities; `None` under the
@@ -370,12 +341,8 @@ impl Phong {
         u: Vec2,
     ) -> Option<Densities> {
         let wi = match component {
-            Component::Diffuse => {
-                Frame::from_normal(shading.n).to_world(sample_cosine_hemisphere(u))
-            }
-            Component::Glossy => {
-                Frame::from_normal(shading.mirror).to_world(sample_phong_lobe(u, self.exponent))
-            }
+            Component::Diffuse => sample_cosine_hemisphere_around(shading.n, u),
+            Component::Glossy => sample_phong_lobe_around(shading.mirror, u, self.exponent),
         };
         self.densities_of_unit(shading, wi)
     }
@@ -421,6 +388,132 @@ impl Phong {
     #[inline]
     pub(super) fn glossy_value(&self, glossy_pdf: f32) -> Vec3 {
         self.specular * (self.glossy_scale * glossy_pdf)
+    }
+}
+
+impl PhongAt {
+    /// The BRDF.
+    #[inline]
+    pub fn brdf(&self) -> &Phong {
+        &self.brdf
+    }
+
+    /// The unit normal.
+    #[inline]
+    pub fn normal(&self) -> Vec3 {
+        self.shading.n
+    }
+
+    /// The unit `wo` (`wo · n > 0`).
+    #[inline]
+    pub fn wo(&self) -> Vec3 {
+        self.shading.wo
+    }
+
+    /// The mirror direction `ω_r = 2 (ω_o·N) N − ω_o`, the glossy lobe's axis.
+    #[inline]
+    pub fn mirror(&self) -> Vec3 {
+        self.shading.mirror
+    }
+
+    /// `f_r(ω_o, ω_i)` per channel (see [`Phong`]); 0 when `wi` is on or below the surface,
+    /// or degenerate.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// use vzorek::brdf::Phong;
+    /// let p = Phong::new(Vec3::splat(0.5), Vec3::splat(0.5), 10.0)?;
+    /// let at = p.at(Vec3::new(0.6, 0.0, 0.8), Vec3::Z).unwrap();
+    /// let mirror = Vec3::new(-0.6, 0.0, 0.8);
+    /// let peak = 0.5 / core::f32::consts::PI + 0.5 * 12.0 / core::f32::consts::TAU;
+    /// assert!((at.eval(mirror).x - peak).abs() < 1e-5);
+    /// assert_eq!(at.eval(-mirror), Vec3::ZERO); // below the surface
+    /// # Ok::<(), vzorek::Error>(())
+    /// ```
+    #[inline]
+    pub fn eval(&self, wi: Vec3) -> Vec3 {
+        match self.brdf.densities(&self.shading, wi) {
+            Some(d) => self.brdf.diffuse_value() + self.brdf.glossy_value(d.glossy_pdf),
+            None => Vec3::ZERO,
+        }
+    }
+
+    /// The density of `wi` per unit solid angle under `selection`:
+    /// `c_d cos θ_i/π + c_s (n+1)/(2π) cosⁿ α` with the `(c_d, c_s)` of
+    /// [`Phong::selection_probabilities`], 0 below the surface. For the two reflectance
+    /// strategies this is bit for bit the `pdf` of the sample that produced `wi`, the density
+    /// with which [`PhongAt::sample`] returns it; for [`Selection::Value`] it is the
+    /// deterministic stand-in for MIS weights (see [`Selection::Value`] and
+    /// [`BrdfSample::pdf_is_density`](super::BrdfSample::pdf_is_density)).
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// use vzorek::brdf::{Phong, Selection};
+    /// let p = Phong::new(Vec3::splat(0.5), Vec3::splat(0.5), 10.0)?;
+    /// let at = p.at(Vec3::new(0.6, 0.0, 0.8), Vec3::Z).unwrap();
+    /// let mirror = Vec3::new(-0.6, 0.0, 0.8);
+    /// // At the mirror direction: ½ · cos θ/π + ½ · (n+1)/(2π).
+    /// let expected = 0.5 * 0.8 / core::f32::consts::PI + 0.5 * 11.0 / core::f32::consts::TAU;
+    /// assert!((at.pdf(mirror, Selection::Reflectance) - expected).abs() < 1e-5);
+    /// assert_eq!(at.pdf(-mirror, Selection::Reflectance), 0.0);
+    /// # Ok::<(), vzorek::Error>(())
+    /// ```
+    #[inline]
+    pub fn pdf(&self, wi: Vec3, selection: Selection) -> f32 {
+        match self.brdf.densities(&self.shading, wi) {
+            Some(d) => self.brdf.combined_pdf(&d, selection),
+            None => 0.0,
+        }
+    }
+
+    /// The directional albedo `∫ f_r(ω_o, ω_i) cos θ_i dω_i = ρ_d + ρ_s G(n, θ_o)`, with the
+    /// lobe's clipped albedo `G` from the deterministic quadrature of
+    /// [`glossy_albedo`](super::glossy_albedo) (≤ 1, equal to 1 at normal incidence).
+    #[inline]
+    pub fn albedo(&self) -> Vec3 {
+        self.brdf.diffuse
+            + self.brdf.specular * glossy_albedo(self.brdf.exponent, self.shading.cos_o)
+    }
+
+    /// One component's BRDF term: `ρ_d/π` or `ρ_s (n+2)/(2π) cosⁿ α`, 0 where
+    /// [`PhongAt::eval`] is 0. The two sum to `eval`.
+    #[inline]
+    pub fn eval_component(&self, component: Component, wi: Vec3) -> Vec3 {
+        match self.brdf.densities(&self.shading, wi) {
+            Some(d) => match component {
+                Component::Diffuse => self.brdf.diffuse_value(),
+                Component::Glossy => self.brdf.glossy_value(d.glossy_pdf),
+            },
+            None => Vec3::ZERO,
+        }
+    }
+
+    /// One component's sampling density at `wi`: `cos θ_i/π` or `(n+1)/(2π) cosⁿ α`, 0 below
+    /// the surface (where its sampler's directions are dropped).
+    #[inline]
+    pub fn pdf_component(&self, component: Component, wi: Vec3) -> f32 {
+        match self.brdf.densities(&self.shading, wi) {
+            Some(d) => match component {
+                Component::Diffuse => d.diffuse_pdf,
+                Component::Glossy => d.glossy_pdf,
+            },
+            None => 0.0,
+        }
+    }
+
+    /// A direction from one component's sampler: the cosine-weighted hemisphere around `n`
+    /// or the Phong lobe around `ω_r` ([`crate::warp::around`]). `None` when the glossy
+    /// direction falls under the tangent plane. For callers who compose their own selection
+    /// (the tests use it for the variants of the lecture notes).
+    #[inline]
+    pub fn sample_component(&self, component: Component, u: Vec2) -> Option<Vec3> {
+        self.brdf.draw(component, &self.shading, u).map(|d| d.wi)
+    }
+
+    /// The shading geometry, for the selection strategies.
+    #[inline]
+    pub(super) fn shading(&self) -> &Shading {
+        &self.shading
     }
 }
 

@@ -250,6 +250,7 @@ impl RoughConductorAt {
         (pdf > 0.0 && cos_theta > 0.0).then_some(BrdfSample {
             wi,
             pdf,
+            pdf_is_density: true,
             value,
             cos_theta,
             component: Component::Glossy,
