@@ -106,6 +106,10 @@ pub mod warp;
 
 pub use error::Error;
 pub use fixed::ONE_MINUS_EPSILON;
+/// The `glam` the crate's types come from (`Vec2`, `Vec3`, `UVec2`, …), version 0.34: a
+/// renderer on another glam version sees the mismatch as a type error at the first call, and
+/// can name these types as `vzorek::glam::Vec3`.
+pub use glam;
 
 /// The README's code blocks, compiled and run as doctests.
 #[cfg(doctest)]

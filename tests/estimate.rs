@@ -438,3 +438,34 @@ fn estimated_optimal_coefficient_is_biased_by_order_one_over_n() {
         "bias {bias_8} → {bias_32}: ×{shrink}"
     );
 }
+
+/// `RunningStats3` is three `RunningStats` fed the widened channels: equal bit for bit, also
+/// after merging partial results.
+#[test]
+fn running_stats3_is_running_stats_per_channel() {
+    use glam::Vec3;
+    use vzorek::estimate::RunningStats3;
+    let mut rng = vzorek::rng::Pcg32::new(22, 3);
+    let samples: Vec<Vec3> = (0..1000)
+        .map(|_| Vec3::new(rng.next_f32(), 10.0 * rng.next_f32(), -rng.next_f32()))
+        .collect();
+    let all: RunningStats3 = samples.iter().copied().collect();
+    let (head, tail) = samples.split_at(337);
+    let merged = head
+        .iter()
+        .copied()
+        .collect::<RunningStats3>()
+        .merge(&tail.iter().copied().collect());
+    for c in 0..3 {
+        let single: vzorek::estimate::RunningStats =
+            samples.iter().map(|v| f64::from(v[c])).collect();
+        assert_eq!(all.channel(c), single);
+        assert_eq!(all.mean()[c], single.mean());
+        assert_eq!(all.variance()[c], single.variance());
+        assert_eq!(all.standard_error()[c], single.standard_error());
+        assert_eq!(all.estimates()[c], single.estimate());
+        assert!((merged.mean()[c] - single.mean()).abs() < 1e-12);
+        assert!((merged.variance()[c] - single.variance()).abs() < 1e-9);
+    }
+    assert_eq!((all.count(), merged.count()), (1000, 1000));
+}

@@ -1,4 +1,7 @@
-//! Running mean and variance (Welford), and the plain Monte Carlo estimate built on them.
+//! Running mean and variance (Welford), one channel or three, and the plain Monte Carlo
+//! estimate built on them.
+
+use glam::Vec3;
 
 /// Streaming mean and variance of a sequence of `f64` values, by Welford's update
 /// (B. P. Welford, *Technometrics* 4(3), 1962):
@@ -6,7 +9,8 @@
 /// `n ← n + 1`, `δ = x − m`, `m ← m + δ / n`, `M₂ ← M₂ + δ · (x − m)`,
 ///
 /// so the sample variance is `M₂ / (n − 1)` without the cancellation of `Σx² − (Σx)²/n`.
-/// Two partial results combine exactly with [`RunningStats::merge`] (Chan, Golub and
+/// Values are `f64` (widen an `f32` sample with `f64::from`; see the module's "f32 and f64");
+/// for RGB use [`RunningStats3`]. Two partial results combine exactly with [`RunningStats::merge`] (Chan, Golub and
 /// LeVeque, 1979), so a render split across threads or machines can pool its statistics.
 ///
 /// ```
@@ -147,6 +151,113 @@ impl Extend<f64> for RunningStats {
 impl FromIterator<f64> for RunningStats {
     fn from_iter<I: IntoIterator<Item = f64>>(values: I) -> RunningStats {
         let mut stats = RunningStats::new();
+        stats.extend(values);
+        stats
+    }
+}
+
+/// [`RunningStats`] per colour channel: streaming mean and variance of RGB samples, pushed as
+/// the renderer's `Vec3` (each channel widened to `f64` exactly) or as `[f64; 3]`; results are
+/// `[f64; 3]` (red, green, blue). Every channel sees the same samples, so there is one count.
+///
+/// ```
+/// use glam::Vec3;
+/// use vzorek::estimate::RunningStats3;
+/// let mut pixel = RunningStats3::new();
+/// for rgb in [Vec3::new(1.0, 0.0, 2.0), Vec3::new(3.0, 0.0, 2.0)] {
+///     pixel.push(rgb);
+/// }
+/// assert_eq!(pixel.count(), 2);
+/// assert_eq!(pixel.mean(), [2.0, 0.0, 2.0]);
+/// assert_eq!(pixel.variance(), [2.0, 0.0, 0.0]);
+/// assert_eq!(pixel.channel(0).mean(), 2.0);
+/// let halves: RunningStats3 = [Vec3::ONE, Vec3::ZERO].into_iter().collect();
+/// assert_eq!(pixel.merge(&halves).count(), 4);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RunningStats3 {
+    channels: [RunningStats; 3],
+}
+
+impl RunningStats3 {
+    /// No values yet.
+    pub const fn new() -> RunningStats3 {
+        RunningStats3 {
+            channels: [RunningStats::new(); 3],
+        }
+    }
+
+    /// Adds one RGB sample, each channel widened to `f64` (exactly) and pushed with Welford's
+    /// update. Non-finite channels are added as they are, as in [`RunningStats::push`].
+    #[inline]
+    pub fn push(&mut self, rgb: Vec3) {
+        self.push_f64(rgb.to_array().map(f64::from));
+    }
+
+    /// Adds one RGB sample already in `f64`.
+    #[inline]
+    pub fn push_f64(&mut self, rgb: [f64; 3]) {
+        for (stats, x) in self.channels.iter_mut().zip(rgb) {
+            stats.push(x);
+        }
+    }
+
+    /// Both sequences together, channel by channel ([`RunningStats::merge`]).
+    pub fn merge(&self, other: &RunningStats3) -> RunningStats3 {
+        let [r, g, b] = &self.channels;
+        let [or, og, ob] = &other.channels;
+        RunningStats3 {
+            channels: [r.merge(or), g.merge(og), b.merge(ob)],
+        }
+    }
+
+    /// The statistics of channel `index` (0 = red, 1 = green, 2 = blue; larger indices are
+    /// clamped to 2).
+    pub fn channel(&self, index: usize) -> RunningStats {
+        self.channels[index.min(2)]
+    }
+
+    /// How many samples were pushed.
+    pub const fn count(&self) -> u64 {
+        self.channels[0].count()
+    }
+
+    fn map(&self, f: impl Fn(&RunningStats) -> f64) -> [f64; 3] {
+        self.channels.map(|c| f(&c))
+    }
+
+    /// The mean per channel (0 before any sample).
+    pub fn mean(&self) -> [f64; 3] {
+        self.map(RunningStats::mean)
+    }
+
+    /// The unbiased sample variance per channel; 0 for fewer than two samples.
+    pub fn variance(&self) -> [f64; 3] {
+        self.map(RunningStats::variance)
+    }
+
+    /// The standard error of the mean per channel, `√(variance / n)`.
+    pub fn standard_error(&self) -> [f64; 3] {
+        self.map(RunningStats::standard_error)
+    }
+
+    /// The three channels' [`Estimate`]s.
+    pub fn estimates(&self) -> [Estimate; 3] {
+        self.channels.map(|c| c.estimate())
+    }
+}
+
+impl Extend<Vec3> for RunningStats3 {
+    fn extend<I: IntoIterator<Item = Vec3>>(&mut self, values: I) {
+        for rgb in values {
+            self.push(rgb);
+        }
+    }
+}
+
+impl FromIterator<Vec3> for RunningStats3 {
+    fn from_iter<I: IntoIterator<Item = Vec3>>(values: I) -> RunningStats3 {
+        let mut stats = RunningStats3::new();
         stats.extend(values);
         stats
     }

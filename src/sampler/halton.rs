@@ -36,6 +36,10 @@ const MAX_TILE_RESOLUTION: u32 = 128;
 
 /// The pixel-indexed global Halton sampler: [`Stream`] over [`HaltonPattern`].
 ///
+/// `Halton::new(spp, seed)` lays one Halton sequence over tiles of `2⁷ × 3⁵ = 128 × 243`
+/// pixels ([`Halton::tile`]), repeated across the image; [`Halton::with_resolution`] takes the
+/// smallest tile covering a smaller image.
+///
 /// ```
 /// use vzorek::sampler::{Halton, Sampler};
 /// let mut s = Halton::new(64, 0).unwrap();
@@ -281,7 +285,9 @@ fn modular_inverse(a: u64, m: u64) -> u32 {
 impl SamplePattern for HaltonPattern {
     type Key = HaltonKey;
 
-    /// The pattern for images of up to 128 × 128 pixels per tile.
+    /// The pattern of [`Halton::with_resolution`] at resolution 128 × 128: its tile is
+    /// `2⁷ × 3⁵ = 128 × 243` pixels (243 is the smallest power of 3 ≥ 128), repeated over
+    /// the image. [`Halton::tile`] returns it.
     fn new(samples_per_pixel: u32, seed: u64) -> Result<HaltonPattern, Error> {
         HaltonPattern::with_resolution(samples_per_pixel, seed, UVec2::splat(MAX_TILE_RESOLUTION))
     }
