@@ -25,11 +25,12 @@
 
 use crate::geometry::Ray;
 use crate::lights::{LightSampling, direction_pdf, sample_point};
-use crate::material::Material;
+use crate::material::Bsdf;
 use crate::world::World;
 use glam::{Vec2, Vec3};
 use vzorek::brdf::Selection;
 use vzorek::estimate::power_heuristic;
+use vzorek::frame::face_forward;
 use vzorek::sampler::Sampler;
 
 /// Path-length and material settings.
@@ -96,14 +97,16 @@ pub fn trace_path<S: Sampler>(
         if depth >= settings.max_depth {
             break;
         }
-        let n = if cos_out > 0.0 { geometric } else { -geometric };
         let wo = -ray.direction;
+        let n = face_forward(geometric, wo);
         let origin = point + n * epsilon * (1.0 + point.abs().max_element());
-        let material = &world.materials[prim.material as usize];
+        // Bound once per vertex: every value and density below takes only `wi`.
+        let Some(bsdf) = world.materials[prim.material as usize].at(wo, n) else {
+            break;
+        };
         let shading = Shading {
-            material,
+            bsdf,
             origin,
-            wo,
             n,
             selection: settings.selection,
             light_sampling: settings.light_sampling,
@@ -119,8 +122,7 @@ pub fn trace_path<S: Sampler>(
         let u_roulette = sampler.next_1d();
         radiance += throughput * direct_light(world, &shading, u_light, u_point);
 
-        let Some(scattered) = material.sample(wo, n, u_select, u_direction, settings.selection)
-        else {
+        let Some(scattered) = bsdf.sample(u_select, u_direction, settings.selection) else {
             break;
         };
         let cos_in = scattered.wi.dot(n);
@@ -147,11 +149,11 @@ pub fn trace_path<S: Sampler>(
 }
 
 /// What next-event estimation needs to know about the shading point.
-pub(crate) struct Shading<'a> {
-    pub(crate) material: &'a Material,
+pub(crate) struct Shading {
+    /// The material bound at the point.
+    pub(crate) bsdf: Bsdf,
     /// The offset point rays leave from.
     pub(crate) origin: Vec3,
-    pub(crate) wo: Vec3,
     /// The normal on `wo`'s side.
     pub(crate) n: Vec3,
     pub(crate) selection: Selection,
@@ -227,8 +229,8 @@ fn direct_light(world: &World, at: &Shading, u_light: u32, u_point: Vec2) -> Vec
     {
         return Vec3::ZERO;
     }
-    let f = at.material.eval(at.wo, ls.wi, at.n);
-    let weight = power_heuristic(ls.pdf, at.material.pdf(at.wo, ls.wi, at.n, at.selection));
+    let f = at.bsdf.eval(ls.wi);
+    let weight = power_heuristic(ls.pdf, at.bsdf.pdf(ls.wi, at.selection));
     f * ls.radiance * (cos_in * weight / ls.pdf)
 }
 

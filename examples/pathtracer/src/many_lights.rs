@@ -126,7 +126,7 @@ fn target(at: &Shading, c: &Candidate) -> f32 {
     if cos_in <= 0.0 {
         return 0.0;
     }
-    luminance(at.material.eval(at.wo, c.wi, at.n) * c.radiance) * cos_in
+    luminance(at.bsdf.eval(c.wi) * c.radiance) * cos_in
 }
 
 /// The `m`-th of `total` candidate samples: `(u + m/M) mod 1` for the light choice and
@@ -226,6 +226,6 @@ pub(crate) fn direct_light_ris(
         return Vec3::ZERO;
     }
     let light_pdf = area_light_pdf(world, y.light, y.distance, y.cos_light);
-    let mis = power_heuristic(light_pdf, at.material.pdf(at.wo, y.wi, at.n, at.selection));
-    at.material.eval(at.wo, y.wi, at.n) * y.radiance * (cos_in * w * mis / (1.0 - p_env))
+    let mis = power_heuristic(light_pdf, at.bsdf.pdf(y.wi, at.selection));
+    at.bsdf.eval(y.wi) * y.radiance * (cos_in * w * mis / (1.0 - p_env))
 }

@@ -1,29 +1,38 @@
-//! Materials: Lambertian diffuse (cosine-weighted hemisphere sampling through vzorek's warps and
-//! frames), the physically plausible Phong BRDF of `vzorek::brdf::Phong`, whose component
-//! selection strategy is chosen on the command line, and the GGX rough conductor of
-//! `vzorek::brdf::RoughConductor` (bound to the shading point with `at`, sampled by its bounded
-//! visible normals).
+//! Materials: the Lambertian diffuse BRDF of `vzorek::brdf::Lambertian`, the physically
+//! plausible Phong BRDF of `vzorek::brdf::Phong`, whose component selection strategy is chosen
+//! on the command line, and the GGX rough conductor of `vzorek::brdf::RoughConductor` (sampled
+//! by its bounded visible normals). Each is bound to the shading point once per vertex
+//! ([`Material::at`], the library's `at(wo, n)`), and the integrator asks the bound [`Bsdf`]
+//! for values, densities and samples.
 //!
 //! Surfaces reflect on both sides: the shading normal passed in is the geometric normal turned
-//! toward `wo`.
+//! toward `wo` (`vzorek::frame::face_forward`).
 
 use glam::{Vec2, Vec3};
-use vzorek::brdf::{Fresnel, Phong, RoughConductor, Selection};
-use vzorek::frame::Frame;
-use vzorek::warp::{pdf_cosine_hemisphere, sample_cosine_hemisphere};
+use vzorek::brdf::{
+    Fresnel, Lambertian, LambertianAt, Phong, PhongAt, RoughConductor, RoughConductorAt, Selection,
+};
 
 /// A surface's reflectance model.
 #[derive(Debug, Clone, Copy)]
 pub enum Material {
-    /// f = albedo / π.
-    Diffuse {
-        /// ρ per channel.
-        albedo: Vec3,
-    },
+    /// vzorek's Lambertian, f = ρ / π.
+    Diffuse(Lambertian),
     /// vzorek's Phong.
     Phong(Phong),
     /// vzorek's GGX rough conductor.
     RoughConductor(RoughConductor),
+}
+
+/// A [`Material`] bound to a shading point (`wo` and the normal): the library's `…At` values.
+#[derive(Debug, Clone, Copy)]
+pub enum Bsdf {
+    /// A bound Lambertian.
+    Diffuse(LambertianAt),
+    /// A bound Phong.
+    Phong(PhongAt),
+    /// A bound rough conductor.
+    RoughConductor(RoughConductorAt),
 }
 
 /// A sampled direction.
@@ -31,17 +40,17 @@ pub enum Material {
 pub struct Scattered {
     /// Unit direction away from the surface.
     pub wi: Vec3,
-    /// Density of having sampled `wi` (per steradian), as the material's `pdf` returns it.
+    /// What the throughput divides by (per steradian), as the library's `BrdfSample::pdf`.
     pub pdf: f32,
     /// The BRDF value f(wo, wi) (not multiplied by the cosine).
     pub value: Vec3,
-    /// The path-throughput factor `value · cos θ / pdf`, taken as `vzorek`'s
-    /// `BrdfSample::weight` does ((value · cos) / pdf, 0 for a pdf that is not positive), so
-    /// a subnormal pdf cannot make a zero channel 0 · ∞ = NaN.
+    /// The path-throughput factor `value · cos θ / pdf`, the library's `BrdfSample::weight`
+    /// ((value · cos) / pdf, 0 for a pdf that is not positive), so a subnormal pdf cannot make
+    /// a zero channel 0 · ∞ = NaN.
     pub weight: Vec3,
-    /// The density to use in MIS weights: [`Material::pdf`] of `wi`. It equals `pdf` except
-    /// under `Selection::Value`, whose per-sample `pdf` is a resampling weight, not a density
-    /// (see `vzorek::brdf::Selection::Value`).
+    /// The density to use in MIS weights: the sample's pdf when it is one
+    /// (`BrdfSample::density`), else [`Bsdf::pdf`] of `wi` (under `Selection::Value`, whose
+    /// per-sample `pdf` is a resampling weight, not a density).
     pub mis_pdf: f32,
 }
 
@@ -101,92 +110,54 @@ pub fn rough_conductor_from_desc(
 }
 
 impl Material {
-    /// Samples `wi` given `wo` and the shading normal `n` (both unit, same side).
+    /// The material bound at a shading point: `wo` and the shading normal `n` (both unit,
+    /// same side). `None` when `wo` is not above the surface (nothing is reflected).
     #[inline]
-    pub fn sample(
-        &self,
-        wo: Vec3,
-        n: Vec3,
-        u_select: f32,
-        u: Vec2,
-        selection: Selection,
-    ) -> Option<Scattered> {
+    pub fn at(&self, wo: Vec3, n: Vec3) -> Option<Bsdf> {
         match self {
-            Material::Diffuse { albedo } => {
-                let local = sample_cosine_hemisphere(u);
-                let pdf = pdf_cosine_hemisphere(local);
-                if pdf <= 0.0 {
-                    return None;
-                }
-                let wi = Frame::from_normal(n).to_world(local);
-                let value = *albedo * std::f32::consts::FRAC_1_PI;
-                Some(Scattered {
-                    wi,
-                    pdf,
-                    value,
-                    weight: value * local.z / pdf,
-                    mis_pdf: pdf,
-                })
-            }
-            Material::Phong(phong) => {
-                let s = phong.sample(wo, n, u_select, u, selection)?;
-                let mis_pdf = match selection {
-                    Selection::Value => phong.pdf(wo, s.wi, n, selection),
-                    _ => s.pdf,
-                };
-                Some(Scattered {
-                    wi: s.wi,
-                    pdf: s.pdf,
-                    value: s.value,
-                    weight: s.weight(),
-                    mis_pdf,
-                })
-            }
-            Material::RoughConductor(conductor) => {
-                let s = conductor.at(wo, n)?.sample(u)?;
-                Some(Scattered {
-                    wi: s.wi,
-                    pdf: s.pdf,
-                    value: s.value,
-                    weight: s.weight(),
-                    mis_pdf: s.pdf,
-                })
-            }
+            Material::Diffuse(lambertian) => lambertian.at(wo, n).map(Bsdf::Diffuse),
+            Material::Phong(phong) => phong.at(wo, n).map(Bsdf::Phong),
+            Material::RoughConductor(conductor) => conductor.at(wo, n).map(Bsdf::RoughConductor),
         }
+    }
+}
+
+impl Bsdf {
+    /// Samples `wi`; `u_select` and `selection` matter only for Phong.
+    #[inline]
+    pub fn sample(&self, u_select: f32, u: Vec2, selection: Selection) -> Option<Scattered> {
+        let s = match self {
+            Bsdf::Diffuse(at) => at.sample(u)?,
+            Bsdf::Phong(at) => at.sample(u_select, u, selection)?,
+            Bsdf::RoughConductor(at) => at.sample(u)?,
+        };
+        Some(Scattered {
+            wi: s.wi,
+            pdf: s.pdf,
+            value: s.value,
+            weight: s.weight(),
+            mis_pdf: s.density().unwrap_or_else(|| self.pdf(s.wi, selection)),
+        })
     }
 
     /// f(wo, wi).
     #[inline]
-    pub fn eval(&self, wo: Vec3, wi: Vec3, n: Vec3) -> Vec3 {
+    pub fn eval(&self, wi: Vec3) -> Vec3 {
         match self {
-            Material::Diffuse { albedo } => {
-                if wi.dot(n) > 0.0 {
-                    *albedo * std::f32::consts::FRAC_1_PI
-                } else {
-                    Vec3::ZERO
-                }
-            }
-            Material::Phong(phong) => phong.eval(wo, wi, n),
-            Material::RoughConductor(conductor) => {
-                conductor.at(wo, n).map_or(Vec3::ZERO, |at| at.eval(wi))
-            }
+            Bsdf::Diffuse(at) => at.eval(wi),
+            Bsdf::Phong(at) => at.eval(wi),
+            Bsdf::RoughConductor(at) => at.eval(wi),
         }
     }
 
-    /// The density with which [`Material::sample`] produces `wi`.
+    /// The density with which [`Bsdf::sample`] produces `wi` (for `Selection::Value`, the
+    /// library's deterministic MIS stand-in).
     #[inline]
-    pub fn pdf(&self, wo: Vec3, wi: Vec3, n: Vec3, selection: Selection) -> f32 {
+    pub fn pdf(&self, wi: Vec3, selection: Selection) -> f32 {
         match self {
-            Material::Diffuse { .. } => {
-                let cos = wi.dot(n);
-                if cos > 0.0 {
-                    cos * std::f32::consts::FRAC_1_PI
-                } else {
-                    0.0
-                }
-            }
-            Material::Phong(phong) => phong.pdf(wo, wi, n, selection),
-            Material::RoughConductor(conductor) => conductor.at(wo, n).map_or(0.0, |at| at.pdf(wi)),
+            Bsdf::Diffuse(at) => at.pdf(wi),
+            Bsdf::Phong(at) => at.pdf(wi, selection),
+            Bsdf::RoughConductor(at) => at.pdf(wi),
         }
     }
 }
@@ -203,9 +174,9 @@ mod tests {
         let phong = Phong::new(Vec3::new(1e-40, 0.0, 0.0), Vec3::ZERO, 1.0).unwrap();
         let material = Material::Phong(phong);
         let s = material
+            .at(Vec3::Z, Vec3::Z)
+            .unwrap()
             .sample(
-                Vec3::Z,
-                Vec3::Z,
                 0.0,
                 Vec2::new(0.3, 0.6),
                 Selection::ReflectanceWithAbsorption,
@@ -220,17 +191,11 @@ mod tests {
             s.weight
         );
         // The Lambertian path has the same form: exactly the albedo.
-        let diffuse = Material::Diffuse {
-            albedo: Vec3::new(0.5, 0.0, 0.25),
-        };
+        let diffuse = Material::Diffuse(Lambertian::new(Vec3::new(0.5, 0.0, 0.25)).unwrap());
         let s = diffuse
-            .sample(
-                Vec3::Z,
-                Vec3::Z,
-                0.0,
-                Vec2::new(0.3, 0.6),
-                Selection::Reflectance,
-            )
+            .at(Vec3::Z, Vec3::Z)
+            .unwrap()
+            .sample(0.0, Vec2::new(0.3, 0.6), Selection::Reflectance)
             .unwrap();
         assert!((s.weight - Vec3::new(0.5, 0.0, 0.25)).abs().max_element() < 1e-6);
     }

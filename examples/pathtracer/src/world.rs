@@ -13,6 +13,7 @@ use crate::scene::{EnvironmentDesc, MaterialDesc, SceneDesc, SceneError, ShapeKi
 use glam::{Mat4, Vec3};
 use std::collections::BTreeMap;
 use std::path::Path;
+use vzorek::brdf::Lambertian;
 use vzorek::distribution::Discrete1D;
 
 /// Linear-RGB luminance (Rec. 709 weights).
@@ -205,9 +206,9 @@ impl World {
 
 fn material_of(desc: &MaterialDesc) -> Result<Material, String> {
     match desc {
-        MaterialDesc::Diffuse { reflectance } => Ok(Material::Diffuse {
-            albedo: Vec3::from_array(*reflectance),
-        }),
+        MaterialDesc::Diffuse { reflectance } => Lambertian::new(Vec3::from_array(*reflectance))
+            .map(Material::Diffuse)
+            .map_err(|e| e.to_string()),
         MaterialDesc::Phong {
             diffuse,
             specular,
