@@ -63,7 +63,7 @@ fn name(selection: LightSelection) -> String {
 }
 
 /// Two images side by side with a 4-pixel white gutter and a label strip above each.
-fn side_by_side(left: &RgbImage, right: &RgbImage, labels: [&str; 2]) -> RgbImage {
+fn side_by_side(left: &RgbImage, right: &RgbImage, labels: [&str; 2]) -> Result<RgbImage, String> {
     let (w, h, gutter, strip) = (left.width, left.height, 4u32, 11u32);
     let width = 2 * w + gutter;
     let height = h + strip;
@@ -76,25 +76,17 @@ fn side_by_side(left: &RgbImage, right: &RgbImage, labels: [&str; 2]) -> RgbImag
                     image.pixels[(y * w + x) as usize];
             }
         }
-        for (i, c) in labels[k].chars().enumerate() {
-            let glyph = pathtracer::font::glyph(c);
-            for (gy, row) in glyph.iter().enumerate() {
-                for (gx, ink) in row.chars().enumerate() {
-                    if ink == '#' {
-                        let (x, y) = (x0 + 2 + 6 * i as u32 + gx as u32, 2 + gy as u32);
-                        if x < x0 + w {
-                            pixels[(y * width + x) as usize] = Vec3::ZERO;
-                        }
-                    }
-                }
-            }
+        let ink = pathtracer::report::plot::text_coverage(w, strip, (2, 0), labels[k], strip)?;
+        for (i, coverage) in ink.iter().enumerate() {
+            let (x, y) = (x0 + i as u32 % w, i as u32 / w);
+            pixels[(y * width + x) as usize] *= 1.0 - coverage;
         }
     }
-    RgbImage {
+    Ok(RgbImage {
         width,
         height,
         pixels,
-    }
+    })
 }
 
 fn main() -> Result<(), String> {
@@ -217,7 +209,7 @@ fn main() -> Result<(), String> {
         format!("POWER CDF, {} SPP", power.spp),
         format!("RIS M=8, {} SPP", ris.spp),
     ];
-    let picture = side_by_side(&power.image, &ris.image, [&labels[0], &labels[1]]);
+    let picture = side_by_side(&power.image, &ris.image, [&labels[0], &labels[1]])?;
     let out = scenes_dir().join("../docs/many-lights.png");
     write_image(&out, &picture)?;
     println!(

@@ -5,14 +5,12 @@
 //! triangle, sphere), the frames, the discrete light distribution, the environment map's
 //! distribution, the Phong BRDF and the power heuristic. This crate adds the renderer around
 //! them: scene files ([`scene`]), geometry and a BVH ([`geometry`], [`bvh`]), the camera
-//! ([`camera`]), the integrator ([`integrator`]), tiling ([`mod@render`]) and image files
-//! ([`image_io`]).
+//! ([`camera`]), the integrator ([`integrator`]), tiling ([`mod@render`]), image files
+//! ([`image_io`]) and the convergence report with its plots ([`report`]).
 
 pub mod bvh;
 pub mod camera;
 pub mod env;
-pub mod error_spectrum;
-pub mod font;
 pub mod geometry;
 pub mod image_io;
 pub mod integrator;
@@ -20,11 +18,11 @@ pub mod lights;
 pub mod many_lights;
 pub mod material;
 pub mod packet;
-pub mod plot;
 pub mod render;
 pub mod report;
 pub mod scene;
 pub mod sky;
+pub mod validate;
 pub mod world;
 
 use std::path::Path;
@@ -41,16 +39,24 @@ pub struct Job {
     pub integrator: scene::IntegratorDesc,
 }
 
-/// Loads `path` and builds its world; `width`/`height` override the file's resolution.
+/// Loads `path` and builds its world; `width`/`height` override the file's resolution (within
+/// the bounds of [`validate::image_size`]).
 pub fn load_job(
     path: &Path,
     width: Option<u32>,
     height: Option<u32>,
 ) -> Result<Job, scene::SceneError> {
     let desc = scene::load_scene(path)?;
-    let world = world::World::build(&desc, path)?;
     let width = width.unwrap_or(desc.camera.width);
     let height = height.unwrap_or(desc.camera.height);
+    validate::image_size("camera (with --width/--height)", width, height).map_err(
+        |(location, message)| scene::SceneError::Invalid {
+            path: path.to_owned(),
+            location,
+            message,
+        },
+    )?;
+    let world = world::World::build(&desc, path)?;
     let camera = camera::Camera::new(&desc.camera, width, height);
     Ok(Job {
         world,

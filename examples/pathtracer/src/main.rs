@@ -86,7 +86,7 @@ struct Cli {
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Longest path in vertices after the camera (overrides the scene's; 1 = emitters only).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
     max_depth: Option<u32>,
     /// Image width (overrides the scene's).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..16385))]

@@ -9,8 +9,14 @@
 //! * `camera`: `to_world` (row-major 4×4; points are column vectors), `fov_degrees`,
 //!   `fov_axis` (`"smaller"`, the default, `"x"` or `"y"`), `width`, `height`. A pinhole at
 //!   the local origin looking along local +z, local +y up, local +x toward the image's left.
+//!   `to_world` must be affine (last row `0 0 0 1`) and a similarity (a rotation, possibly
+//!   mirrored, times a uniform scale, plus a translation): a singular, sheared or
+//!   non-uniformly scaled matrix is an error, not a black or distorted image. Each side is at
+//!   most 16 384 pixels and the image at most 2²⁵ pixels (8192 × 4096; the film takes 12 bytes
+//!   a pixel, 384 MiB), also when `--width`/`--height` override the file's size
+//!   ([`crate::validate`]).
 //! * `integrator`: `max_depth` (longest path in vertices counted from the camera, as in
-//!   Mitsuba: 1 = emitters seen directly, 2 = plus direct light, …) and optional `rr_depth`
+//!   Mitsuba: 1 = emitters seen directly, 2 = plus direct light, …; at most 1024) and optional `rr_depth`
 //!   (the vertex from which Russian roulette may end a path; default 5, as in Mitsuba).
 //! * `materials`: a map from name to
 //!   * `{"type": "diffuse", "reflectance": [r, g, b]}`, or
@@ -44,7 +50,8 @@
 //!   * `{"type": "sky", "width": 512, "height": 256, "sun_direction": [x, y, z],
 //!     "sun_angular_radius_degrees": 1.5, "sun_radiance": [r, g, b], "zenith": [r, g, b],
 //!     "horizon": [r, g, b], "ground": [r, g, b]}`: the procedural HDR sky with a small bright
-//!     sun that the crate generates itself (see `sky.rs`; `--generate-sky` writes it to a file).
+//!     sun that the crate generates itself (see `sky.rs`; `--generate-sky` writes it to a file);
+//!     at most 4096 × 2048 texels.
 //!
 //! Every number must be finite: JSON has no NaN, but `1e39` overflows an `f32` to infinity and
 //! is reported with its path, e.g. `shapes[2].emission[0] is not finite (inf)`.
@@ -54,10 +61,10 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-/// A row-major 4×4 matrix as written in the file.
-pub type Matrix = [[f32; 4]; 4];
-/// An RGB triple as written in the file.
-pub type Rgb = [f32; 3];
+use crate::validate::{
+    MAX_DEPTH, Problem, finite, finite_matrix, image_size, non_negative_rgb, similarity, unit_rgb,
+};
+pub use crate::validate::{Matrix, Rgb};
 
 /// The whole file.
 #[derive(Debug, Clone, Deserialize)]
@@ -355,12 +362,14 @@ fn strip_position(message: &str) -> String {
     }
 }
 
-type Problem = (String, String);
-
 fn validate(scene: &SceneDesc) -> Result<(), Problem> {
     validate_camera(&scene.camera)?;
-    if scene.integrator.max_depth == 0 {
-        return Err(("integrator.max_depth".into(), "must be at least 1".into()));
+    let depth = scene.integrator.max_depth;
+    if !(1..=MAX_DEPTH).contains(&depth) {
+        return Err((
+            "integrator.max_depth".into(),
+            format!("{depth} is not in 1..={MAX_DEPTH}"),
+        ));
     }
     for (name, material) in &scene.materials {
         validate_material(&format!("materials.{name}"), material)?;
@@ -381,7 +390,7 @@ fn validate(scene: &SceneDesc) -> Result<(), Problem> {
 }
 
 fn validate_camera(camera: &CameraDesc) -> Result<(), Problem> {
-    finite_matrix("camera.to_world", &camera.to_world)?;
+    similarity("camera.to_world", &camera.to_world)?;
     finite("camera.fov_degrees", camera.fov_degrees)?;
     if !(camera.fov_degrees > 0.0 && camera.fov_degrees < 180.0) {
         return Err((
@@ -389,13 +398,7 @@ fn validate_camera(camera: &CameraDesc) -> Result<(), Problem> {
             format!("{} is not in (0, 180)", camera.fov_degrees),
         ));
     }
-    if camera.width == 0 || camera.height == 0 {
-        return Err((
-            "camera".into(),
-            "width and height must be at least 1".into(),
-        ));
-    }
-    Ok(())
+    image_size("camera", camera.width, camera.height)
 }
 
 fn validate_material(at: &str, material: &MaterialDesc) -> Result<(), Problem> {
@@ -479,52 +482,4 @@ fn validate_environment(env: &EnvironmentDesc) -> Result<(), Problem> {
         }
         EnvironmentDesc::Sky(params) => params.validate(),
     }
-}
-
-/// `Err` naming `at` if `value` is NaN or infinite.
-pub fn finite(at: &str, value: f32) -> Result<(), Problem> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err((
-            at.to_owned(),
-            format!(
-                "{value} is not finite (an f32 holds at most {:e})",
-                f32::MAX
-            ),
-        ))
-    }
-}
-
-fn finite_matrix(at: &str, m: &Matrix) -> Result<(), Problem> {
-    for (r, row) in m.iter().enumerate() {
-        for (c, v) in row.iter().enumerate() {
-            finite(&format!("{at}[{r}][{c}]"), *v)?;
-        }
-    }
-    Ok(())
-}
-
-/// Every channel finite and ≥ 0.
-pub fn non_negative_rgb(at: &str, rgb: &Rgb) -> Result<(), Problem> {
-    for (k, v) in rgb.iter().enumerate() {
-        finite(&format!("{at}[{k}]"), *v)?;
-        if *v < 0.0 {
-            return Err((format!("{at}[{k}]"), format!("{v} is negative")));
-        }
-    }
-    Ok(())
-}
-
-fn unit_rgb(at: &str, rgb: &Rgb) -> Result<(), Problem> {
-    non_negative_rgb(at, rgb)?;
-    for (k, v) in rgb.iter().enumerate() {
-        if *v > 1.0 {
-            return Err((
-                format!("{at}[{k}]"),
-                format!("{v} exceeds 1 (a reflectance)"),
-            ));
-        }
-    }
-    Ok(())
 }

@@ -7,7 +7,7 @@
 //! [`crate::env::texel_direction`]'s.
 
 use crate::image_io::RgbImage;
-use crate::scene::{Rgb, finite, non_negative_rgb};
+use crate::validate::{Rgb, finite, non_negative_rgb};
 use glam::{Vec2, Vec3};
 use serde::Deserialize;
 
@@ -85,11 +85,12 @@ impl SkyParams {
     /// Checks every field; the error names it.
     pub fn validate(&self) -> Result<(), (String, String)> {
         let at = |f: &str| format!("environment.{f}");
-        if self.width < 2 || self.height < 1 || self.width > 16384 || self.height > 8192 {
+        if self.width < 2 || self.height < 1 || self.width > 4096 || self.height > 2048 {
             return Err((
                 at("width"),
                 format!(
-                    "{} × {} is not in 2..16384 × 1..8192",
+                    "{} × {} is not in 2..=4096 × 1..=2048 (at most 8 M texels, 96 MiB, so the \
+                     sky is generated in about a second)",
                     self.width, self.height
                 ),
             ));

@@ -90,3 +90,50 @@ fn phong_that_violates_energy_conservation_is_rejected() {
     assert_ne!(code, 0);
     assert!(stderr.contains("materials.red"), "{stderr}");
 }
+
+/// Issue #22: a 2·10⁹ × 2·10⁹ camera used to hang (still running after 20 s); now it is an
+/// error naming the bound, at once.
+#[test]
+fn huge_camera_is_rejected_with_the_pixel_bound() {
+    let text = cornell_with(
+        "\"width\": 256,\n    \"height\": 256",
+        "\"width\": 2000000000,\n    \"height\": 2000000000",
+    );
+    let started = std::time::Instant::now();
+    let (code, stderr) = run_with_scene(Some(&text), "huge");
+    assert_ne!(code, 0);
+    assert!(
+        stderr.contains("camera") && stderr.contains("exceeds 16384"),
+        "{stderr}"
+    );
+    assert!(started.elapsed().as_secs() < 20, "{:?}", started.elapsed());
+    // 8192 × 8192: each side is allowed, the pixel count is not.
+    let text = cornell_with(
+        "\"width\": 256,\n    \"height\": 256",
+        "\"width\": 8192,\n    \"height\": 8192",
+    );
+    let (code, stderr) = run_with_scene(Some(&text), "many-pixels");
+    assert_ne!(code, 0);
+    assert!(stderr.contains("exceeds 33554432"), "{stderr}");
+}
+
+/// Issue #22: an all-zero `camera.to_world` used to render a black image with exit code 0.
+#[test]
+fn singular_or_sheared_camera_matrix_is_rejected() {
+    let camera = "[-1.0, 0.0, 0.0, 0.0],\n      [0.0, 1.0, 0.0, 0.0],\n      [0.0, 0.0, -1.0, 3.9],\n      [0.0, 0.0, 0.0, 1.0]";
+    let zeros = "[0.0, 0.0, 0.0, 0.0],\n      [0.0, 0.0, 0.0, 0.0],\n      [0.0, 0.0, 0.0, 0.0],\n      [0.0, 0.0, 0.0, 1.0]";
+    let (code, stderr) = run_with_scene(Some(&cornell_with(camera, zeros)), "singular");
+    assert_ne!(code, 0);
+    assert!(
+        stderr.contains("camera.to_world") && stderr.contains("singular"),
+        "{stderr}"
+    );
+    let all_zero = zeros.replace("1.0]", "0.0]");
+    let (code, stderr) = run_with_scene(Some(&cornell_with(camera, &all_zero)), "zero");
+    assert_ne!(code, 0);
+    assert!(stderr.contains("camera.to_world[3]"), "{stderr}");
+    let sheared = camera.replacen("[0.0, 1.0, 0.0, 0.0]", "[0.5, 1.0, 0.0, 0.0]", 1);
+    let (code, stderr) = run_with_scene(Some(&cornell_with(camera, &sheared)), "sheared");
+    assert_ne!(code, 0);
+    assert!(stderr.contains("not a similarity"), "{stderr}");
+}

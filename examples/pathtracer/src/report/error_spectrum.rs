@@ -9,9 +9,9 @@
 //! in rings one frequency bin wide; the figure printed is the fraction of the error energy
 //! (DC excluded) below 1/8 cycle per pixel, which is π/64 ≈ 0.049 for white noise.
 
+use super::plot::{Series, log_log_plot};
 use crate::Job;
 use crate::image_io::{RgbImage, write_png_bytes};
-use crate::plot::{Series, log_log_plot};
 use crate::render::{SamplerKind, render};
 use glam::Vec3;
 use std::path::Path;
@@ -181,11 +181,11 @@ pub fn write_error_spectra(job: &Job, reference: &RgbImage, out: &Path) -> Resul
     let plot = log_log_plot(
         width as u32,
         plot_height,
-        "ERROR POWER SPECTRA, RADIAL MEAN (SOLID 1 SPP, DASHED 4 SPP)",
+        "Error power spectra, radial mean (solid 1 spp, dashed 4 spp)",
         "cycles per pixel",
         "power",
         &series,
-    );
+    )?;
     rgb.extend(plot);
     let height = (tile * COUNTS.len()) as u32 + plot_height;
     write_png_bytes(out, width as u32, height, rgb)?;

@@ -6,11 +6,14 @@
 
 use crate::image_io::{RgbImage, write_image, write_png_bytes};
 use crate::integrator::PathSettings;
-use crate::plot::{Series, log_log_plot};
 use crate::render::{RenderOptions, SamplerKind, render};
 use crate::{Job, load_job, scenes_dir};
+use plot::{Series, log_log_plot};
 use std::path::PathBuf;
 use vzorek::brdf::Selection;
+
+pub mod error_spectrum;
+pub mod plot;
 
 /// What the report renders.
 #[derive(Debug, Clone)]
@@ -183,10 +186,10 @@ pub fn write_report(config: &ReportConfig) -> Result<(), String> {
         dashed: true,
     });
     let title = format!(
-        "CORNELL BOX {size}X{size}: RMSE VS {} SPP REFERENCE",
+        "Cornell box {size}×{size}: RMSE against a {} spp reference",
         config.reference_spp
     );
-    let rgb = log_log_plot(900, 600, &title, "samples per pixel", "RMSE", &series);
+    let rgb = log_log_plot(900, 600, &title, "samples per pixel", "RMSE", &series)?;
     let path = config.out_dir.join("pt-convergence.png");
     write_png_bytes(&path, 900, 600, rgb)?;
     println!("{}: RMSE against the reference", path.display());
@@ -202,7 +205,7 @@ pub fn write_report(config: &ReportConfig) -> Result<(), String> {
         }
         println!(" {:.2} |", slope(row));
     }
-    crate::error_spectrum::write_error_spectra(
+    error_spectrum::write_error_spectra(
         &job,
         &reference.image,
         &config.out_dir.join("pt-error-spectra.png"),
@@ -230,7 +233,7 @@ pub fn write_error_spectra_report(config: &ReportConfig) -> Result<(), String> {
             true,
         ),
     )?;
-    crate::error_spectrum::write_error_spectra(
+    error_spectrum::write_error_spectra(
         &job,
         &reference.image,
         &config.out_dir.join("pt-error-spectra.png"),
