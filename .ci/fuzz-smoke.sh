@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fuzz smoke pass: builds every cargo-fuzz target in fuzz/ and runs each for 15 s (the long
-# run is `fuzz/run.sh 600`, see the README's "Fuzzing" section). Installs cargo-fuzz when
+# run is `fuzz/run.sh 600`, see the README's "Fuzzing" section), then the path tracer's scene
+# target (examples/pathtracer/fuzz) for 15 s from its seed scenes. Installs cargo-fuzz when
 # missing (about 1.5 min from crates.io). A crash fails the script and leaves its input in
 # fuzz/artifacts/<target>/.
 set -euo pipefail
@@ -17,3 +18,20 @@ printf '\n==> fuzz smoke: every target, 15 s each\n'
 start=$SECONDS
 bash fuzz/run.sh --smoke
 echo "fuzz smoke took $((SECONDS - start)) s"
+
+printf '\n==> fuzz smoke: the path tracer scene input (examples/pathtracer/fuzz), 15 s\n'
+start=$SECONDS
+(
+  cd examples/pathtracer/fuzz
+  if rustup run nightly rustc --version >/dev/null 2>&1; then
+    fuzz=(cargo +nightly fuzz)
+  else
+    export RUSTC_BOOTSTRAP=1
+    fuzz=(cargo fuzz)
+  fi
+  mkdir -p corpus/scene
+  nice -n 10 "${fuzz[@]}" run -s none scene "$PWD/corpus/scene" "$PWD/seeds/scene" -- -max_total_time=15 \
+    -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 2>&1 | tail -n 25
+  exit "${PIPESTATUS[0]}"
+)
+echo "path tracer fuzz smoke took $((SECONDS - start)) s (build included)"
