@@ -21,7 +21,9 @@ fn workdir() -> &'static PathBuf {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
         // One render thread: libFuzzer measures one process, and rayon's pool is global.
-        let _ = rayon::ThreadPoolBuilder::new().num_threads(1).build_global();
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build_global();
         let dir = std::env::temp_dir().join(format!("pathtracer-fuzz-{}", std::process::id()));
         std::fs::create_dir_all(&dir).expect("temporary directory");
         dir
@@ -61,7 +63,11 @@ fuzz_target!(|data: &[u8]| {
     let outcome = render(&job.world, &job.camera, &options).expect("1 spp is a valid sampler");
     assert_eq!((outcome.image.width, outcome.image.height), (width, height));
     assert!(
-        outcome.image.pixels.iter().all(|p| p.is_finite() && p.min_element() >= 0.0),
+        outcome
+            .image
+            .pixels
+            .iter()
+            .all(|p| p.is_finite() && p.min_element() >= 0.0),
         "a pixel is negative or not finite"
     );
 });
