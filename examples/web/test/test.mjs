@@ -110,20 +110,23 @@ try {
   }
 
   // The warp panel's χ² (Independent, N = 4096): the r = u disk is rejected, concentric is not.
-  const warp = async (kind) => page.evaluate(async (k) => {
-    for (const [id, v] of [['warp-kind', k], ['warp-sampler', 0], ['warp-n', 4096]]) {
+  const warp = async (kind, theta = 60) => page.evaluate(async (k, t) => {
+    for (const [id, v] of [['warp-kind', k], ['warp-theta', t], ['warp-sampler', 0], ['warp-n', 4096]]) {
       const el = document.getElementById(id); el.value = String(v); el.dispatchEvent(new Event('input'));
     }
     await new Promise((r) => setTimeout(r, 200));
     return window.__vz.warps;
-  }, kind);
+  }, kind, theta);
   const wrongDisk = await warp(0);
   check('warp panel: r = u disk rejected', wrongDisk.kind === 0 && wrongDisk.chi2.p < ALPHA, `p = ${wrongDisk.chi2.p.toExponential(3)}`);
-  const names = ['', 'polar disk', 'concentric disk', 'cosine hemisphere', 'Phong lobe, exponent 101', 'GGX visible normals, α = 0.525'];
+  const names = ['', 'polar disk', 'concentric disk', 'cosine hemisphere', 'Phong lobe, exponent 101', 'GGX visible normals, α = 0.525, θo = 60°'];
   for (const kind of [1, 2, 3, 4, 5]) {
     const w = await warp(kind);
     check(`warp panel: ${names[kind]} consistent with its pdf`, w.kind === kind && w.chi2.p >= ALPHA, `χ² = ${w.chi2.stat.toFixed(1)}, ${w.chi2.dof} dof, p = ${w.chi2.p.toExponential(3)}`);
   }
+  const grazing = await warp(5, 85);
+  check('warp panel: GGX visible normals, α = 0.525, θo = 85° consistent with its pdf', grazing.kind === 5 && grazing.chi2.p >= ALPHA,
+    `χ² = ${grazing.chi2.stat.toFixed(1)}, ${grazing.chi2.dof} dof, p = ${grazing.chi2.p.toExponential(3)}`);
   await warp(3);
 
   // A dropped image: the file input with docs/cornell.png, then the same χ² on it.

@@ -97,10 +97,13 @@ function setupWarps(vz) {
     const { value, text } = param();
     $('warp-param-out').value = text;
     $('warp-param').disabled = kind < 4;
+    const theta = +$('warp-theta').value;
+    $('warp-theta-out').value = `${theta}°`;
+    $('warp-theta').disabled = kind !== 5;
     vz.x.vz_points(sampler, n, 0, 1);
-    vz.x.vz_warp(kind, n, value);
+    vz.x.vz_warp(kind, n, value, theta);
     const pts = vz.f32(vz.x.vz_warped_ptr(), 2 * n);
-    vz.x.vz_warp_cells(kind, value, RES);
+    vz.x.vz_warp_cells(kind, value, theta, RES);
     const probs = vz.f32(vz.x.vz_cells_ptr(), RES * RES).slice();
     const counts = new Float64Array(RES * RES);
     for (let i = 0; i < n; i++) {
@@ -135,7 +138,7 @@ function setupWarps(vz) {
       (kind === 0 ? '\nThe r = u warp crowds the centre: its true density is 1/(2πr), not the 1/π it claims.' : '');
     hook.warps = { kind, n, chi2: t };
   };
-  for (const id of ['warp-kind', 'warp-param', 'warp-sampler', 'warp-n']) $(id).addEventListener('input', debounce(update, 40));
+  for (const id of ['warp-kind', 'warp-param', 'warp-theta', 'warp-sampler', 'warp-n']) $(id).addEventListener('input', debounce(update, 40));
   update();
 }
 

@@ -16,9 +16,16 @@ static WARPED: Global<[Vec2; MAX_POINTS]> = Global::new([Vec2::ZERO; MAX_POINTS]
 pub const MAX_CELLS: usize = 64;
 static CELLS: Global<[f32; MAX_CELLS * MAX_CELLS]> = Global::new([0.0; MAX_CELLS * MAX_CELLS]);
 
-/// The incident direction of the GGX panel: 60° from the normal.
-fn ggx_wo() -> Vec3 {
-    Vec3::new(0.866_025_4, 0.0, 0.5)
+/// The incident direction `θo` degrees from the normal, in the xz plane (clamped to
+/// 0…89°).
+fn incident(theta_degrees: f32) -> Vec3 {
+    let theta = if theta_degrees.is_finite() {
+        theta_degrees.clamp(0.0, 89.0)
+    } else {
+        60.0
+    };
+    let (s, c) = libm::sincosf(theta.to_radians());
+    Vec3::new(s, 0.0, c)
 }
 
 /// A warp and its parameter.
@@ -34,12 +41,12 @@ enum Warp {
     Cosine,
     /// [`warp::sample_phong_lobe`] about +z with this exponent.
     Phong(f32),
-    /// GGX visible normals ([`Ggx::sample_visible_normal`]) for `wo` 60° off the normal.
-    Ggx(Ggx),
+    /// GGX visible normals ([`Ggx::sample_visible_normal`]) for this `wo`.
+    Ggx(Ggx, Vec3),
 }
 
 impl Warp {
-    fn new(kind: u32, param: f32) -> Option<Warp> {
+    fn new(kind: u32, param: f32, theta_o: f32) -> Option<Warp> {
         let param = if param.is_finite() { param } else { 1.0 };
         Some(match kind {
             0 => Warp::WrongDisk,
@@ -47,7 +54,10 @@ impl Warp {
             2 => Warp::ConcentricDisk,
             3 => Warp::Cosine,
             4 => Warp::Phong(param.clamp(0.0, warp::PHONG_EXPONENT_MAX)),
-            5 => Warp::Ggx(Ggx::isotropic(param.clamp(0.01, 1.0)).ok()?),
+            5 => Warp::Ggx(
+                Ggx::isotropic(param.clamp(0.01, 1.0)).ok()?,
+                incident(theta_o),
+            ),
             _ => return None,
         })
     }
@@ -63,7 +73,7 @@ impl Warp {
             Warp::ConcentricDisk => warp::sample_uniform_disk_concentric(u),
             Warp::Cosine => warp::sample_cosine_hemisphere(u).truncate(),
             Warp::Phong(e) => warp::sample_phong_lobe(u, e).truncate(),
-            Warp::Ggx(g) => g.sample_visible_normal(ggx_wo(), u).truncate(),
+            Warp::Ggx(g, wo) => g.sample_visible_normal(wo, u).truncate(),
         }
     }
 
@@ -79,7 +89,7 @@ impl Warp {
             Warp::WrongDisk | Warp::PolarDisk | Warp::ConcentricDisk => warp::pdf_uniform_disk(p),
             Warp::Cosine => warp::pdf_cosine_hemisphere(w) / w.z,
             Warp::Phong(e) => warp::pdf_phong_lobe(w, e) / w.z,
-            Warp::Ggx(g) => g.pdf_visible_normal(ggx_wo(), w) / w.z,
+            Warp::Ggx(g, wo) => g.pdf_visible_normal(wo, w) / w.z,
         }
     }
 }
@@ -98,10 +108,11 @@ pub extern "C" fn vz_cells_ptr() -> *const f32 {
 
 /// Pushes the first `n` current points (of `vz_points`) through warp `kind` (0 wrong disk
 /// `r = u`, 1 polar `r = √u`, 2 concentric, 3 cosine hemisphere, 4 Phong lobe with exponent
-/// `param`, 5 GGX visible normals with `α = param`); returns `n`, or −1 for an unknown warp.
+/// `param`, 5 GGX visible normals with `α = param` seen from `theta_o` degrees off the
+/// normal); returns `n`, or −1 for an unknown warp.
 #[unsafe(no_mangle)]
-pub extern "C" fn vz_warp(kind: u32, n: u32, param: f32) -> i32 {
-    let Some(w) = Warp::new(kind, param) else {
+pub extern "C" fn vz_warp(kind: u32, n: u32, param: f32, theta_o: f32) -> i32 {
+    let Some(w) = Warp::new(kind, param, theta_o) else {
         return -1;
     };
     let n = (n as usize).min(MAX_POINTS);
@@ -116,11 +127,11 @@ pub extern "C" fn vz_warp(kind: u32, n: u32, param: f32) -> i32 {
 }
 
 /// The probability of each cell of a `res × res` grid over `[−1, 1]²` (row-major, row 0 at
-/// y = −1) under warp `kind`'s density, by the midpoint rule on 8 × 8 sub-cells; returns
+/// y = −1) under warp `kind`'s density (parameters as in [`vz_warp`]), by the midpoint rule on 8 × 8 sub-cells; returns
 /// their sum (≈ 1), or −1 for an unknown warp.
 #[unsafe(no_mangle)]
-pub extern "C" fn vz_warp_cells(kind: u32, param: f32, res: u32) -> f32 {
-    let Some(w) = Warp::new(kind, param) else {
+pub extern "C" fn vz_warp_cells(kind: u32, param: f32, theta_o: f32, res: u32) -> f32 {
+    let Some(w) = Warp::new(kind, param, theta_o) else {
         return -1.0;
     };
     let res = (res as usize).clamp(1, MAX_CELLS);
@@ -169,7 +180,7 @@ mod tests {
             (5, 0.3),
             (5, 1.0),
         ] {
-            let total = vz_warp_cells(kind, param, 64);
+            let total = vz_warp_cells(kind, param, 60.0, 64);
             assert!((total - 1.0).abs() < 0.02, "warp {kind} ({param}): {total}");
         }
     }
@@ -180,7 +191,7 @@ mod tests {
         for sampler in 0..8 {
             assert_eq!(crate::points::vz_points(sampler, 1024, 3, 1), 1024);
             for kind in 0..6 {
-                assert_eq!(vz_warp(kind, 1024, 0.5), 1024);
+                assert_eq!(vz_warp(kind, 1024, 0.5, 75.0), 1024);
                 WARPED.with(|w| {
                     for p in &w[..1024] {
                         assert!(p.length_squared() <= 1.0 + 1e-5, "warp {kind}: {p}");
