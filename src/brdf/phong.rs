@@ -504,7 +504,7 @@ impl PhongAt {
     /// A direction from one component's sampler: the cosine-weighted hemisphere around `n`
     /// or the Phong lobe around `ω_r` ([`crate::warp::around`]). `None` when the glossy
     /// direction falls under the tangent plane. For callers who compose their own selection
-    /// (the tests use it for the variants of the lecture notes).
+    /// (the tests use it for the variants of Křivánek's notes).
     #[inline]
     pub fn sample_component(&self, component: Component, u: Vec2) -> Option<Vec3> {
         self.brdf.draw(component, &self.shading, u).map(|d| d.wi)

@@ -1,8 +1,7 @@
 //! [`PhongAt::sample`]: the three component-selection strategies of [`Selection`], and why
 //! each is unbiased.
 //!
-//! With `m_d = max(ρ_d.rgb)` and `m_s = max(ρ_s.rgb)` (the `pd`, `ps` of the lecture notes the
-//! README names):
+//! With `m_d = max(ρ_d.rgb)` and `m_s = max(ρ_s.rgb)` (`pd`, `ps` in Křivánek's notes):
 //!
 //! ## Reflectance and ReflectanceWithAbsorption
 //!
@@ -16,7 +15,7 @@
 //! `Reflectance` takes `c_d = m_d / (m_d + m_s)`, `c_s = 1 − c_d`. `ReflectanceWithAbsorption`
 //! is Russian roulette: `u_select < m_d` picks diffuse, `u_select < m_d + m_s` glossy, and
 //! otherwise the path is absorbed (`None`). So `c_d = m_d`, `c_s = m_s`, the only reading under
-//! which the lecture notes' "pdf × pd" is right. (When `m_d + m_s > 1`, possible for coloured
+//! which the notes' "pdf × pd" is right. (When `m_d + m_s > 1`, possible for coloured
 //! materials such as ρ_d = (1,0,0), ρ_s = (0,1,0), both are divided by `m_d + m_s` and nothing
 //! is absorbed.) Its `pdf` integrates to `c_d + c_s ≤ 1`: it is the density of the directions
 //! returned, the rest of the probability being absorption.

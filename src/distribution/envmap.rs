@@ -1,36 +1,54 @@
 //! [`EnvMap`]: importance sampling of directions by a latitude–longitude environment map.
 //!
-//! See [`EnvMapInner`] for the conventions.
+//! See [`EnvMap`] for the conventions and the frames.
 
 use core::f64::consts::PI;
 
 use glam::{UVec2, Vec2, Vec3};
 
-use super::build;
-use super::discrete2d::{Discrete2DInner, check_shape, offset_index};
+use super::discrete2d::Discrete2D;
 use super::grid::{F32Grid, RgbGrid};
-use super::storage::CdfStorage;
+use super::storage::{CdfStorage, CdfStorageMut};
+use super::validate::{check_shape, offset_index, pixel_of_channel, validate_f32, validate_pixels};
 use crate::Error;
-use crate::fixed::from_f32;
-
-/// 2⁻³² as `f64`.
-const INV_2_POW_32: f64 = 1.0 / 4_294_967_296.0;
+use crate::fixed::{INV_2_POW_32, from_f32};
+use crate::frame::{Frame, unit_direction};
 
 /// What [`EnvMap::sample`] returns.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EnvMapSample {
-    /// The unit direction sampled (pointing away from the origin, towards the environment).
+    /// The unit direction sampled, in the world frame (pointing away from the origin, towards
+    /// the environment).
     pub direction: Vec3,
     /// Density of `direction` per steradian.
     pub pdf: f32,
-    /// The pixel `(column, row)` it came from: look the radiance up there.
+    /// The pixel `(column, row)` it came from: look the radiance up there, at
+    /// [`EnvMap::texel_index`]`(pixel)` of a row-major image.
     pub pixel: UVec2,
 }
 
 /// Importance sampling of directions by a `width × height` latitude–longitude map, stored in
-/// `S`; use it as [`EnvMap<S>`].
+/// `S`, oriented in the world by a [`Frame`].
 ///
-/// # Conventions
+/// # Frames
+///
+/// Three frames meet at an environment map; each function works in one of them:
+///
+/// | frame | what it is | functions |
+/// |---|---|---|
+/// | **world** | the renderer's scene frame | every method taking or returning a direction: [`sample`](Self::sample), [`sample_bits`](Self::sample_bits), [`pdf`](Self::pdf), [`invert`](Self::invert), [`pixel`](Self::pixel), [`texel_direction`](Self::texel_direction), [`texel_position`](Self::texel_position) |
+/// | **map** | the lat-long convention below (+z up, φ from +x toward +y) | the free functions [`latlong_texel_direction`] / [`latlong_texel_position`] (no map, no orientation yet) |
+/// | **shading** | a surface's local frame, z = normal | none: the map knows no surface. A caller with a BRDF sample in local coordinates moves it to the world first (`frame.to_world(wi)`), then asks [`pdf`](Self::pdf) |
+///
+/// The map's orientation ([`with_orientation`](Self::with_orientation), identity by
+/// default) is Mitsuba 3's `to_world` / PBRT-v4's `renderFromLight` for the map: it takes
+/// map directions to world ones (`world = x·m.x + y·m.y + z·m.z` with the frame's axes), and
+/// any orthonormal frame is allowed, mirrored ones included. A rotation or mirror keeps solid
+/// angle, so the pdf per steradian of a world direction is the map's pdf of the map direction
+/// it comes from: `pdf(to_world(m)) = pdf_map(m)`. [`MITSUBA_TO_WORLD`] is the orientation
+/// that reads a lat-long image as Mitsuba 3's `envmap` (and Blender) do, with y up.
+///
+/// # Conventions (in the map frame)
 ///
 /// * **Up is +z.** `θ ∈ [0, π]` is the polar angle from +z, `z = cos θ`.
 /// * **φ** `= atan2(y, x)` wrapped into `[0, 2π)`: φ = 0 on +x, increasing towards +y
@@ -39,10 +57,9 @@ pub struct EnvMapSample {
 ///   the viewer's *left* (this is pbrt-v3's frame). Mitsuba 3's `envmap` (and Blender's
 ///   equirectangular lookup) grow u to the right: its frame is this one mirrored, with its
 ///   direction `(x, y, z)` (y up, u = 0 toward −z, u = ¼ toward +x) at this map's
-///   `(−z, x, y)`. Any orthogonal world ↔ map transform, proper or not, keeps densities per
-///   steradian, so a renderer composes one with
-///   [`texel_direction`](Self::texel_direction) / [`texel_position`](Self::texel_position)
-///   (or [`latlong_texel_direction`] before a map exists) rather than restating the angles.
+///   `(−z, x, y)`: the orientation [`MITSUBA_TO_WORLD`]. Any orthogonal world ↔ map
+///   transform, proper or not, keeps densities per steradian, so a renderer gives the map its
+///   orientation rather than restating the angles.
 /// * **Pixel `(column, row)`** of a `width × height` map, row-major with row 0 at the top,
 ///   covers `φ ∈ [2π·column/W, 2π·(column+1)/W)` and `θ ∈ [π·row/H, π·(row+1)/H]`. Its centre
 ///   is at `((column + ½)/W, (row + ½)/H)` in `(φ/2π, θ/π)`: texel *centres* sit half a texel
@@ -64,6 +81,15 @@ pub struct EnvMapSample {
 /// uniformly in solid angle inside the pixel. Storage:
 /// [`storage_words_2d`](super::storage_words_2d)`(width, height)` words.
 ///
+/// # Storage
+///
+/// `S:` [`CdfStorage`] is where the words live: `&mut [u32]` ([`new_in`](Self::new_in),
+/// [`from_rgb_in`](Self::from_rgb_in)), owned const-capacity [`EnvMapOwned<N>`]
+/// ([`new_owned`](Self::new_owned), seen unsized as [`EnvMapView`]), `Vec<u32>` with
+/// feature `alloc` ([`from_luminance`](Self::from_luminance), [`from_rgb`](Self::from_rgb)),
+/// or a read-only `&[u32]` / `&'static [u32]` table written by an earlier build
+/// ([`from_table`](Self::from_table)).
+///
 /// ```
 /// use glam::Vec2;
 /// use vzorek::distribution::{EnvMap, storage_words_2d};
@@ -79,15 +105,69 @@ pub struct EnvMapSample {
 /// assert!((estimate - 10.0 * core::f32::consts::PI).abs() < 1e-3);
 /// ```
 #[derive(Clone, Debug)]
-pub struct EnvMapInner<S: ?Sized> {
-    cells: Discrete2DInner<S>,
+pub struct EnvMap<S: ?Sized> {
+    /// Map → world; `None` for the identity, which then costs nothing and keeps every
+    /// direction's bits.
+    to_world: Option<Frame>,
+    cells: Discrete2D<S>,
 }
 
-/// The name to use for an [`EnvMapInner`] over storage `S`.
-pub type EnvMap<S> = EnvMapInner<S>;
+/// The orientation (map → world, for [`EnvMap::with_orientation`]) that reads a lat-long
+/// image as Mitsuba 3's `envmap` plugin and Blender's equirectangular lookup do, with world
+/// +y up: the map's +z (up) is world +y, its φ = 0 (+x) is world −z, and its φ = π/2 (+y) is
+/// world +x. A mirror (`x × y = −z`): Mitsuba's u grows to the right seen from inside, this
+/// map's φ to the left.
+///
+/// ```
+/// use glam::{Vec2, Vec3};
+/// use vzorek::distribution::{EnvMap, MITSUBA_TO_WORLD, storage_words_2d};
+/// let mut buffer = [0u32; storage_words_2d(8, 4)];
+/// let env = EnvMap::new_in(8, 4, &[1.0; 32], &mut buffer[..]).unwrap()
+///     .with_orientation(MITSUBA_TO_WORLD).unwrap();
+/// // The top edge of the image is up (+y); its left edge, at mid height, is −z; a quarter of
+/// // the way across is +x (Mitsuba's u = ¼).
+/// assert!((env.texel_direction(Vec2::new(3.0, 0.0)) - Vec3::Y).length() < 1e-6);
+/// assert!((env.texel_direction(Vec2::new(0.0, 2.0)) + Vec3::Z).length() < 1e-6);
+/// assert!((env.texel_direction(Vec2::new(2.0, 2.0)) - Vec3::X).length() < 1e-6);
+/// ```
+pub const MITSUBA_TO_WORLD: Frame = Frame {
+    x: Vec3::NEG_Z,
+    y: Vec3::X,
+    z: Vec3::Y,
+};
 
-/// The unsized view of an [`EnvMap`] in owned `heapless::Vec<u32, N>` storage.
-pub type EnvMapView = EnvMapInner<heapless::VecView<u32>>;
+/// Checks that `frame` is orthonormal (unit axes, pairwise orthogonal, within 10⁻⁵), naming
+/// the first bad quantity: `to_world[0..3]` the axes' lengths, `to_world[3..6]` the dot
+/// products `x·y`, `x·z`, `y·z`.
+fn check_orientation(frame: &Frame) -> Result<(), Error> {
+    const TOLERANCE: f32 = 1e-5;
+    let (x, y, z) = (frame.x, frame.y, frame.z);
+    let lengths = [x.length(), y.length(), z.length()];
+    let dots = [x.dot(y), x.dot(z), y.dot(z)];
+    for (index, &value) in lengths.iter().chain(dots.iter()).enumerate() {
+        let target = if index < 3 { 1.0 } else { 0.0 };
+        // NaN fails `is_some_and`, as an axis that is not finite must.
+        let close = (value - target).abs();
+        if !close.partial_cmp(&TOLERANCE).is_some_and(|o| o.is_le()) {
+            return Err(Error::OutOfRange {
+                what: "to_world",
+                index,
+                value,
+                min: target - TOLERANCE,
+                max: target + TOLERANCE,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// An [`EnvMap`] in owned, const-capacity storage of `N` words
+/// ([`storage_words_2d`](super::storage_words_2d)`(width, height)`).
+pub type EnvMapOwned<const N: usize> = EnvMap<heapless::Vec<u32, N>>;
+
+/// The unsized view of an [`EnvMapOwned`], independent of `N`: `let view: &EnvMapView =
+/// &owned;` (or [`EnvMap::as_view`]).
+pub type EnvMapView = EnvMap<heapless::VecView<u32>>;
 
 /// `cos(π · k / height)`, exact at the poles.
 fn boundary_cos(k: usize, height: usize) -> f64 {
@@ -118,7 +198,7 @@ fn spherical(direction: Vec3, width: usize) -> Option<(f64, f64)> {
 
 /// The unit direction through continuous texel coordinates `texel` of a `width × height`
 /// lat-long map in [`EnvMap`]'s frame, before any map exists (to generate one, say);
-/// [`EnvMapInner::texel_direction`] documents it. `(0, 0)` is the top-left corner:
+/// [`EnvMap::texel_direction`] documents it. `(0, 0)` is the top-left corner:
 /// `φ = 2π·texel.x/W`, `θ = π·texel.y/H` (clamped to `[0, π]`), direction
 /// `(sin θ cos φ, sin θ sin φ, cos θ)`; a non-finite coordinate counts as 0, a zero width or
 /// height as 1.
@@ -150,51 +230,22 @@ pub fn latlong_texel_position(direction: Vec3, width: usize, height: usize) -> O
     Some(Vec2::new((column as f32).min(below_width), row as f32))
 }
 
-/// Checks the shape and the values (`channels` per pixel, flattened): finite, non-negative,
-/// one positive; a bad value is reported as `pixels[pixel]`.
-fn validate_pixels(
-    width: usize,
-    height: usize,
-    pixels: usize,
-    values: &[f32],
-    channels: usize,
-) -> Result<(), Error> {
-    check_shape("pixels", width, height, pixels)?;
-    match build::validate_f32("pixels", values) {
-        Ok(true) => Ok(()),
-        Ok(false) => Err(Error::ZeroTotal { what: "pixels" }),
-        Err(error) => Err(pixel_of_channel(error, channels)),
-    }
-}
-
-/// An error naming channel `index` of flattened pixels, renamed to its pixel.
-fn pixel_of_channel(error: Error, channels: usize) -> Error {
-    match error {
-        Error::NonFinite { what, index, value } => Error::NonFinite {
-            what,
-            index: index / channels,
-            value,
-        },
-        Error::Negative { what, index, value } => Error::Negative {
-            what,
-            index: index / channels,
-            value,
-        },
-        other => other,
-    }
-}
-
 /// `sin θ_centre(row)`, the row factor that makes luminance × it ∝ luminance × solid angle.
 fn row_factor(height: usize) -> impl Fn(usize) -> f64 {
     move |row| libm::sin(PI * (row as f64 + 0.5) / height as f64)
 }
 
-impl<S: CdfStorage> EnvMapInner<S> {
+impl<S: CdfStorageMut> EnvMap<S> {
     /// Builds from the luminance of each pixel (row-major, `width × height`).
     ///
-    /// Errors: [`Error::Empty`], [`Error::SizeMismatch`] (`luminance.len() ≠ width·height`),
-    /// [`Error::NonFinite`] / [`Error::Negative`] naming `pixels[index]`,
-    /// [`Error::ZeroTotal`], [`Error::CapacityExceeded`].
+    /// # Errors
+    ///
+    /// - [`Error::Empty`]: a zero width or height.
+    /// - [`Error::SizeMismatch`]: `luminance.len() ≠ width · height`.
+    /// - [`Error::NonFinite`] / [`Error::Negative`]: naming the first bad `pixels[index]`.
+    /// - [`Error::ZeroTotal`]: every pixel is black.
+    /// - [`Error::CapacityExceeded`]: `storage` holds fewer than
+    ///   [`storage_words_2d`](super::storage_words_2d)`(width, height)` words.
     pub fn new_in(
         width: usize,
         height: usize,
@@ -206,15 +257,21 @@ impl<S: CdfStorage> EnvMapInner<S> {
             values: luminance,
             columns: width,
         };
-        let cells = Discrete2DInner::from_grid(width, height, storage, &grid, row_factor(height))?;
-        Ok(Self { cells })
+        let cells = Discrete2D::from_grid(width, height, storage, &grid, row_factor(height))?;
+        Ok(Self {
+            to_world: None,
+            cells,
+        })
     }
 
     /// Builds from linear RGB pixels (row-major); the weight is the Rec. 709 luminance
     /// `0.2126 R + 0.7152 G + 0.0722 B`, computed in `f64` and rounded to `f32` (a positive
     /// luminance below the smallest `f32` becomes it, so every lit pixel stays reachable). A
-    /// bad channel is reported as
-    /// `pixels[index]` with its value.
+    /// bad channel is reported as `pixels[index]` with its value.
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn from_rgb_in(
         width: usize,
         height: usize,
@@ -226,8 +283,74 @@ impl<S: CdfStorage> EnvMapInner<S> {
             pixels: rgb,
             columns: width,
         };
-        let cells = Discrete2DInner::from_grid(width, height, storage, &grid, row_factor(height))?;
-        Ok(Self { cells })
+        let cells = Discrete2D::from_grid(width, height, storage, &grid, row_factor(height))?;
+        Ok(Self {
+            to_world: None,
+            cells,
+        })
+    }
+}
+
+impl<S: CdfStorage> EnvMap<S> {
+    /// The map oriented in the world by `to_world` (map → world: the map's `x`, `y`, `z`
+    /// axes go to the frame's), as Mitsuba 3's `to_world` or PBRT-v4's `renderFromLight`:
+    /// from then on every direction the map takes or returns is a world direction (see
+    /// [Frames](Self#frames)). The densities per steradian do not change; the identity frame
+    /// gives back the unrotated map, bit for bit.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::OutOfRange`]: the frame is not orthonormal within 10⁻⁵ (`to_world[0..3]`
+    ///   the axes' lengths, `to_world[3..6]` their dot products `x·y`, `x·z`, `y·z`); the map
+    ///   is dropped then.
+    ///
+    /// ```
+    /// use glam::{Vec2, Vec3};
+    /// use vzorek::distribution::{EnvMap, storage_words_2d};
+    /// use vzorek::frame::Frame;
+    /// // A sky brighter above than below, in a y-up world: the map's +z goes to world +y.
+    /// let y_up = Frame { x: Vec3::X, y: Vec3::NEG_Z, z: Vec3::Y };
+    /// let mut buffer = [0u32; storage_words_2d(4, 2)];
+    /// let sky = EnvMap::new_in(4, 2, &[4.0, 4.0, 4.0, 4.0, 1.0, 1.0, 1.0, 1.0], &mut buffer[..])
+    ///     .unwrap()
+    ///     .with_orientation(y_up)
+    ///     .unwrap();
+    /// let s = sky.sample(Vec2::new(0.3, 0.1)); // the bright upper half
+    /// assert!(s.direction.y > 0.0);
+    /// assert_eq!(sky.pdf(s.direction), s.pdf);
+    /// assert!(sky.pdf(Vec3::Y) > sky.pdf(Vec3::NEG_Y));
+    /// ```
+    pub fn with_orientation(mut self, to_world: Frame) -> Result<Self, Error> {
+        self.set_orientation(to_world)?;
+        Ok(self)
+    }
+
+    /// Loads the `width × height` map whose table another build wrote: the
+    /// [`table`](Self::table) words (exactly
+    /// [`storage_words_2d`](super::storage_words_2d)`(width, height)`), in any storage, a
+    /// read-only `&[u32]` or `&'static [u32]` included, checked as
+    /// [`Discrete2D::from_table`] checks a table (with the rows weighted by their solid
+    /// angle, as the map builds them). Nothing is written.
+    ///
+    /// # Errors
+    ///
+    /// - As [`Discrete2D::from_table`].
+    ///
+    /// ```
+    /// use glam::Vec2;
+    /// use vzorek::distribution::{EnvMap, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(4, 2)];
+    /// let built = EnvMap::new_in(4, 2, &[4.0, 4.0, 4.0, 4.0, 1.0, 1.0, 1.0, 1.0], &mut buffer[..]).unwrap();
+    /// let loaded = EnvMap::from_table(4, 2, built.table()).unwrap();
+    /// let u = Vec2::new(0.3, 0.6);
+    /// assert_eq!(loaded.sample(u), built.sample(u));
+    /// ```
+    pub fn from_table(width: usize, height: usize, table: S) -> Result<Self, Error> {
+        let cells = Discrete2D::from_table_with(width, height, table, row_factor(height))?;
+        Ok(Self {
+            to_world: None,
+            cells,
+        })
     }
 
     /// The storage back.
@@ -237,22 +360,33 @@ impl<S: CdfStorage> EnvMapInner<S> {
 }
 
 #[cfg(feature = "alloc")]
-impl EnvMapInner<alloc::vec::Vec<u32>> {
+impl EnvMap<alloc::vec::Vec<u32>> {
     /// Builds from luminance in a new `Vec` (feature `alloc`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn from_luminance(width: usize, height: usize, luminance: &[f32]) -> Result<Self, Error> {
         Self::new_in(width, height, luminance, alloc::vec::Vec::new())
     }
 
     /// Builds from linear RGB in a new `Vec` (feature `alloc`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn from_rgb(width: usize, height: usize, rgb: &[[f32; 3]]) -> Result<Self, Error> {
         Self::from_rgb_in(width, height, rgb, alloc::vec::Vec::new())
     }
 }
 
-impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
+impl<S: CdfStorageMut + ?Sized> EnvMap<S> {
     /// Rebuilds from new luminances (and possibly a new shape) in the same storage, without
-    /// reallocating when it is large enough; errors as [`new_in`](EnvMapInner::new_in), and
-    /// then the map is left as it was.
+    /// reallocating when it is large enough; on error the map is left as it was.
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn rebuild(&mut self, width: usize, height: usize, luminance: &[f32]) -> Result<(), Error> {
         validate_pixels(width, height, luminance.len(), luminance, 1)?;
         let grid = F32Grid {
@@ -263,7 +397,11 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
             .rebuild_grid(width, height, &grid, row_factor(height))
     }
 
-    /// Rebuilds from new linear RGB pixels; errors as [`from_rgb_in`](EnvMapInner::from_rgb_in).
+    /// Rebuilds from new linear RGB pixels.
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
     pub fn rebuild_from_rgb(
         &mut self,
         width: usize,
@@ -281,8 +419,13 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
 
     /// Rebuilds only the rows listed in `changed` (strictly increasing) from the full
     /// row-major `luminance` of the same shape, then the marginal: the other rows are not
-    /// touched (see [`Discrete2DInner::rebuild_rows`], whose errors it shares; nothing is
-    /// written on error). The result is the map [`rebuild`](Self::rebuild) would give.
+    /// touched (see [`Discrete2D::rebuild_rows`]). The result is the map
+    /// [`rebuild`](Self::rebuild) would give.
+    ///
+    /// # Errors
+    ///
+    /// - As [`Discrete2D::rebuild_rows`] (nothing is written on error), with a bad value
+    ///   named `pixels[index]`.
     ///
     /// ```
     /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
@@ -308,12 +451,15 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         };
         self.cells
             .rebuild_grid_rows(&grid, changed, row_factor(height), |row| {
-                build::validate_f32("pixels", grid.row(row))
-                    .map_err(|e| offset_index(e, row * width))
+                validate_f32("pixels", grid.row(row)).map_err(|e| offset_index(e, row * width))
             })
     }
 
     /// [`rebuild_rows`](Self::rebuild_rows) from linear RGB pixels.
+    ///
+    /// # Errors
+    ///
+    /// - As [`rebuild_rows`](Self::rebuild_rows).
     pub fn rebuild_rows_rgb(
         &mut self,
         rgb: &[[f32; 3]],
@@ -328,9 +474,86 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         self.cells
             .rebuild_grid_rows(&grid, changed, row_factor(height), |row| {
                 let pixels = &rgb[row * width..(row + 1) * width];
-                build::validate_f32("pixels", pixels.as_flattened())
+                validate_f32("pixels", pixels.as_flattened())
                     .map_err(|e| offset_index(pixel_of_channel(e, 3), row * width))
             })
+    }
+}
+
+impl<S: CdfStorage + ?Sized> EnvMap<S> {
+    /// Sets the orientation (map → world) in place; see
+    /// [`with_orientation`](Self::with_orientation).
+    ///
+    /// # Errors
+    ///
+    /// - As [`with_orientation`](Self::with_orientation); the orientation is left as it was.
+    pub fn set_orientation(&mut self, to_world: Frame) -> Result<(), Error> {
+        check_orientation(&to_world)?;
+        self.to_world = (to_world != Frame::IDENTITY).then_some(to_world);
+        Ok(())
+    }
+
+    /// The orientation, map → world ([`Frame::IDENTITY`] unless set).
+    pub fn orientation(&self) -> Frame {
+        self.to_world.unwrap_or(Frame::IDENTITY)
+    }
+
+    /// A world direction in the map frame.
+    #[inline]
+    fn to_map(&self, direction: Vec3) -> Vec3 {
+        match &self.to_world {
+            // Unit length first: the dot products of a direction near `f32::MAX` would
+            // overflow (the unrotated path measures lengths in f64).
+            Some(frame) => frame.to_local(unit_direction(direction).unwrap_or(direction)),
+            None => direction,
+        }
+    }
+
+    /// A map direction in the world frame.
+    #[inline]
+    fn to_world(&self, direction: Vec3) -> Vec3 {
+        match &self.to_world {
+            Some(frame) => frame.to_world(direction),
+            None => direction,
+        }
+    }
+
+    /// The flat index `row · W + column` of `pixel` in a row-major `W × H` image, with the
+    /// pixel clamped into the map (so indexing a `W · H` slice never panics): keep the
+    /// radiance beside the distribution and read it there.
+    ///
+    /// ```
+    /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
+    /// use glam::{Vec2, Vec3};
+    /// use vzorek::distribution::EnvMap;
+    /// /// An environment light: the RGB radiance, and the distribution built from it.
+    /// struct Sky {
+    ///     radiance: Vec<[f32; 3]>,
+    ///     map: EnvMap<Vec<u32>>,
+    /// }
+    /// impl Sky {
+    ///     fn new(width: usize, height: usize, radiance: Vec<[f32; 3]>) -> Sky {
+    ///         let map = EnvMap::from_rgb(width, height, &radiance).unwrap();
+    ///         Sky { radiance, map }
+    ///     }
+    ///     /// Radiance arriving from the world direction `d` (the texel the sampler uses).
+    ///     fn radiance(&self, d: Vec3) -> [f32; 3] {
+    ///         self.map.pixel(d).map_or([0.0; 3], |p| self.radiance[self.map.texel_index(p)])
+    ///     }
+    /// }
+    /// let mut texels = vec![[0.5f32; 3]; 8 * 4];
+    /// texels[9] = [20.0, 18.0, 15.0]; // a sun in pixel (1, 1)
+    /// let sky = Sky::new(8, 4, texels);
+    /// let s = sky.map.sample(Vec2::new(0.3, 0.4));
+    /// let weight = sky.radiance[sky.map.texel_index(s.pixel)][0] / s.pdf; // L / pdf
+    /// assert_eq!(sky.radiance(s.direction)[0] / s.pdf, weight);
+    /// assert_eq!(sky.map.texel_index(glam::UVec2::new(1, 1)), 9);
+    /// # }
+    /// ```
+    #[inline]
+    pub fn texel_index(&self, pixel: UVec2) -> usize {
+        let (width, height) = (self.width(), self.height());
+        (pixel.y as usize).min(height - 1) * width + (pixel.x as usize).min(width - 1)
     }
 
     /// Width `W` (columns, along φ).
@@ -343,8 +566,15 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         self.cells.rows()
     }
 
+    /// The words of the table, exactly
+    /// [`storage_words_2d`](super::storage_words_2d)`(width, height)` of them: what
+    /// [`from_table`](Self::from_table) loads back.
+    pub fn table(&self) -> &[u32] {
+        self.cells.table()
+    }
+
     /// The pixel distribution underneath (weights ∝ luminance × solid angle).
-    pub fn cells(&self) -> &Discrete2DInner<S> {
+    pub fn cells(&self) -> &Discrete2D<S> {
         &self.cells
     }
 
@@ -355,8 +585,9 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         2.0 * PI / self.width() as f64 * band
     }
 
-    /// Samples a direction: the pixel from `u` (row from `u.y`, column from `u.x`, clamped
-    /// by [`clamp_unit`](crate::fixed::clamp_unit)), then uniformly in solid angle inside it.
+    /// Samples a direction from `u ∈ [0, 1)²` (each coordinate clamped by
+    /// [`clamp_unit`](crate::fixed::clamp_unit)): `sample_bits` of their 0.32 fractions, the
+    /// pixel's row from `u.y` and column from `u.x`, then uniformly in solid angle inside it.
     ///
     /// ```
     /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
@@ -378,17 +609,18 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         self.sample_bits(UVec2::new(from_f32(u.x), from_f32(u.y)))
     }
 
-    /// [`sample`](Self::sample) from 0.32 fractions:
-    /// `φ = 2π (c + ξₓ)/W`, `cos θ = cos θ_r + ξ_y (cos θ_{r+1} − cos θ_r)`, with `ξ` the
-    /// reused fractions of the column and row choices; `pdf = pmf(c, r) / Ω_r`.
+    /// Samples a direction from the 0.32 fractions `u`: the pixel `(c, r)` by
+    /// [`Discrete2D::sample_bits`], then `φ = 2π (c + ξₓ)/W`, `cos θ = cos θ_r + ξ_y (cos
+    /// θ_{r+1} − cos θ_r)`, with `ξ` the reused fractions of the column and row choices;
+    /// `pdf = pmf(c, r) / Ω_r`.
     pub fn sample_bits(&self, u: UVec2) -> EnvMapSample {
-        let (pixel, reused) = self.cells.sample_cell_bits(u);
+        let (pixel, reused) = self.cells.sample_index_and_reused_bits(u);
         let (column, row) = (pixel.x as usize, pixel.y as usize);
         let within = (
             reused.x as f64 * INV_2_POW_32,
             reused.y as f64 * INV_2_POW_32,
         );
-        let mut direction = self.direction_in_texel(column, row, within);
+        let mut direction = self.to_world(self.direction_in_texel(column, row, within));
         // Rounding the direction to f32 can carry a point at a texel's edge into the
         // neighbour, and a point exactly on a pole has no azimuth; then `pdf(direction)`
         // would read another texel. Pull such points towards the texel centre (the pdf is
@@ -398,13 +630,48 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
                 break;
             }
             let pull = |w: f64| 0.5 + (w - 0.5) * (1.0 - 2.0 * shrink);
-            direction = self.direction_in_texel(column, row, (pull(within.0), pull(within.1)));
+            let pulled = self.direction_in_texel(column, row, (pull(within.0), pull(within.1)));
+            direction = self.to_world(pulled);
         }
         EnvMapSample {
             direction,
             pdf: self.pixel_pdf(column, row),
             pixel,
         }
+    }
+
+    /// Only the pixel `(column, row)` [`sample_bits`](Self::sample_bits)`(u)` draws its
+    /// direction from, without the direction and its pdf: the cheap path (to look the
+    /// radiance up first, say).
+    ///
+    /// ```
+    /// use glam::UVec2;
+    /// use vzorek::distribution::{EnvMap, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(4, 2)];
+    /// let env = EnvMap::new_in(4, 2, &[1.0; 8], &mut buffer[..]).unwrap();
+    /// let u = UVec2::new(0x9000_0000, 0x2000_0000);
+    /// assert_eq!(env.sample_index_bits(u), env.sample_bits(u).pixel);
+    /// ```
+    #[inline]
+    pub fn sample_index_bits(&self, u: UVec2) -> UVec2 {
+        self.cells.sample_index_bits(u)
+    }
+
+    /// The pixel `(column, row)` [`sample_bits`](Self::sample_bits)`(u)` draws its direction
+    /// from and the reused fractions inside it as 0.32 fractions (`x` along φ, `y` along
+    /// `cos θ`): `(pixel, reused)`, as [`Discrete2D::sample_index_and_reused_bits`].
+    ///
+    /// ```
+    /// use glam::UVec2;
+    /// use vzorek::distribution::{EnvMap, storage_words_2d};
+    /// let mut buffer = [0u32; storage_words_2d(2, 1)];
+    /// let env = EnvMap::new_in(2, 1, &[1.0; 2], &mut buffer[..]).unwrap();
+    /// let (pixel, reused) = env.sample_index_and_reused_bits(UVec2::new(0xC000_0000, 0));
+    /// assert_eq!((pixel, reused.x), (UVec2::new(1, 0), 0x8000_0000));
+    /// ```
+    #[inline]
+    pub fn sample_index_and_reused_bits(&self, u: UVec2) -> (UVec2, UVec2) {
+        self.cells.sample_index_and_reused_bits(u)
     }
 
     /// The direction at fractions `within = (along φ, along cos θ)` of texel `(column, row)`,
@@ -430,9 +697,9 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         (pmf / self.pixel_solid_angle(row)) as f32
     }
 
-    /// `(φ / 2π · W, cos θ)` of a direction, or `None` if it is zero or not finite.
+    /// `(φ / 2π · W, cos θ)` of a world direction, or `None` if it is zero or not finite.
     fn spherical(&self, direction: Vec3) -> Option<(f64, f64)> {
-        spherical(direction, self.width())
+        spherical(self.to_map(direction), self.width())
     }
 
     fn pixel_of(&self, column: f64, cos_theta: f64) -> UVec2 {
@@ -444,15 +711,16 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         )
     }
 
-    /// The unit direction, in the map's frame, through the point `texel` of the map in
+    /// The unit direction, in the world frame (the map's
+    /// [orientation](Self::with_orientation) applied), through the point `texel` of the map in
     /// continuous texel coordinates: `(0, 0)` is the top-left corner of pixel (0, 0),
     /// `(W, H)` the bottom-right corner of the last one, so pixel `(c, r)`'s centre is
     /// `(c + ½, r + ½)`. `φ = 2π·texel.x/W`, `θ = π·texel.y/H` (clamped to `[0, π]`):
     /// `(sin θ cos φ, sin θ sin φ, cos θ)`. A non-finite coordinate counts as 0.
     ///
-    /// This is the map's convention in one place: a renderer whose world is not this frame
-    /// (y up, say, or Mitsuba's `envmap`, which is this frame mirrored) composes it with an
-    /// orthogonal world ↔ map transform instead of writing the angles out again.
+    /// This is the map's convention in one place: a renderer whose world is not the map frame
+    /// (y up, say, or Mitsuba's `envmap`, which is this frame mirrored) gives the map its
+    /// orientation instead of writing the angles out again.
     ///
     /// ```
     /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
@@ -468,11 +736,11 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     /// # }
     /// ```
     pub fn texel_direction(&self, texel: Vec2) -> Vec3 {
-        latlong_texel_direction(texel, self.width(), self.height())
+        self.to_world(latlong_texel_direction(texel, self.width(), self.height()))
     }
 
     /// The inverse of [`texel_direction`](Self::texel_direction): the continuous texel
-    /// coordinates `(φ/2π · W, θ/π · H)` of `direction` (any length), with `x ∈ [0, W)`
+    /// coordinates `(φ/2π · W, θ/π · H)` of the world `direction` (any length), with `x ∈ [0, W)`
     /// and `y ∈ [0, H]`; `None` for a zero or non-finite direction. Its floor is
     /// [`pixel`](Self::pixel) (up to the last row and column, which include their far edge).
     ///
@@ -488,17 +756,17 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     /// # }
     /// ```
     pub fn texel_position(&self, direction: Vec3) -> Option<Vec2> {
-        latlong_texel_position(direction, self.width(), self.height())
+        latlong_texel_position(self.to_map(direction), self.width(), self.height())
     }
 
-    /// The pixel `(column, row)` a direction looks up (any length; `None` for zero or
+    /// The pixel `(column, row)` a world direction looks up (any length; `None` for zero or
     /// non-finite directions): `⌊φ/2π · W⌋, ⌊θ/π · H⌋`.
     pub fn pixel(&self, direction: Vec3) -> Option<UVec2> {
         let (column, cos_theta) = self.spherical(direction)?;
         Some(self.pixel_of(column, cos_theta))
     }
 
-    /// The density per steradian with which [`sample`](Self::sample) picks `direction`
+    /// The density per steradian with which [`sample`](Self::sample) picks the world `direction`
     /// (any length; 0 for zero or non-finite directions).
     ///
     /// ```
@@ -520,7 +788,8 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
         }
     }
 
-    /// The `u` with `sample(u) ≈ direction` (`(0, 0)` for a zero or non-finite direction).
+    /// The `u` with `sample(u) ≈ direction`, a world direction (`(0, 0)` for a zero or
+    /// non-finite direction).
     ///
     /// ```
     /// # #[cfg(feature = "alloc")] { // the Vec-backed constructor needs `alloc`
@@ -546,7 +815,25 @@ impl<S: CdfStorage + ?Sized> EnvMapInner<S> {
     }
 }
 
-impl<const N: usize> EnvMapInner<heapless::Vec<u32, N>> {
+impl<const N: usize> EnvMap<heapless::Vec<u32, N>> {
+    /// Builds from luminance in owned storage of `N` words (at least
+    /// [`storage_words_2d`](super::storage_words_2d)`(width, height)`).
+    ///
+    /// # Errors
+    ///
+    /// - As [`new_in`](Self::new_in).
+    ///
+    /// ```
+    /// use vzorek::distribution::{EnvMapOwned, EnvMapView, storage_words_2d};
+    /// const WORDS: usize = storage_words_2d(4, 2);
+    /// let env = EnvMapOwned::<WORDS>::new_owned(4, 2, &[1.0; 8]).unwrap();
+    /// fn width(env: &EnvMapView) -> usize { env.width() }
+    /// assert_eq!(width(&env), 4);
+    /// ```
+    pub fn new_owned(width: usize, height: usize, luminance: &[f32]) -> Result<Self, Error> {
+        Self::new_in(width, height, luminance, heapless::Vec::new())
+    }
+
     /// The unsized view, independent of `N`.
     pub fn as_view(&self) -> &EnvMapView {
         self

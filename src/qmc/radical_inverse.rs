@@ -11,8 +11,7 @@
 
 use crate::fixed;
 
-/// 2³² as `f64`.
-const TWO_POW_32: f64 = 4_294_967_296.0;
+use crate::fixed::TWO_POW_32_F64 as TWO_POW_32;
 
 /// `⌊r · 2³² / d⌋` and its remainder `r · 2³² mod d`, for `r < d < 2⁹⁶`, given
 /// `inv_d ≈ 1/d` to within a relative error of 2⁻⁴⁵.
@@ -253,7 +252,7 @@ macro_rules! dispatch_constant_bases {
 /// bases 0 and 1 have no digits and return 0. The first 16 primes (2 … 53) dispatch to
 /// [`radical_inverse_base`], where division by the base is a multiplication.
 ///
-/// Unlike the lecture's floating-point loop (`Inverse += Digit * (i % Base)`), the result
+/// Unlike the floating-point loop of Křivánek's notes (`Inverse += Digit * (i % Base)`), the result
 /// never accumulates rounding error and never reaches 1.
 ///
 /// ```
@@ -430,6 +429,23 @@ mod tests {
         let (q, rem) = fraction_floor(d - 1, d, 1.0 / d as f64);
         assert_eq!(q, u32::MAX);
         assert_eq!(((d - 1) << 32) - q as u128 * d, rem);
+    }
+
+    #[test]
+    fn fraction_floor_corrects_an_estimate_one_below_and_returns_the_true_remainder() {
+        // r·2³²/d a hair above the integer k (r = ⌈k·d/2³²⌉, d = 3⁴⁰ ≈ 2⁶³·⁴): the f64
+        // estimate floors to k − 1 for some k, and the step up must fix quotient and remainder.
+        let d = 3u128.pow(40);
+        let mut corrected = 0;
+        for i in 0..64u128 {
+            let k = (i * 0x9e37_79b9) % (1 << 32);
+            let r = (k * d).div_ceil(1 << 32);
+            let inv_d = 1.0 / d as f64;
+            corrected += (((r as f64 * inv_d * TWO_POW_32) as u128) < k) as u32;
+            let (q, rem) = fraction_floor(r, d, inv_d);
+            assert_eq!((q as u128, rem), (k, (r << 32) - k * d), "k = {k}");
+        }
+        assert!(corrected > 0, "no estimate fell below its floor");
     }
 
     #[test]

@@ -62,12 +62,13 @@
 //! under ~600 lines), as a `sample_`/`pdf_`/`invert_` trio whose doc comments state the
 //! formula, its source (paper, PBRT, Mitsuba) and the clamps of its parameters, with a
 //! runnable example each. Parameter clamps shared by several families live in
-//! `parameter.rs`. The warp is re-exported below, gets a row in the table above, a χ² test
-//! and a wrong-pdf fixture that must fail (`tests/chi2_warps.rs` for directions and the
-//! plane, `tests/chi2_warp_family.rs` for the 1D family), a round trip in
-//! `tests/warp_round_trip.rs` (or `tests/warp_family_round_trip.rs`), a pdf integral in
-//! `tests/warp_pdf_integral.rs`, special floats in `tests/warp_special_floats.rs` and
-//! `tests/properties_warp.rs`, a fuzz target in `fuzz/`, golden values in
+//! `parameter.rs`. The warp is re-exported below, gets a row in the table above, and one
+//! entry in the test-side table `tests/support/warps.rs` (its trio, its region, the parameter
+//! cases of each check), which gives it a χ² test (`tests/warp_chi2.rs`), both round trips
+//! (`tests/warp_round_trip.rs`), a pdf integral (`tests/warp_pdf_integral.rs`) and the
+//! special-float sweeps (`tests/warp_special_floats.rs`); it also gets a wrong-pdf fixture
+//! that must fail in `tests/warp_chi2.rs`, properties in `tests/properties_warp.rs`, a fuzz
+//! target in `fuzz/`, golden values in
 //! `examples/golden/src/warp*.rs`, and a criterion group against its peers in `benches/`.
 
 pub mod around;
@@ -153,9 +154,7 @@ use glam::{Vec2, Vec3};
 /// 2π as `f32`.
 pub(crate) const TWO_PI: f32 = core::f32::consts::TAU;
 
-/// 2⁻²⁴, the spacing of [`crate::fixed::to_f32`]'s outputs; the smallest positive `u` the
-/// warps that take a root or a logarithm of `u` work with.
-pub(crate) const SMALLEST_UNIT_STEP: f32 = 1.0 / 16_777_216.0;
+pub(crate) use crate::fixed::SMALLEST_UNIT_STEP;
 
 /// `(cos 2πu, sin 2πu)` for a clamped `u`.
 #[inline]
@@ -180,14 +179,6 @@ pub(crate) fn turn_fraction(y: f32, x: f32) -> f32 {
 pub(crate) fn spherical_direction(sin_theta: f32, cos_theta: f32, u_phi: f32) -> Vec3 {
     let ring = unit_circle_point(u_phi) * sin_theta;
     Vec3::new(ring.x, ring.y, cos_theta)
-}
-
-/// `w` scaled to unit length, or `None` when that is impossible (zero, NaN, infinite); also
-/// right for finite vectors whose squared length leaves the `f32` range
-/// ([`crate::frame::unit_direction`]).
-#[inline]
-pub(crate) fn unit_or_none(w: Vec3) -> Option<Vec3> {
-    crate::frame::unit_direction(w)
 }
 
 /// `1 − z` for a unit vector, computed without cancellation near `z = 1`: there it equals
