@@ -4,7 +4,7 @@ use super::hash::{dimension_hash, fold_seed, pixel_key, salt};
 use super::strata::Strata;
 use super::{SamplePattern, Stream, check_samples_per_pixel};
 use crate::Error;
-use crate::qmc::affine::radical_inverse_affine_prime;
+use crate::qmc::affine::{is_tabulated, radical_inverse_affine_tabulated};
 use crate::qmc::{
     PRIMES, owen_scramble_reversed, radical_inverse, radical_inverse_affine, radical_inverse_owen,
     radical_inverse_permuted,
@@ -36,6 +36,10 @@ pub enum HaltonScramble {
 const MAX_TILE_RESOLUTION: u32 = 128;
 
 /// The pixel-indexed global Halton sampler: [`Stream`] over [`HaltonPattern`].
+///
+/// `Halton::new(spp, seed)` lays one Halton sequence over tiles of `2⁷ × 3⁵ = 128 × 243`
+/// pixels ([`Halton::tile`]), repeated across the image; [`Halton::with_resolution`] takes the
+/// smallest tile covering a smaller image.
 ///
 /// ```
 /// use vzorek::sampler::{Halton, Sampler};
@@ -240,8 +244,8 @@ impl HaltonPattern {
             1 => self.scrambled(3, key.over_three_k, seed),
             d => {
                 let prime = wrapped_prime_index(d);
-                if self.scramble == HaltonScramble::BlockAffine {
-                    radical_inverse_affine_prime(prime, key.global, seed)
+                if self.scramble == HaltonScramble::BlockAffine && is_tabulated(prime) {
+                    radical_inverse_affine_tabulated(prime, key.global, seed)
                 } else {
                     self.scrambled(PRIMES[prime], key.global, seed)
                 }
@@ -289,7 +293,9 @@ fn modular_inverse(a: u64, m: u64) -> u32 {
 impl SamplePattern for HaltonPattern {
     type Key = HaltonKey;
 
-    /// The pattern for images of up to 128 × 128 pixels per tile.
+    /// The pattern of [`Halton::with_resolution`] at resolution 128 × 128: its tile is
+    /// `2⁷ × 3⁵ = 128 × 243` pixels (243 is the smallest power of 3 ≥ 128), repeated over
+    /// the image. [`Halton::tile`] returns it.
     fn new(samples_per_pixel: u32, seed: u64) -> Result<HaltonPattern, Error> {
         HaltonPattern::with_resolution(samples_per_pixel, seed, UVec2::splat(MAX_TILE_RESOLUTION))
     }

@@ -51,7 +51,7 @@ function setupPoints(vz) {
   const grid = $('pts-grid');
   const canvases = SAMPLERS.map((name, k) => {
     const fig = document.createElement('figure');
-    fig.innerHTML = `<canvas id="pts-canvas-${k}" width="170" height="170"></canvas><figcaption>${name}<br><span id="pts-d-${k}" class="dstar"></span></figcaption>`;
+    fig.innerHTML = `<canvas id="pts-canvas-${k}" width="170" height="170"></canvas><figcaption>${name}<br><span id="pts-d-${k}" class="dstar"></span><br><span id="pts-l2-${k}" class="l2"></span></figcaption>`;
     grid.append(fig);
     return fig.querySelector('canvas');
   });
@@ -74,6 +74,7 @@ function setupPoints(vz) {
       const d = vz.x.vz_discrepancy();
       hook.points.values[k] = d;
       $(`pts-d-${k}`).textContent = `D* = ${d.toPrecision(6)}`;
+      $(`pts-l2-${k}`).textContent = `T = ${vz.x.vz_l2_discrepancy().toPrecision(4)}`;
     }
   };
   const later = debounce(update, 120);
@@ -96,10 +97,13 @@ function setupWarps(vz) {
     const { value, text } = param();
     $('warp-param-out').value = text;
     $('warp-param').disabled = kind < 4;
+    const theta = +$('warp-theta').value;
+    $('warp-theta-out').value = `${theta}°`;
+    $('warp-theta').disabled = kind !== 5;
     vz.x.vz_points(sampler, n, 0, 1);
-    vz.x.vz_warp(kind, n, value);
+    vz.x.vz_warp(kind, n, value, theta);
     const pts = vz.f32(vz.x.vz_warped_ptr(), 2 * n);
-    vz.x.vz_warp_cells(kind, value, RES);
+    vz.x.vz_warp_cells(kind, value, theta, RES);
     const probs = vz.f32(vz.x.vz_cells_ptr(), RES * RES).slice();
     const counts = new Float64Array(RES * RES);
     for (let i = 0; i < n; i++) {
@@ -123,7 +127,8 @@ function setupWarps(vz) {
         if (!(v > 0)) continue;
         const [r, gg, b] = colour(v / top);
         g.fillStyle = `rgb(${r},${gg},${b})`;
-        g.fillRect(col * cell, (RES - 1 - row) * cell, Math.ceil(cell), Math.ceil(cell));
+        const x0 = Math.round(col * cell), y0 = Math.round((RES - 1 - row) * cell);
+        g.fillRect(x0, y0, Math.round((col + 1) * cell) - x0, Math.round((RES - row) * cell) - y0);
       }
     }
     const t = chi2(vz, counts, probs, n);
@@ -133,7 +138,7 @@ function setupWarps(vz) {
       (kind === 0 ? '\nThe r = u warp crowds the centre: its true density is 1/(2πr), not the 1/π it claims.' : '');
     hook.warps = { kind, n, chi2: t };
   };
-  for (const id of ['warp-kind', 'warp-param', 'warp-sampler', 'warp-n']) $(id).addEventListener('input', debounce(update, 40));
+  for (const id of ['warp-kind', 'warp-param', 'warp-theta', 'warp-sampler', 'warp-n']) $(id).addEventListener('input', debounce(update, 40));
   update();
 }
 
