@@ -4,7 +4,7 @@
 //! the local pdf read in world coordinates (the mistake the helpers exist to prevent) is
 //! rejected by the same χ² test.
 //!
-//! χ² protocol: that of `tests/chi2_warps.rs` (Mitsuba 3's): 10⁶ samples from `Pcg32` with a
+//! χ² protocol: that of `tests/warp_chi2.rs` (Mitsuba 3's): 10⁶ samples from `Pcg32` with a
 //! fixed seed per run, 51 × 101 cells of `chi2::Lobe` over the hemisphere around the axis, cells expecting < 5 samples pooled,
 //! significance α = 0.01 Šidák-corrected over the `PASSING_TESTS` runs expected to pass.
 #![cfg(feature = "alloc")]
