@@ -1,35 +1,21 @@
 //! The environment light: a latitude–longitude radiance map, sampled for next-event estimation
 //! with `vzorek::distribution::EnvMap` (texel luminance × the row's solid angle, density per
 //! steradian), and looked up texel by texel (piecewise constant, the same function the
-//! distribution is built from) when a path escapes.
+//! distribution is built from) when a path escapes. The map is oriented in the world by the
+//! library ([`MITSUBA_TO_WORLD`]), so no direction is converted here.
 
 use crate::image_io::RgbImage;
-use glam::{UVec2, Vec2, Vec3};
-use vzorek::distribution::{EnvMap, latlong_texel_direction};
-
-/// World direction → the map's frame. The scenes' `latlong` environment shows a map as
-/// Mitsuba 3's `envmap` emitter does (y up; u = 0 looks along −z and u grows toward +x, so
-/// u = ¼ is +x, ½ is +z, ¾ is −x; v = 0 is +y): seen from inside, the image reads as it
-/// does in a viewer. `vzorek::distribution::EnvMap`'s frame is +z up with φ from its +x
-/// toward its +y (pbrt-v3's), which is Mitsuba's mirrored, so the map's (x, y, z) is the
-/// world's (−z, x, y): an orthogonal map of determinant −1 (a pdf per steradian carries over
-/// unchanged).
-#[inline]
-pub fn world_to_map(d: Vec3) -> Vec3 {
-    Vec3::new(-d.z, d.x, d.y)
-}
-
-/// The map's frame → world direction (inverse of [`world_to_map`]).
-#[inline]
-pub fn map_to_world(d: Vec3) -> Vec3 {
-    Vec3::new(d.y, d.z, -d.x)
-}
+use glam::{Vec2, Vec3};
+use vzorek::distribution::{EnvMap, MITSUBA_TO_WORLD, latlong_texel_direction};
 
 /// The world direction through map position `p` in texels ((0, 0) = the top-left corner) of
-/// a `width × height` map: the library's [`latlong_texel_direction`] (the convention of
-/// [`EnvMap::texel_direction`]) in the map's frame, then [`map_to_world`].
+/// a `width × height` map, for code that works on the image before its `EnvMap` exists (the
+/// sky's generator): the library's [`latlong_texel_direction`] moved by the map's orientation,
+/// [`MITSUBA_TO_WORLD`], which is what [`EnvMap::texel_direction`] of the light returns. The
+/// scenes' `latlong` environment shows a map as Mitsuba 3's `envmap` emitter does (y up;
+/// u = 0 looks along −z and u grows toward +x, so u = ¼ is +x, ½ is +z, ¾ is −x; v = 0 is +y).
 pub fn texel_direction(p: Vec2, width: u32, height: u32) -> Vec3 {
-    map_to_world(latlong_texel_direction(p, width as usize, height as usize))
+    MITSUBA_TO_WORLD.to_world(latlong_texel_direction(p, width as usize, height as usize))
 }
 
 /// A constant environment as a small map (every texel equal), so it goes through `EnvMap` too.
@@ -60,10 +46,13 @@ pub struct EnvSample {
 }
 
 impl EnvLight {
-    /// Builds the light from a lat-long map.
+    /// Builds the light from a lat-long map, oriented as Mitsuba's `envmap`
+    /// ([`MITSUBA_TO_WORLD`]): every direction the distribution takes or returns is a world
+    /// direction.
     pub fn new(image: RgbImage) -> Result<EnvLight, String> {
         let rgb: Vec<[f32; 3]> = image.pixels.iter().map(|p| p.to_array()).collect();
         let distribution = EnvMap::from_rgb(image.width as usize, image.height as usize, &rgb)
+            .and_then(|map| map.with_orientation(MITSUBA_TO_WORLD))
             .map_err(|e| e.to_string())?;
         Ok(EnvLight {
             image,
@@ -86,8 +75,8 @@ impl EnvLight {
     /// Radiance arriving from the unit direction `d` (nearest texel).
     #[inline]
     pub fn radiance(&self, d: Vec3) -> Vec3 {
-        match self.distribution.pixel(world_to_map(d)) {
-            Some(p) => self.texel(p),
+        match self.distribution.pixel(d) {
+            Some(p) => self.image.pixels[self.distribution.texel_index(p)],
             None => Vec3::ZERO,
         }
     }
@@ -97,21 +86,16 @@ impl EnvLight {
     pub fn sample(&self, u: Vec2) -> Option<EnvSample> {
         let s = self.distribution.sample(u);
         (s.pdf > 0.0).then(|| EnvSample {
-            direction: map_to_world(s.direction),
+            direction: s.direction,
             pdf: s.pdf,
-            radiance: self.texel(s.pixel),
+            radiance: self.image.pixels[self.distribution.texel_index(s.pixel)],
         })
     }
 
     /// The density of [`EnvLight::sample`] toward `d`, per steradian.
     #[inline]
     pub fn pdf(&self, d: Vec3) -> f32 {
-        self.distribution.pdf(world_to_map(d))
-    }
-
-    #[inline]
-    fn texel(&self, p: UVec2) -> Vec3 {
-        self.image.pixels[(p.y * self.image.width + p.x) as usize]
+        self.distribution.pdf(d)
     }
 }
 
@@ -149,5 +133,17 @@ mod tests {
         let light = EnvLight::new(image).unwrap();
         let d = texel_direction(Vec2::new(5.5, 1.5), w, h);
         assert_eq!(light.radiance(d), Vec3::splat((w + 5 + 1) as f32));
+        // The free function is the oriented map's own texel direction.
+        for p in [
+            Vec2::new(0.25, 3.5),
+            Vec2::new(5.5, 1.5),
+            Vec2::new(7.9, 0.1),
+        ] {
+            let (free, map) = (
+                texel_direction(p, w, h),
+                light.distribution.texel_direction(p),
+            );
+            assert!((free - map).length() < 1e-6, "{p}: {free} vs {map}");
+        }
     }
 }

@@ -46,7 +46,8 @@
 //!     is (sin θ sin φ, cos θ, −sin θ cos φ) with φ = 2πu, θ = πv, and seen from inside the
 //!     sphere the image reads left to right as in a viewer. Each texel is constant over its
 //!     cell (nearest lookup; Mitsuba filters bilinearly, which differs only on a texel's
-//!     edge). `env.rs` maps this onto `vzorek::distribution::EnvMap`'s own frame;
+//!     edge). `env.rs` gives `vzorek::distribution::EnvMap` this orientation
+//!     (`MITSUBA_TO_WORLD`, the library's);
 //!   * `{"type": "sky", "width": 512, "height": 256, "sun_direction": [x, y, z],
 //!     "sun_angular_radius_degrees": 1.5, "sun_radiance": [r, g, b], "zenith": [r, g, b],
 //!     "horizon": [r, g, b], "ground": [r, g, b]}`: the procedural HDR sky with a small bright
