@@ -654,3 +654,34 @@ fn samplers_report_their_samples_per_pixel_through_every_forwarding_impl() {
         }
     }
 }
+
+/// Latin hypercube dimensions are independent rook placements, so a 2D or 4D request is the
+/// 1D values of consecutive dimensions. #13's mutation sample found `bits_4d` unchecked
+/// (`LatinHypercubePattern::bits_4d` replaced by zeros survived).
+#[test]
+fn latin_hypercube_2d_and_4d_requests_are_its_consecutive_1d_values() {
+    let sampler = LatinHypercube::new(32, 8).unwrap();
+    for pixel in [UVec2::ZERO, UVec2::new(17, 4), UVec2::MAX] {
+        for index in [0u32, 1, 31] {
+            for dimension in [0u32, 1, 5, 1000, u32::MAX - 3] {
+                let one = |d: u32| sampler.sample_1d_bits(SampleKey::new(pixel, index, d));
+                let key = SampleKey::new(pixel, index, dimension);
+                let expected = UVec4::new(
+                    one(dimension),
+                    one(dimension + 1),
+                    one(dimension + 2),
+                    one(dimension + 3),
+                );
+                assert_eq!(
+                    sampler.sample_4d_bits(key),
+                    expected,
+                    "{pixel} {index} {dimension}"
+                );
+                assert_eq!(
+                    sampler.sample_2d_bits(key),
+                    UVec2::new(expected.x, expected.y)
+                );
+            }
+        }
+    }
+}
