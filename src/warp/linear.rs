@@ -24,10 +24,45 @@ const WEIGHT_MAX: f32 = 1.0e18;
 /// patterns order as the values; a negative weight or NaN has bits above `WEIGHT_MAX`'s.
 #[inline]
 fn weights_are_plain(w: &[f32]) -> bool {
-    let largest = w.iter().fold(0u32, |m, x| m.max(x.to_bits()));
-    // One unsigned comparison for WEIGHT_MIN ≤ largest ≤ WEIGHT_MAX (as bits).
-    largest.wrapping_sub(WEIGHT_MIN.to_bits()) <= WEIGHT_MAX.to_bits() - WEIGHT_MIN.to_bits()
+    weights_in_bits_range(w, WEIGHT_MIN, WEIGHT_MAX)
 }
+
+/// Whether all weights are non-negative and finite with the largest in `[lo, hi]` (for
+/// non-negative floats the bit patterns order as the values; a negative weight or NaN has
+/// bits above `hi`'s).
+#[inline]
+fn weights_in_bits_range(w: &[f32], lo: f32, hi: f32) -> bool {
+    let largest = w.iter().fold(0u32, |m, x| m.max(x.to_bits()));
+    // One unsigned comparison for lo ≤ largest ≤ hi (as bits).
+    largest.wrapping_sub(lo.to_bits()) <= hi.to_bits() - lo.to_bits()
+}
+
+/// [`weights_in_bits_range`] for four weights, in a form that compiles to packed compares
+/// (four fewer instructions than the running maximum; for two weights it is four more).
+#[inline]
+fn corner_weights_in_bits_range(w: &[f32; 4], lo: f32, hi: f32) -> bool {
+    // As signed integers a negative weight's bits are negative and NaN's above `hi`'s;
+    // without short-circuits, so that the four-weight form compiles to packed compares.
+    let (lo, hi) = (lo.to_bits() as i32, hi.to_bits() as i32);
+    let (mut outside, mut reaches_lo) = (false, false);
+    for x in w {
+        let bits = x.to_bits() as i32;
+        outside |= (bits < 0) | (bits > hi);
+        reaches_lo |= bits >= lo;
+    }
+    !outside & reaches_lo
+}
+
+/// Bilinear corner weights whose largest is at least this (and at most
+/// [`CONDITIONAL_PLAIN_MAX`]) give conditional weights `lerp(y, w₀₀, w₀₁)`,
+/// `lerp(y, w₁₀, w₁₁)` that need no sanitizing: the marginal's `y` is at least `u/2 ≥ 2⁻²⁵`
+/// (before rounding) and `1 − y ≥ 2⁻²⁴`, so the larger conditional weight is at least
+/// `2⁻²⁶` of the largest corner weight, `≥ 1.5·10⁻¹⁷ > WEIGHT_MIN`.
+const CONDITIONAL_PLAIN_MIN: f32 = 1.0e-9;
+
+/// See [`CONDITIONAL_PLAIN_MIN`]: an interpolation of weights at most `WEIGHT_MAX/2` is at
+/// most `(1 + 3ε)·WEIGHT_MAX/2 < WEIGHT_MAX` after rounding.
+const CONDITIONAL_PLAIN_MAX: f32 = 0.5 * WEIGHT_MAX;
 
 /// The weights the linear density uses (see the module documentation).
 #[inline]
@@ -153,6 +188,14 @@ pub fn invert_linear(a: f32, b: f32, x: f32) -> f32 {
 /// ```
 #[inline]
 pub fn sample_bilinear(w: [f32; 4], u: Vec2) -> Vec2 {
+    if corner_weights_in_bits_range(&w, CONDITIONAL_PLAIN_MIN, CONDITIONAL_PLAIN_MAX) {
+        // Corner weights in this narrower range make every conditional's weights plain
+        // (see the constants), so the conditional's check is skipped: the same values as
+        // the checked path below, which such weights would take unchanged.
+        let y = linear_position(w[0] + w[1], w[2] + w[3], unit_away_from_zero(u.y));
+        let (a, b) = (lerp(y, w[0], w[2]), lerp(y, w[1], w[3]));
+        return Vec2::new(linear_position(a, b, unit_away_from_zero(u.x)), y);
+    }
     let w = sanitized_weights(w);
     // The row sums of sanitized weights need no further check; the conditional's weights
     // (interpolated at y) may be tiny, so they take the checked path.

@@ -147,6 +147,7 @@ struct Trimmed {
 }
 
 impl Trimmed {
+    #[inline]
     fn new(s: f32, a: f32, b: f32) -> Trimmed {
         let s = sanitized_scale(s);
         let (a, b) = interval(a, b);
@@ -173,6 +174,7 @@ impl Trimmed {
     }
 
     /// The point of `[lo, hi]` at `u` (in the mirrored frame), increasing in `u`.
+    #[inline]
     fn sample(&self, u: f32) -> f32 {
         let (s, lo, hi) = (self.s, self.lo, self.hi);
         let x = match self.shape {

@@ -59,12 +59,16 @@ pub(crate) fn sanitized_scale(s: f32) -> f32 {
 /// clamped into `[−BOUND_MAX, BOUND_MAX]`, swapped if `a > b`, and widened symmetrically
 /// about its centre to at least `max(2⁻²⁰ · max(|a|, |b|), 2⁻¹⁰⁰)`.
 #[inline]
+// `f32::clamp` would pass NaN through; `max`/`min` with a constant map it to the constant.
+#[allow(clippy::manual_clamp)]
 pub(crate) fn interval(a: f32, b: f32) -> (f32, f32) {
-    let a = if a.is_nan() { -BOUND_MAX } else { a };
-    let b = if b.is_nan() { BOUND_MAX } else { b };
-    let a = a.clamp(-BOUND_MAX, BOUND_MAX);
-    let b = b.clamp(-BOUND_MAX, BOUND_MAX);
-    let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+    // Branch-free: `max` with a non-NaN constant returns the constant for NaN, so the first
+    // operation on each bound decides where NaN goes (`a` → −BOUND_MAX, `b` → +BOUND_MAX).
+    let a = a.max(-BOUND_MAX).min(BOUND_MAX);
+    let b = b.min(BOUND_MAX).max(-BOUND_MAX);
+    // Both are numbers now; for equal bounds (including ±0) the widening below takes their
+    // centre, whose value does not depend on their order.
+    let (lo, hi) = (a.min(b), a.max(b));
     let min_width = (lo.abs().max(hi.abs()) * RELATIVE_WIDTH_MIN).max(ABSOLUTE_WIDTH_MIN);
     if hi - lo >= min_width {
         (lo, hi)
