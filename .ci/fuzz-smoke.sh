@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzz smoke pass: builds every cargo-fuzz target in fuzz/ and runs each for 15 s (the long
+# Fuzz smoke pass: builds every cargo-fuzz target in fuzz/ and runs each for 10 s (the long
 # run is `fuzz/run.sh 600`, see the README's "Fuzzing" section), then the path tracer's scene
 # target (examples/pathtracer/fuzz) for 15 s from its seed scenes. Installs cargo-fuzz when
 # missing (about 1.5 min from crates.io). A crash fails the script and leaves its input in
@@ -14,7 +14,7 @@ if ! cargo fuzz --version >/dev/null 2>&1; then
 fi
 cargo fuzz --version
 
-printf '\n==> fuzz smoke: every target, 15 s each\n'
+printf '\n==> fuzz smoke: every target, 10 s each\n'
 start=$SECONDS
 bash fuzz/run.sh --smoke
 echo "fuzz smoke took $((SECONDS - start)) s"

@@ -4,7 +4,8 @@
 # panics on the interpreter's exact integer semantics, on a little-endian 64-bit host, a
 # big-endian 64-bit target (s390x) and a 32-bit target (i686, where usize is 32 bits).
 #
-#   bash .ci/miri.sh           the CI subset (a few minutes per target)
+#   bash .ci/miri.sh               the subset below on all three targets (a few minutes each)
+#   MIRI_QUICK=1 bash .ci/miri.sh  what .ci/run uses: a smaller subset on s390x only
 #   MIRI_FULL=1 bash .ci/miri.sh   every test the subset leaves out too (hours)
 #
 # Installs what it needs: the nightly toolchain's miri and rust-src components.
@@ -66,8 +67,12 @@ SKIP=("${SKIP[@]/#/--skip=}")
 FILTERS=()
 # MIRI_QUICK=1 (what .ci/run uses, a few minutes per target, most of it building the
 # dev-dependencies for the interpreter): the fixed-point, PCG32 and error unit tests and the
-# regression tests, on all three targets.
+# regression tests, on s390x only: big-endian integer semantics are what only Miri checks
+# here, while 32-bit targets run the golden vectors natively (wasm32 under Node, Cortex-M0
+# and M4F under QEMU: .ci/targets.sh), and the library is `#![forbid(unsafe_code)]`.
+miri_targets=(x86_64-unknown-linux-gnu s390x-unknown-linux-gnu i686-unknown-linux-gnu)
 if [[ -n "${MIRI_QUICK:-}" ]]; then
+  miri_targets=(s390x-unknown-linux-gnu)
   host_targets=(--lib --test regressions)
   cross_targets=(--lib --test regressions)
   SKIP=()
@@ -81,7 +86,7 @@ fi
 
 features=(--all-features --features libm/force-soft-floats)
 failed=()
-for target in x86_64-unknown-linux-gnu s390x-unknown-linux-gnu i686-unknown-linux-gnu; do
+for target in "${miri_targets[@]}"; do
   step "miri: $target"
   start=$SECONDS
   if [[ $target == x86_64-* ]]; then targets=("${host_targets[@]}"); else targets=("${cross_targets[@]}"); fi

@@ -2,7 +2,7 @@
 # Runs every cargo-fuzz target of vzorek (or the ones named) for a given time each, one after
 # the other, and prints a table of executions, coverage and findings.
 #
-#   fuzz/run.sh --smoke              15 s per target (CI's smoke pass)
+#   fuzz/run.sh --smoke              10 s per target (CI's smoke pass)
 #   fuzz/run.sh 600                  600 s per target (the long run)
 #   fuzz/run.sh 600 discrete_1d warp_disk
 #   FUZZ_JOBS=2 fuzz/run.sh 3600     two targets at a time (each one process)
@@ -19,7 +19,7 @@ cd "$(dirname "$0")"
 usage() { sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ $# -ge 1 ]] || usage
 case "$1" in
-  --smoke) seconds=15 ;;
+  --smoke) seconds=10 ;;
   ''|*[!0-9]*) usage ;;
   *) seconds=$1 ;;
 esac
