@@ -655,6 +655,39 @@ fn samplers_report_their_samples_per_pixel_through_every_forwarding_impl() {
     }
 }
 
+/// `&mut S` and `Box<S>` forward every request, 1D, 2D and 4D, to the sampler: the values
+/// through them are the pure core's at dimensions 0, 1–2 and 3–6. #13's mutation sample found
+/// the 4D forwarding unchecked (`<impl Sampler for &mut S>::next_4d_bits` replaced by zeros
+/// survived the 2D-only check above).
+#[test]
+fn borrowed_and_boxed_samplers_forward_1d_2d_and_4d_requests() {
+    fn requests<S: Sampler>(mut sampler: S, pixel: UVec2) -> [u32; 7] {
+        sampler.start_pixel_sample(pixel, 3);
+        let a = sampler.next_bits();
+        let b = sampler.next_2d_bits();
+        let c = sampler.next_4d_bits();
+        [a, b.x, b.y, c.x, c.y, c.z, c.w]
+    }
+    let pixel = UVec2::new(4, 2);
+    for (name, mut sampler) in all_samplers(16, 9) {
+        let a = sampler.sample_1d_bits(SampleKey::new(pixel, 3, 0));
+        let b = sampler.sample_2d_bits(SampleKey::new(pixel, 3, 1));
+        let c = sampler.sample_4d_bits(SampleKey::new(pixel, 3, 3));
+        assert_ne!(
+            c,
+            UVec4::ZERO,
+            "{name}: the check needs a non-zero 4D value"
+        );
+        let expected = [a, b.x, b.y, c.x, c.y, c.z, c.w];
+        assert_eq!(
+            requests(&mut *sampler, pixel),
+            expected,
+            "{name} through &mut"
+        );
+        assert_eq!(requests(sampler, pixel), expected, "{name} through Box");
+    }
+}
+
 /// Latin hypercube dimensions are independent rook placements, so a 2D or 4D request is the
 /// 1D values of consecutive dimensions. #13's mutation sample found `bits_4d` unchecked
 /// (`LatinHypercubePattern::bits_4d` replaced by zeros survived).
