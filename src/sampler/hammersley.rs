@@ -1,8 +1,8 @@
 //! Padded 2D Hammersley sets.
 
-use super::hash::{dimension_hash, fold_seed, salt};
-use super::strata::{Strata, strata_key};
-use super::{SamplePattern, Stream, check_samples_per_pixel};
+use super::hash::{dimension_hash, salt};
+use super::strata::PaddedStrata;
+use super::{SamplePattern, Stream};
 use crate::Error;
 use crate::qmc::{mix32, owen_scramble_reversed};
 use glam::{UVec2, UVec3};
@@ -41,8 +41,7 @@ pub type Hammersley = Stream<HammersleyPattern>;
 /// shuffles and scrambles.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct HammersleyPattern {
-    strata: Strata,
-    seed: u32,
+    padded: PaddedStrata,
 }
 
 impl SamplePattern for HammersleyPattern {
@@ -50,42 +49,36 @@ impl SamplePattern for HammersleyPattern {
     type Key = UVec3;
 
     fn new(samples_per_pixel: u32, seed: u64) -> Result<HammersleyPattern, Error> {
-        check_samples_per_pixel(samples_per_pixel)?;
         Ok(HammersleyPattern {
-            strata: Strata::new(samples_per_pixel),
-            seed: fold_seed(seed, salt::SCRAMBLE),
+            padded: PaddedStrata::new(samples_per_pixel, seed, salt::SCRAMBLE)?,
         })
     }
 
     #[inline]
     fn samples_per_pixel(&self) -> u32 {
-        self.strata.count()
+        self.padded.count()
     }
 
     #[inline]
     fn key(&self, pixel: UVec2, index: u32) -> UVec3 {
-        strata_key(self.seed, &self.strata, pixel, index)
+        self.padded.key(pixel, index)
     }
 
     #[inline]
     fn bits_1d(&self, key: &UVec3, dimension: u32) -> u32 {
-        let point = self.strata.permute(key.z, dimension_hash(key.x, dimension));
-        self.strata
-            .jittered(point, dimension_hash(key.y, dimension))
+        self.padded.jittered_1d(key, dimension)
     }
 
     #[inline]
     fn bits_2d(&self, key: &UVec3, dimension: u32) -> UVec2 {
         let h = dimension_hash(key.x, dimension);
-        let point = self.strata.permute(key.z, h);
+        let point = self.padded.strata.permute(key.z, h);
         let scramble = mix32(h ^ salt::SCRAMBLE);
-        let jittered_x = self
-            .strata
-            .jittered(point, dimension_hash(key.y, dimension));
+        let jittered_x = self.padded.jittered_1d(key, dimension);
         // For n = 2^m the column index is the leading m bits of x, so an Owen scramble of x
         // moves whole columns onto columns and keeps one point in each. Other n keep the
         // jittered columns.
-        let x = if self.strata.count().is_power_of_two() {
+        let x = if self.padded.count().is_power_of_two() {
             owen_scramble_reversed(jittered_x.reverse_bits(), scramble).reverse_bits()
         } else {
             jittered_x

@@ -1,8 +1,8 @@
 //! Latin hypercube (N-rooks) samples.
 
-use super::hash::{dimension_hash, fold_seed, salt};
-use super::strata::{Strata, strata_key};
-use super::{SamplePattern, Stream, check_samples_per_pixel};
+use super::hash::salt;
+use super::strata::PaddedStrata;
+use super::{SamplePattern, Stream};
 use crate::Error;
 use glam::{UVec2, UVec3, UVec4};
 
@@ -35,8 +35,7 @@ pub type LatinHypercube = Stream<LatinHypercubePattern>;
 /// hypercube.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct LatinHypercubePattern {
-    strata: Strata,
-    seed: u32,
+    padded: PaddedStrata,
 }
 
 impl SamplePattern for LatinHypercubePattern {
@@ -44,28 +43,24 @@ impl SamplePattern for LatinHypercubePattern {
     type Key = UVec3;
 
     fn new(samples_per_pixel: u32, seed: u64) -> Result<LatinHypercubePattern, Error> {
-        check_samples_per_pixel(samples_per_pixel)?;
         Ok(LatinHypercubePattern {
-            strata: Strata::new(samples_per_pixel),
-            seed: fold_seed(seed, salt::PERMUTATION),
+            padded: PaddedStrata::new(samples_per_pixel, seed, salt::PERMUTATION)?,
         })
     }
 
     #[inline]
     fn samples_per_pixel(&self) -> u32 {
-        self.strata.count()
+        self.padded.count()
     }
 
     #[inline]
     fn key(&self, pixel: UVec2, index: u32) -> UVec3 {
-        strata_key(self.seed, &self.strata, pixel, index)
+        self.padded.key(pixel, index)
     }
 
     #[inline]
     fn bits_1d(&self, key: &UVec3, dimension: u32) -> u32 {
-        let stratum = self.strata.permute(key.z, dimension_hash(key.x, dimension));
-        self.strata
-            .jittered(stratum, dimension_hash(key.y, dimension))
+        self.padded.jittered_1d(key, dimension)
     }
 
     #[inline]

@@ -2,9 +2,59 @@
 //! [`super::LatinHypercube`], [`super::Hammersley`]): which stratum a sample takes (a keyed
 //! permutation) and where inside it (exact fixed-point jitter), without a runtime division.
 
-use super::hash::{pixel_key, salt, sample_key};
+use super::check_samples_per_pixel;
+use super::hash::{dimension_hash, fold_seed, pixel_key, salt, sample_key};
+use crate::Error;
 use crate::qmc::owen_scramble_reversed;
 use glam::{UVec2, UVec3};
+
+/// What every member of the stratified family shares: `n = samples_per_pixel` strata, the
+/// pattern's folded seed, the key `(p, j, w)` of [`strata_key`], the stratum a request at
+/// dimension `d` takes, `permute_below(w, n, dimension_hash(p, d))`, and the 1D value,
+/// that stratum jittered by `dimension_hash(j, d)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct PaddedStrata {
+    pub(crate) strata: Strata,
+    seed: u32,
+}
+
+impl PaddedStrata {
+    /// `samples_per_pixel` strata and `seed` folded with the member's `salt`.
+    pub(crate) fn new(samples_per_pixel: u32, seed: u64, salt: u32) -> Result<PaddedStrata, Error> {
+        check_samples_per_pixel(samples_per_pixel)?;
+        Ok(PaddedStrata {
+            strata: Strata::new(samples_per_pixel),
+            seed: fold_seed(seed, salt),
+        })
+    }
+
+    /// `n`, the samples per pixel.
+    #[inline(always)]
+    pub(crate) const fn count(&self) -> u32 {
+        self.strata.count()
+    }
+
+    /// The key `(p, j, w)` of sample `index` of `pixel`.
+    #[inline(always)]
+    pub(crate) fn key(&self, pixel: UVec2, index: u32) -> UVec3 {
+        strata_key(self.seed, &self.strata, pixel, index)
+    }
+
+    /// The stratum of a request at `dimension`: `permute_below(w, n, dimension_hash(p, d))`.
+    #[inline(always)]
+    pub(crate) fn stratum(&self, key: &UVec3, dimension: u32) -> u32 {
+        self.strata.permute(key.z, dimension_hash(key.x, dimension))
+    }
+
+    /// The 1D value at `dimension`: its stratum jittered by `dimension_hash(j, d)`.
+    #[inline(always)]
+    pub(crate) fn jittered_1d(&self, key: &UVec3, dimension: u32) -> u32 {
+        self.strata.jittered(
+            self.stratum(key, dimension),
+            dimension_hash(key.y, dimension),
+        )
+    }
+}
 
 /// The per-(pixel, index) key of the stratified family, `(p, j, w)`:
 /// with `k = pixel_key(seed, pixel)` and `(round, w) = (index / n, index mod n)`,

@@ -1,8 +1,8 @@
 //! Jittered stratified samples, shuffled per pixel and dimension.
 
-use super::hash::{dimension_hash, fold_seed, salt};
-use super::strata::{Strata, strata_key};
-use super::{SamplePattern, Stream, check_samples_per_pixel};
+use super::hash::{dimension_hash, salt};
+use super::strata::{PaddedStrata, Strata};
+use super::{SamplePattern, Stream};
 use crate::Error;
 use crate::stratify::CENTRE_JITTER;
 use glam::{UVec2, UVec3};
@@ -42,10 +42,9 @@ pub type Stratified = Stream<StratifiedPattern>;
 /// only; prefer a square or a power of two.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct StratifiedPattern {
-    strata: Strata,
+    padded: PaddedStrata,
     columns: Strata,
     rows: Strata,
-    seed: u32,
     jitter: bool,
 }
 
@@ -74,11 +73,6 @@ impl StratifiedPattern {
             CENTRE_JITTER
         }
     }
-
-    #[inline(always)]
-    fn stratum(&self, key: &UVec3, dimension: u32) -> u32 {
-        self.strata.permute(key.z, dimension_hash(key.x, dimension))
-    }
 }
 
 /// The largest divisor of `n` that is at most `√n`.
@@ -98,37 +92,37 @@ impl SamplePattern for StratifiedPattern {
     type Key = UVec3;
 
     fn new(samples_per_pixel: u32, seed: u64) -> Result<StratifiedPattern, Error> {
-        check_samples_per_pixel(samples_per_pixel)?;
+        let padded = PaddedStrata::new(samples_per_pixel, seed, salt::PERMUTATION)?;
         let nx = closest_factor_below_root(samples_per_pixel);
         Ok(StratifiedPattern {
-            strata: Strata::new(samples_per_pixel),
+            padded,
             columns: Strata::new(nx),
             rows: Strata::new(samples_per_pixel / nx),
-            seed: fold_seed(seed, salt::PERMUTATION),
             jitter: true,
         })
     }
 
     #[inline]
     fn samples_per_pixel(&self) -> u32 {
-        self.strata.count()
+        self.padded.count()
     }
 
     #[inline]
     fn key(&self, pixel: UVec2, index: u32) -> UVec3 {
-        strata_key(self.seed, &self.strata, pixel, index)
+        self.padded.key(pixel, index)
     }
 
     #[inline]
     fn bits_1d(&self, key: &UVec3, dimension: u32) -> u32 {
-        let stratum = self.stratum(key, dimension);
-        self.strata
+        let stratum = self.padded.stratum(key, dimension);
+        self.padded
+            .strata
             .jittered(stratum, self.jitter_bits(key, dimension))
     }
 
     #[inline]
     fn bits_2d(&self, key: &UVec3, dimension: u32) -> UVec2 {
-        let (row, column) = self.columns.split(self.stratum(key, dimension));
+        let (row, column) = self.columns.split(self.padded.stratum(key, dimension));
         UVec2::new(
             self.columns
                 .jittered(column, self.jitter_bits(key, dimension)),
