@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Fuzz smoke pass: builds every cargo-fuzz target in fuzz/ and runs each for 10 s (the long
-# run is `fuzz/run.sh 600`, see the README's "Fuzzing" section), then the path tracer's scene
-# target (examples/pathtracer/fuzz) for 15 s from its seed scenes. Installs cargo-fuzz when
+# run is `fuzz/run.sh 600`, see the README's "Fuzzing" section), and with FUZZ_SCENE=1 the
+# path tracer's scene target (examples/pathtracer/fuzz) for 15 s from its seed scenes (its
+# instrumented build of the path tracer's dependencies costs 5 minutes cold, too much for
+# CI's 30; .ci/run leaves it to the long run). Installs cargo-fuzz when
 # missing (about 1.5 min from crates.io). A crash fails the script and leaves its input in
 # fuzz/artifacts/<target>/.
 set -euo pipefail
@@ -19,6 +21,10 @@ start=$SECONDS
 bash fuzz/run.sh --smoke
 echo "fuzz smoke took $((SECONDS - start)) s"
 
+if [[ -z "${FUZZ_SCENE:-}" ]]; then
+  echo "the path tracer's scene target: skipped (FUZZ_SCENE=1 bash .ci/fuzz-smoke.sh runs it)"
+  exit 0
+fi
 printf '\n==> fuzz smoke: the path tracer scene input (examples/pathtracer/fuzz), 15 s\n'
 start=$SECONDS
 (
