@@ -379,3 +379,29 @@ fn env_map_samples_on_pixel_edges_look_up_their_own_pixel_and_pdf() {
         }
     }
 }
+
+/// Found by `fuzz/fuzz_targets/warp_spherical.rs` (a rectangle with coordinates near 1.6·10¹⁹).
+/// The map's `d² = x² + z₀²` overflowed to infinity, the height `y` became `0 · ∞ = NaN`, and
+/// the sampler declined while `pdf_spherical_rectangle` still gave `1/Ω`. Rectangles with a
+/// coordinate past `SPHERICAL_RECTANGLE_MAX_COORDINATE` are declined by both now.
+#[test]
+fn spherical_rectangle_far_away_declines_in_sample_and_pdf_alike() {
+    use glam::Vec3;
+    use vzorek::warp::{pdf_spherical_rectangle, sample_spherical_rectangle};
+    let corner = Vec3::new(1.7976645e19, 1.6095688e19, 1.6095688e19);
+    let ex = Vec3::new(0.0, 1.6095688e19, -5.0789036e-11);
+    let ey = Vec3::new(3929611300000000.0, -5.0789036e-11, -1.6095688e19);
+    for u in [Vec2::ZERO, Vec2::splat(0.5), Vec2::ONE] {
+        let pdf = pdf_spherical_rectangle(corner, ex, ey);
+        match sample_spherical_rectangle(corner, ex, ey, u) {
+            Some(s) => assert_eq!(s.pdf, pdf, "u = {u}"),
+            None => assert_eq!(pdf, 0.0, "declined but pdf {pdf} at u = {u}"),
+        }
+    }
+    // The same rectangle scaled into range still samples.
+    let scale = 1.0e-18;
+    let s = sample_spherical_rectangle(corner * scale, ex * scale, ey * scale, Vec2::splat(0.5));
+    assert!(
+        s.is_some_and(|s| s.pdf == pdf_spherical_rectangle(corner * scale, ex * scale, ey * scale))
+    );
+}

@@ -129,9 +129,9 @@ pub use phong_lobe::{PHONG_EXPONENT_MAX, invert_phong_lobe, pdf_phong_lobe, samp
 pub use smoothstep::{invert_smoothstep, pdf_smoothstep, sample_smoothstep};
 pub use sphere::{invert_uniform_sphere, pdf_uniform_sphere, sample_uniform_sphere};
 pub use spherical_rectangle::{
-    SPHERICAL_RECTANGLE_MAX_SOLID_ANGLE, SPHERICAL_RECTANGLE_MIN_SOLID_ANGLE,
-    SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE, invert_spherical_rectangle,
-    pdf_spherical_rectangle, sample_spherical_rectangle,
+    SPHERICAL_RECTANGLE_MAX_COORDINATE, SPHERICAL_RECTANGLE_MAX_SOLID_ANGLE,
+    SPHERICAL_RECTANGLE_MIN_SOLID_ANGLE, SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE,
+    invert_spherical_rectangle, pdf_spherical_rectangle, sample_spherical_rectangle,
 };
 pub use spherical_triangle::{
     SPHERICAL_TRIANGLE_MAX_SOLID_ANGLE, SPHERICAL_TRIANGLE_MIN_SOLID_ANGLE, SphericalSample,

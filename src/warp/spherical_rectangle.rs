@@ -31,6 +31,11 @@ pub const SPHERICAL_RECTANGLE_MIN_SOLID_ANGLE: f32 = 1.0e-3;
 /// almost in the rectangle's plane, in front of it.
 pub const SPHERICAL_RECTANGLE_MAX_SOLID_ANGLE: f32 = core::f32::consts::TAU - 0.08;
 
+/// Past this distance from the shading point (in the rectangle's own coordinates: corner
+/// offsets and the plane's distance) the functions decline too, since the squares the map
+/// takes would overflow `f32`. A scene in units where a light is 10¹⁸ away samples by area.
+pub const SPHERICAL_RECTANGLE_MAX_COORDINATE: f32 = 1.0e18;
+
 /// How far from perpendicular `ex` and `ey` may be: `|ex·ey| ≤ 10⁻⁴ |ex| |ey|`. A sheared
 /// parallelogram is not a spherical rectangle: sample it as two spherical triangles.
 pub const SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE: f32 = 1.0e-4;
@@ -84,6 +89,12 @@ impl SphericalRectangle {
         if z0.is_nan() || z0 >= 0.0 {
             return None;
         }
+        // Past 10¹⁸ the squares in the sampler (`x² + z₀²`, `d² + y²`) can overflow to a NaN
+        // sample: decline, like a rectangle too far away.
+        let extent = x0.abs().max(x1.abs()).max(y0.abs()).max(y1.abs()).max(-z0);
+        if !(extent <= SPHERICAL_RECTANGLE_MAX_COORDINATE) {
+            return None;
+        }
         let e0 = corner_excess(z0, Vec3::new(x1, y0, z0), y0 * x1);
         let e1 = corner_excess(z0, Vec3::new(x1, y1, z0), -x1 * y1);
         let e2 = corner_excess(z0, Vec3::new(x0, y1, z0), x0 * y1);
@@ -135,7 +146,8 @@ impl SphericalRectangle {
 /// `None` when `ex`, `ey` are zero, not finite or not perpendicular (within
 /// [`SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE`]), or the solid angle is outside
 /// `[SPHERICAL_RECTANGLE_MIN_SOLID_ANGLE, SPHERICAL_RECTANGLE_MAX_SOLID_ANGLE]` (tiny, far, or
-/// a shading point in the plane): sample by area then.
+/// a shading point in the plane), or a coordinate is beyond
+/// [`SPHERICAL_RECTANGLE_MAX_COORDINATE`]: sample by area then.
 ///
 /// ```
 /// use glam::{Vec2, Vec3};
