@@ -92,7 +92,7 @@ impl SphericalRectangle {
         // Past 10¹⁸ the squares in the sampler (`x² + z₀²`, `d² + y²`) can overflow to a NaN
         // sample: decline, like a rectangle too far away.
         let extent = x0.abs().max(x1.abs()).max(y0.abs()).max(y1.abs()).max(-z0);
-        if !(extent <= SPHERICAL_RECTANGLE_MAX_COORDINATE) {
+        if extent.is_nan() || extent > SPHERICAL_RECTANGLE_MAX_COORDINATE {
             return None;
         }
         let e0 = corner_excess(z0, Vec3::new(x1, y0, z0), y0 * x1);
