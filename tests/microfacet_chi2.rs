@@ -11,8 +11,11 @@
 
 use core::f32::consts::FRAC_PI_2;
 
+#[path = "support/chi2.rs"]
+mod chi2_support;
+use chi2_support::assert_chi2_passes;
 use glam::{Vec2, Vec3};
-use vzorek::chi2::{Chi2Failure, Chi2Report, Chi2Test, Lobe};
+use vzorek::chi2::{Chi2Failure, Chi2Test, Lobe};
 use vzorek::microfacet::Ggx;
 use vzorek::rng::Pcg32;
 
@@ -83,25 +86,6 @@ fn reflection_lobe(ggx: &Ggx, wo: Vec3) -> Lobe {
     Lobe::new(mirror, 2.0 * alpha.min(1.0).atan(), 51, 101).unwrap()
 }
 
-fn assert_passes(report: &Chi2Report, what: &str) {
-    if std::env::var_os("CHI2_VERBOSE").is_some() {
-        eprintln!(
-            "{what}: {:?}, ∫pdf = {}",
-            report.outcome, report.pdf_integral
-        );
-    }
-    assert!(
-        report.passed(),
-        "{what}: {}",
-        report.verdict.as_ref().unwrap_err()
-    );
-    assert!(
-        (report.pdf_integral - 1.0).abs() <= 1e-3,
-        "{what}: ∫pdf = {}",
-        report.pdf_integral
-    );
-}
-
 #[test]
 fn visible_normals_follow_pdf_visible_normal_from_alpha_0_01_to_1_and_normal_to_grazing() {
     let mut seed = 100;
@@ -136,7 +120,7 @@ fn visible_normals_follow_pdf_visible_normal_from_alpha_0_01_to_1_and_normal_to_
                     |h| ggx.pdf_visible_normal(wo, h),
                 )
             };
-            assert_passes(&report, &what);
+            assert_chi2_passes(&report, &what);
         }
     }
 }
@@ -159,7 +143,7 @@ fn bounded_reflections_follow_pdf_reflection_bounded_on_the_whole_sphere() {
                 |rng| reflect(wo, ggx.sample_visible_normal_bounded(wo, uniform_2d(rng))),
                 |wi| ggx.pdf_reflection_bounded(wo, wi),
             );
-            assert_passes(
+            assert_chi2_passes(
                 &report,
                 &format!("bounded α = ({ax}, {ay}), θ_o = {theta}°"),
             );

@@ -12,6 +12,9 @@
 //! the sphere would cut the triangle's edges through its cells.
 #![cfg(feature = "alloc")]
 
+#[path = "support/chi2.rs"]
+mod chi2_support;
+use chi2_support::assert_chi2_passes;
 use glam::{Vec2, Vec3};
 use vzorek::chi2::{Chi2Failure, Chi2Report, Chi2Test, Triangle, UnitSquare};
 use vzorek::rng::Pcg32;
@@ -197,25 +200,6 @@ fn to_light_density(per_sr: f64, p: DVec3, n: DVec3, da_dparam: f64) -> f64 {
     per_sr * (p.normalize().dot(n)).abs() / distance2 * da_dparam
 }
 
-fn assert_passes(report: &Chi2Report, what: &str) {
-    if std::env::var_os("CHI2_VERBOSE").is_some() {
-        eprintln!(
-            "{what}: {:?}, ∫pdf = {}",
-            report.outcome, report.pdf_integral
-        );
-    }
-    assert!(
-        report.passed(),
-        "{what}: {}",
-        report.verdict.as_ref().unwrap_err()
-    );
-    assert!(
-        (report.pdf_integral - 1.0).abs() <= 1e-3,
-        "{what}: ∫pdf = {}",
-        report.pdf_integral
-    );
-}
-
 /// The barycentric point `(1 − b₁ − b₂, b₁, b₂)` in `f32`, with `b₁` kept within
 /// `1 − f32(b₀)` so that `chi2::Triangle` (which reads `b₁/(1 − b₀)`) does not see a point on an
 /// edge as outside merely because `b₀` was rounded to `f32`.
@@ -277,7 +261,7 @@ fn spherical_triangle_directions_are_uniform_in_solid_angle_near_far_grazing_and
         let pdf = pdf_spherical_triangle(v[0], v[1], v[2]) as f64;
         assert!(pdf > 0.0, "{name}: the sampler declines");
         let report = triangle_report(500 + k as u64, v, || pdf);
-        assert_passes(
+        assert_chi2_passes(
             &report,
             &format!("spherical triangle, {name} (Ω = {})", 1.0 / pdf),
         );
@@ -290,7 +274,7 @@ fn spherical_rectangle_directions_are_uniform_in_solid_angle_near_far_grazing_an
         let pdf = pdf_spherical_rectangle(r[0], r[1], r[2]) as f64;
         assert!(pdf > 0.0, "{name}: the sampler declines");
         let report = rectangle_report(510 + k as u64, r, || pdf);
-        assert_passes(
+        assert_chi2_passes(
             &report,
             &format!("spherical rectangle, {name} (Ω = {})", 1.0 / pdf),
         );

@@ -14,6 +14,9 @@
 #[path = "support/warps.rs"]
 mod warps;
 
+#[path = "support/chi2.rs"]
+mod chi2_support;
+use chi2_support::assert_chi2_passes;
 use glam::{Vec2, Vec3};
 use vzorek::chi2::{
     Chi2Failure, Chi2Report, Chi2Test, Disk, Domain, Interval, SphericalZone, UnitSquare,
@@ -45,25 +48,6 @@ fn disk() -> Disk {
 
 fn uniform_2d(rng: &mut Pcg32) -> Vec2 {
     Vec2::new(rng.next_f32(), rng.next_f32())
-}
-
-fn check(report: &Chi2Report, what: &str) {
-    if std::env::var_os("CHI2_VERBOSE").is_some() {
-        eprintln!(
-            "{what}: {:?}, ∫pdf = {}",
-            report.outcome, report.pdf_integral
-        );
-    }
-    assert!(
-        report.passed(),
-        "{what}: {}",
-        report.verdict.as_ref().unwrap_err()
-    );
-    assert!(
-        (report.pdf_integral - 1.0).abs() <= 1e-3,
-        "{what}: ∫pdf = {}",
-        report.pdf_integral
-    );
 }
 
 fn assert_rejected(report: &Chi2Report, what: &str) {
@@ -109,7 +93,7 @@ fn table_follows_its_pdfs(shape: impl Fn(&Map) -> bool) {
         }
         for (case, p) in warp.chi2.iter().enumerate() {
             let seed = 1000 + 16 * row as u64 + case as u64;
-            check(&chi2_run(warp, p, protocol(seed)), &warp.label(p));
+            assert_chi2_passes(&chi2_run(warp, p, protocol(seed)), &warp.label(p));
             runs += 1;
         }
     }
@@ -162,7 +146,7 @@ fn von_mises_fisher_at_kappa_a_million_and_a_hundred_million_has_exponential_kap
             },
             |s| pdf_exponential(1.0, s),
         );
-        check(
+        assert_chi2_passes(
             &report,
             &format!("von Mises–Fisher κ = {kappa}, κ(1 − cos θ)"),
         );
