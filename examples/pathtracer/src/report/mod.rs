@@ -6,7 +6,7 @@
 
 use crate::image_io::{RgbImage, write_image, write_png_bytes};
 use crate::integrator::PathSettings;
-use crate::render::{RenderOptions, SamplerKind, render};
+use crate::render::{RenderOptions, RenderOutcome, SamplerKind, render};
 use crate::{Job, load_job, scenes_dir};
 use plot::{Series, log_log_plot};
 use std::path::PathBuf;
@@ -122,13 +122,10 @@ pub fn convergence_table(
     Ok(table)
 }
 
-/// Writes the three report images and prints the figures.
-pub fn write_report(config: &ReportConfig) -> Result<(), String> {
-    std::fs::create_dir_all(&config.out_dir)
-        .map_err(|e| format!("{}: {e}", config.out_dir.display()))?;
-    picture(config, "cornell-box.json", config.cornell, "cornell.png")?;
-    picture(config, "envmap.json", config.envmap, "envmap.png")?;
-
+/// The Cornell box at the convergence study's resolution and its independent-sampler
+/// reference render (`config.reference_spp`, seed 9999), shared by the full report and
+/// `--error-spectra`.
+fn convergence_reference(config: &ReportConfig) -> Result<(Job, RenderOutcome), String> {
     let size = config.convergence_size;
     let job = load_job(
         &scenes_dir().join("cornell-box.json"),
@@ -147,6 +144,18 @@ pub fn write_report(config: &ReportConfig) -> Result<(), String> {
             true,
         ),
     )?;
+    Ok((job, reference))
+}
+
+/// Writes the three report images and prints the figures.
+pub fn write_report(config: &ReportConfig) -> Result<(), String> {
+    std::fs::create_dir_all(&config.out_dir)
+        .map_err(|e| format!("{}: {e}", config.out_dir.display()))?;
+    picture(config, "cornell-box.json", config.cornell, "cornell.png")?;
+    picture(config, "envmap.json", config.envmap, "envmap.png")?;
+
+    let size = config.convergence_size;
+    let (job, reference) = convergence_reference(config)?;
     println!(
         "reference: {size}×{size}, {} spp independent, {:.1} s",
         config.reference_spp, reference.seconds
@@ -215,24 +224,7 @@ pub fn write_report(config: &ReportConfig) -> Result<(), String> {
 /// Only the error-spectra picture of the report (`pathtracer --error-spectra`): the
 /// reference and the six low-spp renders at the study's resolution.
 pub fn write_error_spectra_report(config: &ReportConfig) -> Result<(), String> {
-    let size = config.convergence_size;
-    let job = load_job(
-        &scenes_dir().join("cornell-box.json"),
-        Some(size),
-        Some(size),
-    )
-    .map_err(|e| e.to_string())?;
-    let reference = render(
-        &job.world,
-        &job.camera,
-        &options(
-            &job,
-            config.reference_spp,
-            SamplerKind::Independent,
-            9999,
-            true,
-        ),
-    )?;
+    let (job, reference) = convergence_reference(config)?;
     error_spectrum::write_error_spectra(
         &job,
         &reference.image,
