@@ -11,6 +11,12 @@
 //! index 1024), which runs every variant for `COUNTED_ITERATIONS` iterations from there
 //! instead of running criterion; `callgrind_annotate --inclusive=yes` then gives each
 //! `sampler::draw_*` / `sampler::peer_*` function's count, ÷ (4 × 4096) per dimension.
+//!
+//! A second group, `sampler_path_dimensions`, draws what one path of the example path tracer
+//! draws at its longest (`--max-depth 8`): a 2D film position, then per bounce one 4D, one
+//! 2D and one 1D value, 58 dimensions in all (Halton bases 2–271), for `Independent`,
+//! `Sobol` and `Halton`; throughput and instruction counts (`sampler::path_*`, ÷ (58 × 4096))
+//! per dimension.
 
 use criterion::{Criterion, Throughput};
 use glam::{UVec2, Vec4};
@@ -56,6 +62,29 @@ fn draw_4d<S: Sampler>(sampler: &mut S, first: u32, iterations: u32) -> Vec4 {
     acc
 }
 
+/// Dimensions of [`draw_path`]: 2 + 8 × (4 + 2 + 1).
+const PATH_DIMENSIONS: u64 = 58;
+
+/// `iterations` iterations from `first`: start a pixel sample, draw a film position and
+/// eight bounces of one 4D, one 2D and one 1D value (the path tracer's order).
+#[inline(always)]
+fn draw_path<S: Sampler>(sampler: &mut S, first: u32, iterations: u32) -> Vec4 {
+    let mut acc = Vec4::ZERO;
+    for i in first..first.wrapping_add(iterations) {
+        let (pixel, index) = pixel_sample(i);
+        sampler.start_pixel_sample(pixel, index);
+        let film = sampler.next_2d();
+        acc += Vec4::new(film.x, film.y, 0.0, 0.0);
+        for _ in 0..8 {
+            let bounce = sampler.next_4d();
+            let decisions = sampler.next_2d();
+            let roulette = sampler.next_1d();
+            acc += bounce + Vec4::new(decisions.x, decisions.y, roulette, 0.0);
+        }
+    }
+    acc
+}
+
 /// Defines one `#[inline(never)]` draw per variant, so callgrind counts each by name (the
 /// distinct `black_box` tag keeps LLVM from merging identical bodies).
 macro_rules! named_draws {
@@ -83,6 +112,9 @@ named_draws! {
     draw_zsobol_4d: ZSobol => draw_4d;
     draw_zsobol_2d_pairs: ZSobol => draw_2d_pairs;
     draw_lattice_4d: Lattice => draw_4d;
+    path_independent: Independent => draw_path;
+    path_sobol: Sobol => draw_path;
+    path_halton: Halton => draw_path;
 }
 
 /// The openqmc-rs peers: root per (pixel, index), one domain, a draw of four.
@@ -218,6 +250,31 @@ fn variants(first: u32) -> Vec<Variant> {
     ]
 }
 
+/// The path-shaped variants ([`draw_path`]).
+fn path_variants(first: u32) -> Vec<Variant> {
+    let spp = 64;
+    vec![
+        sampler_variant(
+            "vzorek Independent, path",
+            Independent::new(spp, 1).unwrap(),
+            path_independent,
+            first,
+        ),
+        sampler_variant(
+            "vzorek Sobol, path",
+            Sobol::new(spp, 1).unwrap(),
+            path_sobol,
+            first,
+        ),
+        sampler_variant(
+            "vzorek Halton (block-affine), path",
+            Halton::new(spp, 1).unwrap(),
+            path_halton,
+            first,
+        ),
+    ]
+}
+
 fn main() {
     let counted = std::env::var("VZOREK_SAMPLER_INSTRUCTIONS").ok();
     // The value, if a number, is the first iteration counted (default 0: sample index 0).
@@ -225,8 +282,9 @@ fn main() {
     // openqmc-rs builds its PMJ and lattice tables on first use: not part of a draw.
     black_box(peer_openqmc_pmj(0, 1) + peer_openqmc_lattice(0, 1));
     let mut variants = variants(first);
+    let mut paths = path_variants(first);
     if counted.is_some() {
-        for (_, run) in &mut variants {
+        for (_, run) in variants.iter_mut().chain(&mut paths) {
             black_box(run(black_box(COUNTED_ITERATIONS)));
         }
         return;
@@ -235,6 +293,12 @@ fn main() {
     let mut group = criterion.benchmark_group("sampler_per_dimension");
     group.throughput(Throughput::Elements(DIMENSIONS_PER_ITERATION));
     for (name, run) in &mut variants {
+        group.bench_function(*name, |b| b.iter(|| black_box(run(1))));
+    }
+    group.finish();
+    let mut group = criterion.benchmark_group("sampler_path_dimensions");
+    group.throughput(Throughput::Elements(PATH_DIMENSIONS));
+    for (name, run) in &mut paths {
         group.bench_function(*name, |b| b.iter(|| black_box(run(1))));
     }
     group.finish();

@@ -378,7 +378,8 @@ fn halton_sampler_streams_match_their_golden_digests() {
 
 /// Digests of the streams (Owen, digit permutation, unscrambled, block-affine; each for the
 /// four (seed, resolution) pairs above). The unscrambled ones are those from before the fast
-/// paths; the scrambled ones were re-pinned when the samplers moved to 32-bit keys (#12).
+/// paths; the scrambled ones were re-pinned when the samplers moved to 32-bit keys (#12), and
+/// the block-affine ones again when its map became one affine map of all `K` digits (#12).
 const GOLDEN_DIGESTS: [u64; 16] = [
     0xc2a3_ea72_21d8_8925,
     0x6d96_8117_9bef_cdae,
@@ -392,8 +393,8 @@ const GOLDEN_DIGESTS: [u64; 16] = [
     0x258d_c82f_5de9_f538,
     0xed4a_0d59_ef1d_2bda,
     0x2e75_e4cc_5d01_1dd3,
-    0xf3e4_a794_4b05_bfc8,
-    0xbf5a_d5bc_8b1f_49f2,
-    0xb06e_40e4_078c_f2a5,
-    0xa31b_4a89_00e1_fee5,
+    0x23f1_8152_3845_c0ef,
+    0xd7e4_66ec_5028_aebb,
+    0x9be7_1e2e_7bbd_3bb1,
+    0x62cd_8139_d4ea_5db4,
 ];

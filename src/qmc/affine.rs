@@ -1,32 +1,39 @@
-//! Block-affine scrambling of the radical inverse: the randomisation of
+//! Affine scrambling of the radical inverse: the randomisation of
 //! [`crate::sampler::Halton`] whose cost does not grow with one hash per digit.
 //!
 //! Owen's scramble ([`super::radical_inverse_owen`]) and random digit permutations
 //! ([`super::radical_inverse_permuted`]) pay a hash and a permutation for every digit. Here the
-//! `K` leading digits (`b^K ≤ 2³¹`) are taken from the index `g` at a time, as one block
-//! `v < B = b^g` (`g` the largest with `b^g ≤ 256` for `b ≤ 13`, else 1), and each block gets
-//! one b-adic affine map
+//! `K` leading digits (`B = b^K ≤ 2³¹`) of the index `i` are one integer `n = i mod B`, which
+//! gets one b-adic affine map
 //!
-//! `v ↦ (M·v + c_t) mod B`, `M ≡ m₀ (mod b)`, `m₀ ∈ 1..b`,
+//! `n ↦ w = (M·n + c) mod B`, `M ≡ m₀ (mod b)`, `m₀ ∈ 1..b`,
 //!
-//! then its `g` digits are reversed by a constant table. Because `(M·v + c) mod b^k` depends
-//! only on `v mod b^k`, the `k` lowest digits of every block (so the `k` leading digits of the
+//! and the result is the radical inverse of `w`'s `K` digits. Because `(M·n + c) mod b^k`
+//! depends only on `n mod b^k`, the `k` lowest digits of `w` (so the `k` leading digits of the
 //! result) depend on the `k` lowest digits of the index only, and the map is a bijection at
-//! every level: every elementary interval `[a/b^k, (a+1)/b^k)` keeps exactly its points, as
-//! with a digit permutation. The shift `c_t` is uniform per block, so each point is uniform.
-//! The multiplier is shared by the blocks of one seed, as H. Faure and C. Lemieux's
-//! generalised Halton sequences (*ACM TOMACS* 19(4), 2009) share one digit multiplier per
-//! dimension; the block shifts are the random-start idea of X. Wang and F. Hickernell
-//! (*Randomized Halton sequences*, 2000), without carries between blocks.
+//! every level (`M` is a unit): every elementary interval `[a/b^k, (a+1)/b^k)` keeps exactly
+//! its points, as with a nested digit permutation. The shift `c` is uniform on `0..B`, so each
+//! point is uniform. The shift is the random start of X. Wang and F. Hickernell
+//! (*Randomized Halton sequences*, Math. Comput. Modelling 32, 2000), whose carries run
+//! through all `K` digits; the random multiplier (a random unit of `ℤ/b^K`) plays the part of
+//! the digit multipliers of H. Faure and C. Lemieux's generalised Halton sequences (*ACM
+//! TOMACS* 19(4), 2009), which break the linear correlations between high Halton dimensions.
 //!
-//! Costs: one multiply-add, one modulo by a constant and one table read per block, where
-//! the digit-wise scrambles pay a hash, a permutation and a division per digit.
+//! Costs: one 64-bit multiply-add and one modulo by the constant `B` per value, then the
+//! digit reversal of `w` (a constant-division per digit, or per block of digits with a
+//! reversal table for bases 3–13), where the digit-wise scrambles pay a hash, a permutation
+//! and a division per digit.
 
 use super::scramble::scrambled_digits;
 
-/// The LCG of PCG32's 32-bit variant (M. O'Neill, *PCG*, 2014): advances the per-block shift.
+/// The first multiplier of C. Wellons' `lowbias32` (see `mix32`): one xorshift-multiply step
+/// of the seed gives the shift, apart from the seed bits that give the multiplier.
+const SHIFT_MULTIPLIER: u32 = 0x7feb_352d;
+/// The LCG of PCG32's 32-bit variant (M. O'Neill, *PCG*, 2014): the tests' seed sequence.
+#[cfg(test)]
 const LCG_MULTIPLIER: u32 = 747_796_405;
 /// The LCG increment of PCG32's 32-bit variant.
+#[cfg(test)]
 const LCG_INCREMENT: u32 = 2_891_336_453;
 
 /// `table[v]` = the `digits`-digit reversal of `v < base^digits` (as `u8`, `base^digits ≤ 256`).
@@ -58,22 +65,20 @@ const fn scale(x: u32, n: u32) -> u32 {
     ((x as u64 * n as u64) >> 32) as u32
 }
 
-/// The radical inverse of `index` in base `base` with the block-affine scramble of `seed`
-/// (see the module docs), as a 0.32 fraction.
+/// The radical inverse of `index` in base `base` with the affine scramble of `seed` (see the
+/// module docs), as a 0.32 fraction.
 ///
-/// Exactly: with `K = max{k : b^k ≤ 2³¹}`, the `K` lowest base-`b` digits of `index` are cut
-/// into blocks of `g` digits from the lowest (the last block may be shorter, `g'` digits,
-/// `B' = b^g'`); with `m₀ = 1 + ⌊seed·(b−1)/2³²⌋`,
-/// `M = m₀ + b·⌊rotl(seed, 16)·(B/b)/2³²⌋` and the LCG `t₀ = seed`,
-/// `t_{j+1} = 747796405·t_j + 2891336453 (mod 2³²)`, block `j` (value `v_j`) becomes
-/// `w_j = (M·v_j + ⌊u_j·B'/2³²⌋) mod B'` with `u_j = t_{j+1} ⊕ (t_{j+1} >> 16)`; the
-/// scrambled digit string is the digit reversal of each `w_j`, blocks in order, read as the
-/// integer `N < b^K`; the result is the midpoint of its cell, `⌊(2N + 1)·2³¹ / b^K⌋`, which
-/// lies strictly inside `[N/b^K, (N+1)/b^K)` when cells hold at least two fractions
-/// (`b^K ≤ 2³¹`, every base up to 2³¹); for a base above 2³¹ (`K = 1`, cells of one or two
-/// fractions) it is the middle one of the fractions `⌈N·2³²/b⌉ … ⌈(N+1)·2³²/b⌉ − 1`. Digits past
-/// the `K`-th do not change the value. Base 2 is `x ↦ x ⊕ hash` of the bit reversal, bases 0 and
-/// 1 give 0.
+/// Exactly: with `K = max{k : b^k ≤ 2³¹}` (`K = 1` for a base above 2³¹) and `B = b^K`, let
+/// `n = index mod B`, `m₀ = 1 + ⌊seed·(b−1)/2³²⌋` (for a composite base whose `m₀` shares a
+/// factor with it, `m₀ = 1`), `M = m₀ + b·⌊rotl(seed, 16)·(B/b)/2³²⌋` (a unit modulo `B`,
+/// `M < B`), `t = (seed ⊕ (seed >> 16))·0x7feb352d (mod 2³²)`, `c = ⌊t·B/2³²⌋` and
+/// `w = (M·n + c) mod B`. The scrambled digit string is
+/// the `K`-digit reversal of `w`, read as the integer `N < B`; the result is the midpoint of
+/// its cell, `⌊(2N + 1)·2³¹ / B⌋`, which lies strictly inside `[N/B, (N+1)/B)` when cells hold
+/// at least two fractions (`B ≤ 2³¹`, every base up to 2³¹); for a base above 2³¹ (cells of
+/// one or two fractions) it is the middle one of the fractions `⌈N·2³²/b⌉ … ⌈(N+1)·2³²/b⌉ − 1`.
+/// Digits past the `K`-th do not change the value. Base 2 is `x ↦ x ⊕ mix32(seed)` of the bit
+/// reversal, bases 0 and 1 give 0.
 ///
 /// ```
 /// use vzorek::qmc::radical_inverse_affine;
@@ -88,6 +93,15 @@ const fn scale(x: u32, n: u32) -> u32 {
 /// ```
 #[inline]
 pub fn radical_inverse_affine(base: u32, index: u64, seed: u32) -> u32 {
+    radical_inverse_affine_inline(base, index, seed)
+}
+
+/// [`radical_inverse_affine`], inlined on 64-bit targets (for the Halton sampler's first
+/// dimensions, where the base is a constant after inlining); elsewhere one out-of-line
+/// copy, for code size.
+#[cfg_attr(target_pointer_width = "64", inline(always))]
+#[cfg_attr(not(target_pointer_width = "64"), inline(never))]
+pub(crate) fn radical_inverse_affine_inline(base: u32, index: u64, seed: u32) -> u32 {
     match base {
         0 | 1 => 0,
         2 => (index as u32).reverse_bits() ^ super::scramble::mix32(seed),
@@ -135,12 +149,12 @@ pub fn radical_inverse_affine(base: u32, index: u64, seed: u32) -> u32 {
     }
 }
 
-/// Bases without a table: blocks of one digit, with the base a literal for the primes up to
-/// 53 so that divisions become multiplications.
+/// Bases without a reversal table: digits one at a time, with the base a literal for the
+/// primes up to 53 so that divisions become multiplications.
 #[inline(always)]
 fn with_digit_base(base: u32, index: u64, seed: u32) -> u32 {
-    // Blocks of one digit give the same values by either path (a unit test checks), so
-    // 32-bit targets keep only the runtime one, for code size.
+    // Both paths give the same values (a unit test checks), so 32-bit targets keep only the
+    // runtime one, for code size.
     #[cfg(not(target_pointer_width = "64"))]
     macro_rules! arms {
         ($($b:literal)*) => {
@@ -159,87 +173,64 @@ fn with_digit_base(base: u32, index: u64, seed: u32) -> u32 {
     arms!(17 19 23 29 31 37 41 43 47 53)
 }
 
-/// [`radical_inverse_affine`] for `base ≥ 3`, `digits = K`, blocks of `block` digits
-/// reversed by `table` (`block = 1`: no table). Inlined with literal arguments, the block
-/// loop unrolls and every division is by a constant. Only the `K` lowest digits matter, so
-/// after one reduction modulo `b^K < 2³¹` everything is 32-bit.
+/// The shift `c = ⌊t·B/2³²⌋`, `t = (seed ⊕ (seed >> 16))·0x7feb352d mod 2³²`, of `seed`
+/// (see [`radical_inverse_affine`]).
 #[inline(always)]
-fn affine_in_base(base: u32, digits: u32, block: u32, table: &[u8], index: u64, seed: u32) -> u32 {
-    let cell_count = (base as u64).pow(digits);
-    let mut low = (index % cell_count) as u32;
-    let block_power = base.pow(block);
-    let multiplier = block_multiplier(base, block_power, seed) as u64;
-    let (mut state, mut numerator) = (seed, 0u32);
-    let mut step = |low: &mut u32, power: u32, shorter_by: u32| {
-        let value = *low % power;
-        *low /= power;
-        state = state
-            .wrapping_mul(LCG_MULTIPLIER)
-            .wrapping_add(LCG_INCREMENT);
-        let shift = scale(state ^ (state >> 16), power);
-        // M < B + b and v < B, so for b < 2¹⁶ the affine map fits 32 bits.
-        let scrambled = if base < 1 << 16 {
-            (multiplier as u32 * value + shift) % power
-        } else {
-            ((multiplier * value as u64 + shift as u64) % power as u64) as u32
-        };
-        let reversed = if block == 1 {
-            scrambled
-        } else {
-            // A shorter block's reversal is the full block's, divided by b^(block − width).
-            table[scrambled as usize] as u32 / base.pow(shorter_by)
-        };
-        numerator = numerator * power + reversed;
-    };
-    for _ in 0..digits / block {
-        step(&mut low, block_power, 0);
-    }
-    let rest = digits % block;
-    if rest != 0 {
-        step(&mut low, base.pow(rest), block - rest);
-    }
-    place_in_cell(numerator as u64, cell_count)
+const fn affine_shift(seed: u32, cells: u32) -> u32 {
+    scale((seed ^ (seed >> 16)).wrapping_mul(SHIFT_MULTIPLIER), cells)
 }
 
-/// [`affine_in_base`] with blocks of one digit for a base only known at run time: the same
-/// values, with the divisions by `b` done by D. Lemire's direct remainder (*Faster remainder
-/// by direct computation*, 2019): with `c = ⌊(2⁶⁴ − 1)/b⌋ + 1`, `n / b = ⌊c·n / 2⁶⁴⌋` and
-/// `n mod b = ⌊((c·n) mod 2⁶⁴)·b / 2⁶⁴⌋` for every 32-bit `n`. So a value costs two 64-bit
-/// divisions (the constant and the final placement), not two per digit.
+/// [`radical_inverse_affine`] for `base ≥ 3`, `digits = K`, the digit reversal done in
+/// blocks of `block` digits by `table` (`block = 1`: no table). Inlined with literal
+/// arguments, the reversal loop unrolls and every division is by a constant.
+#[inline(always)]
+fn affine_in_base(base: u32, digits: u32, block: u32, table: &[u8], index: u64, seed: u32) -> u32 {
+    let cells = (base as u64).pow(digits);
+    let low = if index < cells { index } else { index % cells };
+    let multiplier = block_multiplier(base, cells as u32, seed) as u64;
+    // M < B ≤ 2³² and n, c < B, so the affine map fits 64 bits.
+    let mut rest = ((multiplier * low + affine_shift(seed, cells as u32) as u64) % cells) as u32;
+    let block_power = base.pow(block);
+    let mut numerator = 0u64;
+    for _ in 0..digits / block {
+        let value = rest % block_power;
+        rest /= block_power;
+        let reversed = if block == 1 {
+            value
+        } else {
+            table[value as usize] as u32
+        };
+        numerator = numerator * block_power as u64 + reversed as u64;
+    }
+    let tail = digits % block;
+    if tail != 0 {
+        // `rest < b^tail` now; its reversal is the full block's, divided by b^(block − tail).
+        numerator = numerator * base.pow(tail) as u64
+            + (table[rest as usize] as u32 / base.pow(block - tail)) as u64;
+    }
+    place_in_cell(numerator, cells)
+}
+
+/// [`affine_in_base`] with the digits one at a time for a base only known at run time: the
+/// same values, with the divisions by `b` done by D. Lemire's direct remainder (*Faster
+/// remainder by direct computation*, 2019): with `c = ⌊(2⁶⁴ − 1)/b⌋ + 1`,
+/// `n / b = ⌊c·n / 2⁶⁴⌋` for every 32-bit `n`. So a value costs three 64-bit divisions (the
+/// constant, the affine map's modulo and the final placement), not one per digit.
 #[inline(never)]
 fn affine_in_runtime_base(base: u32, index: u64, seed: u32) -> u32 {
     let digits = scrambled_digits(base);
-    let cell_count = (base as u64).pow(digits);
+    let cells = (base as u64).pow(digits);
     let magic = u64::MAX / base as u64 + 1;
-    let divide = |n: u32| ((magic as u128 * n as u128) >> 64) as u32;
-    let remainder = |n: u32| {
-        let low = magic.wrapping_mul(n as u64);
-        ((low as u128 * base as u128) >> 64) as u32
-    };
-    let mut low = if index < cell_count {
-        index as u32
-    } else {
-        (index % cell_count) as u32
-    };
-    let multiplier = block_multiplier(base, base, seed) as u64;
-    let (mut state, mut numerator) = (seed, 0u64);
+    let low = if index < cells { index } else { index % cells };
+    let multiplier = block_multiplier(base, cells as u32, seed) as u64;
+    let mut rest = ((multiplier * low + affine_shift(seed, cells as u32) as u64) % cells) as u32;
+    let mut numerator = 0u64;
     for _ in 0..digits {
-        let value = remainder(low);
-        low = divide(low);
-        state = state
-            .wrapping_mul(LCG_MULTIPLIER)
-            .wrapping_add(LCG_INCREMENT);
-        let shift = scale(state ^ (state >> 16), base);
-        let affine = multiplier * value as u64 + shift as u64;
-        // M < b and v < b, so the sum is below 2⁶⁴ but may exceed 2³²: reduce it in two steps.
-        let scrambled = if affine <= u32::MAX as u64 {
-            remainder(affine as u32)
-        } else {
-            (affine % base as u64) as u32
-        };
-        numerator = numerator * base as u64 + scrambled as u64;
+        let next = ((magic as u128 * rest as u128) >> 64) as u32;
+        numerator = numerator * base as u64 + (rest - next * base) as u64;
+        rest = next;
     }
-    place_in_cell(numerator, cell_count)
+    place_in_cell(numerator, cells)
 }
 
 /// Primes with a precomputed [`PrimeConstants`] entry: `PRIMES[..TABULATED_PRIMES]`
@@ -247,38 +238,45 @@ fn affine_in_runtime_base(base: u32, index: u64, seed: u32) -> u32 {
 const TABULATED_PRIMES: usize = 256;
 
 /// What [`radical_inverse_affine_prime`] needs of a prime base `b`, computed at compile time:
-/// the divisions of [`affine_in_runtime_base`] become multiplications.
+/// the divisions of [`affine_in_runtime_base`] become multiplications. (32 bytes an entry.)
 #[derive(Clone, Copy)]
 struct PrimeConstants {
     /// `⌈2⁶⁴ / b⌉`: `n / b = ⌊c·n / 2⁶⁴⌋` for every 32-bit `n` (D. Lemire, *Faster remainder
     /// by direct computation*, 2019, theorem 1 with F = 64, N = 32).
     divisor: u64,
-    /// `⌈2^(63 + L) / b^K⌉` with `L = ⌈log₂ b^K⌉`: the cell midpoint
-    /// `⌊x·2³¹ / b^K⌋ = ⌊placement·x / 2^(32 + L)⌋` for every `x < 2³²` (the same theorem
-    /// for the 63-bit dividend `x·2³¹`, F = 63 + L: `placement·b^K − 2^F < b^K ≤ 2^(F − 63)`).
-    placement: u64,
+    /// `m' = ⌈2^(64 + L) / b^K⌉ − 2⁶⁴` with `L = ⌈log₂ b^K⌉` (`2^(L−1) < b^K < 2^L`, so
+    /// `0 < m' < 2⁶⁴`). With `m = 2⁶⁴ + m'`, `m·b^K − 2^(64+L) < b^K ≤ 2^L`, so
+    /// (T. Granlund and P. Montgomery, *Division by invariant integers using multiplication*,
+    /// 1994, theorem 4.2) `⌊y / b^K⌋ = ⌊(y + ⌊m'·y / 2⁶⁴⌋) / 2^L⌋` for every `y < 2⁶⁴`, and the
+    /// cell midpoint `⌊x·2³¹ / b^K⌋ = x' + ⌊m'·x' / 2⁶⁴⌋` for `x < 2·b^K < 2^(L+1)`,
+    /// `x' = x·2^(31−L) < 2³²` (the error term stays below `x'·2^L / (b^K·2⁶⁴) < 2⁻³²`, less
+    /// than the distance `1/b^K` of `x'·2^L/b^K` to the next integer).
+    reciprocal: u64,
     /// `b^K`.
     cells: u32,
+    /// `b^(K−1)`: the range of the multiplier's high part.
+    leading: u32,
     /// `b`.
-    base: u32,
+    base: u16,
     /// `K`.
     digits: u8,
-    /// `32 + L`.
-    placement_shift: u8,
+    /// `L`.
+    log2: u8,
 }
 
 const fn prime_constants(base: u32) -> PrimeConstants {
     let digits = scrambled_digits(base);
     let cells = (base as u64).pow(digits);
     let log2 = 64 - (cells - 1).leading_zeros();
-    // b^K is odd, so 2^(63 + L) / b^K is never an integer: ⌈·⌉ = ⌊·⌋ + 1.
+    // b^K is odd, so 2^(64 + L) / b^K is never an integer: ⌈·⌉ = ⌊·⌋ + 1.
     PrimeConstants {
         divisor: u64::MAX / base as u64 + 1,
-        placement: ((1u128 << (63 + log2)) / cells as u128 + 1) as u64,
+        reciprocal: ((1u128 << (64 + log2)) / cells as u128 + 1 - (1u128 << 64)) as u64,
         cells: cells as u32,
-        base,
+        leading: (cells / base as u64) as u32,
+        base: base as u16,
         digits: digits as u8,
-        placement_shift: (32 + log2) as u8,
+        log2: log2 as u8,
     }
 }
 
@@ -294,8 +292,8 @@ static PRIME_CONSTANTS: [PrimeConstants; TABULATED_PRIMES] = {
 
 /// `radical_inverse_affine(PRIMES[prime], index, seed)`, bit for bit (a unit test compares
 /// every prime), with the division constants of the first [`TABULATED_PRIMES`] primes from a
-/// table: per digit two multiply-high steps (digit and affine map, each `n − b·⌊c·n/2⁶⁴⌋`),
-/// the LCG and the scaled shift, and one multiplication for the cell midpoint, where the
+/// table: the affine map's modulo and the cell midpoint are one multiply-high each by the
+/// reciprocal of `b^K`, and each digit one multiply-high by that of `b`, where the
 /// runtime-base path divides three times and tests the multiplier's GCD. Bases 3–13 keep
 /// their block tables. `prime` must be in `1..PRIME_COUNT`. (The sampler calls the two
 /// halves itself, so that the block-table bases inline as before.)
@@ -316,46 +314,73 @@ pub(crate) const fn is_tabulated(prime: usize) -> bool {
 }
 
 /// `radical_inverse_affine(PRIMES[prime], index, seed)` for a prime with
-/// [`is_tabulated`] (panics otherwise: a table index out of bounds). Not inlined, so that
-/// the sampler's dispatch stays small enough for the block-table bases to inline.
-#[inline(never)]
+/// [`is_tabulated`] (panics otherwise: a table index out of bounds). Inlined into the
+/// sampler on 64-bit targets; out of line elsewhere, for code size (a micro:bit's flash).
+#[cfg_attr(target_pointer_width = "64", inline(always))]
+#[cfg_attr(not(target_pointer_width = "64"), inline(never))]
 pub(crate) fn radical_inverse_affine_tabulated(prime: usize, index: u64, seed: u32) -> u32 {
     affine_in_tabulated_base(&PRIME_CONSTANTS[prime], index, seed)
 }
 
-/// [`affine_in_runtime_base`] for a tabulated prime (so `M = m₀`, always a unit, and
-/// `b < 2¹⁶`: every intermediate fits 32 bits).
+/// [`affine_in_runtime_base`] for a tabulated prime, with every division a multiplication
+/// by a table constant (`b < 2¹⁶`, so the digit loop is 32-bit).
 #[inline(always)]
 fn affine_in_tabulated_base(constants: &PrimeConstants, index: u64, seed: u32) -> u32 {
-    let PrimeConstants {
-        divisor,
-        placement,
-        cells,
-        base,
-        digits,
-        placement_shift,
-    } = *constants;
-    let quotient = |n: u32| ((divisor as u128 * n as u128) >> 64) as u32;
-    let mut low = if index < cells as u64 {
-        index as u32
+    let (base, cells) = (constants.base as u32, constants.cells);
+    let low = if index < cells as u64 {
+        index
+    } else if index < 1 << 63 {
+        constants.reduce(index)
     } else {
-        (index % cells as u64) as u32
+        index % cells as u64
     };
-    // The block multiplier of a one-digit block: M = 1 + ⌊seed·(b−1)/2³²⌋ (< b, prime b).
-    let multiplier = 1 + scale(seed, base - 1);
-    let (mut state, mut numerator) = (seed, 0u32);
-    for _ in 0..digits {
-        let next = quotient(low);
-        let value = low - next * base;
-        low = next;
-        state = state
-            .wrapping_mul(LCG_MULTIPLIER)
-            .wrapping_add(LCG_INCREMENT);
-        let affine = multiplier * value + scale(state ^ (state >> 16), base);
-        let scrambled = affine - quotient(affine) * base;
-        numerator = numerator * base + scrambled;
+    // M = m₀ + b·⌊rotl(seed, 16)·b^(K−1)/2³²⌋ with m₀ = 1 + ⌊seed·(b−1)/2³²⌋ (a unit: b prime).
+    let multiplier =
+        1 + scale(seed, base - 1) + base * scale(seed.rotate_left(16), constants.leading);
+    // M, n, c < B ≤ 2³¹: the affine map is below 2⁶².
+    let rest = constants.reduce(multiplier as u64 * low + affine_shift(seed, cells) as u64) as u32;
+    // K is 2 to 7 for the tabulated primes 17–1619: an unrolled reversal per count.
+    let divisor = constants.divisor;
+    let numerator = match constants.digits {
+        7 => reverse_digits::<7>(rest, base, divisor),
+        6 => reverse_digits::<6>(rest, base, divisor),
+        5 => reverse_digits::<5>(rest, base, divisor),
+        4 => reverse_digits::<4>(rest, base, divisor),
+        3 => reverse_digits::<3>(rest, base, divisor),
+        _ => reverse_digits::<2>(rest, base, divisor),
+    };
+    // 2N + 1 < 2B ≤ 2^(L+1).
+    constants.midpoint(2 * numerator + 1)
+}
+
+impl PrimeConstants {
+    /// `y mod b^K` for `y < 2⁶³` (see [`PrimeConstants::reciprocal`]).
+    #[inline(always)]
+    fn reduce(&self, y: u64) -> u64 {
+        let high = ((self.reciprocal as u128 * y as u128) >> 64) as u64;
+        // high ≤ y, so the sum stays below 2⁶⁴.
+        let quotient = (y + high) >> self.log2;
+        y - quotient * self.cells as u64
     }
-    ((placement as u128 * (2 * numerator as u64 + 1) as u128) >> placement_shift) as u32
+
+    /// `⌊x·2³¹ / b^K⌋` for `x < 2·b^K` (see [`PrimeConstants::reciprocal`]).
+    #[inline(always)]
+    fn midpoint(&self, x: u32) -> u32 {
+        let scaled = x << (31 - self.log2 as u32);
+        scaled + ((self.reciprocal as u128 * scaled as u128) >> 64) as u32
+    }
+}
+
+/// The `K`-digit base-`base` reversal of `rest < base^K`, with `divisor = ⌈2⁶⁴ / base⌉`.
+#[inline(always)]
+fn reverse_digits<const K: u32>(mut rest: u32, base: u32, divisor: u64) -> u32 {
+    let mut numerator = 0u32;
+    for _ in 0..K {
+        let next = ((divisor as u128 * rest as u128) >> 64) as u32;
+        numerator = numerator * base + (rest - next * base);
+        rest = next;
+    }
+    numerator
 }
 
 /// The midpoint of cell `n` of `cells` in 0.32 fixed point (see [`radical_inverse_affine`]).
@@ -429,13 +454,115 @@ mod tests {
                     let x = radical_inverse_affine(base, index, seed);
                     let cell = (x as u64 * base as u64) >> 32;
                     let multiplier = block_multiplier(base, base, seed) as u64;
-                    let mut state = seed
-                        .wrapping_mul(LCG_MULTIPLIER)
-                        .wrapping_add(LCG_INCREMENT);
-                    state ^= state >> 16;
-                    let expected = (multiplier * (index % base as u64) + scale(state, base) as u64)
+                    let expected = (multiplier * (index % base as u64)
+                        + affine_shift(seed, base) as u64)
                         % base as u64;
                     assert_eq!(cell, expected, "base {base} index {index} seed {seed}");
+                }
+            }
+        }
+    }
+
+    /// The documented definition, step by step in 128-bit arithmetic and with a digit loop
+    /// (no tables, no reciprocals).
+    fn affine_by_definition(base: u32, index: u64, seed: u32) -> u32 {
+        let b = base as u128;
+        let digits = scrambled_digits(base);
+        let cells = b.pow(digits);
+        let n = index as u128 % cells;
+        let mut m0 = 1 + ((seed as u128 * (b - 1)) >> 32);
+        if greatest_common_divisor(m0 as u32, base) != 1 {
+            m0 = 1;
+        }
+        let multiplier = m0 + b * ((seed.rotate_left(16) as u128 * (cells / b)) >> 32);
+        let t = (seed ^ (seed >> 16)).wrapping_mul(0x7feb_352d);
+        let shift = (t as u128 * cells) >> 32;
+        let mut w = (multiplier * n + shift) % cells;
+        let mut reversed = 0u128;
+        for _ in 0..digits {
+            reversed = reversed * b + w % b;
+            w /= b;
+        }
+        if cells <= 1 << 31 {
+            (((2 * reversed + 1) << 31) / cells) as u32
+        } else {
+            let first = (reversed << 32).div_ceil(cells);
+            let end = ((reversed + 1) << 32).div_ceil(cells);
+            (first + (end - first - 1) / 2) as u32
+        }
+    }
+
+    #[test]
+    fn every_path_computes_the_documented_definition() {
+        let bases = (3u32..60).chain([
+            59,
+            61,
+            271,
+            1619,
+            1621,
+            8161,
+            65_521,
+            65_537,
+            1 << 20,
+            (1 << 31) - 1,
+            1 << 31,
+            (1 << 31) + 1,
+            3_593_077_564,
+            u32::MAX,
+        ]);
+        let mut seed = 0x9e37_79b9u32;
+        for base in bases {
+            let cells = (base as u64).pow(scrambled_digits(base));
+            for index in [
+                0u64,
+                1,
+                2,
+                base as u64 - 1,
+                base as u64,
+                4_321,
+                cells - 1,
+                cells,
+            ]
+            .into_iter()
+            .chain([cells + 17, 1 << 40, (1 << 63) - 1, 1 << 63, u64::MAX])
+            {
+                seed = seed
+                    .wrapping_mul(LCG_MULTIPLIER)
+                    .wrapping_add(LCG_INCREMENT);
+                for s in [seed, 0, u32::MAX] {
+                    assert_eq!(
+                        radical_inverse_affine(base, index, s),
+                        affine_by_definition(base, index, s),
+                        "base {base} index {index} seed {s:#x}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn leading_digits_are_a_bijection_of_the_lowest_index_digits() {
+        // For b^k consecutive indices from any start, the k leading digits of the results
+        // take every value once (each elementary interval of volume b^-k holds one point),
+        // for every k up to three and several seeds.
+        for base in [3u32, 5, 7, 13, 17, 19, 53, 59, 271, 1619, 8161] {
+            for k in 1..=3u32 {
+                let cells = (base as u64).pow(k);
+                if cells > 200_000 {
+                    continue;
+                }
+                for (seed, start) in [(0u32, 0u64), (0xdead_beef, 12_345), (u32::MAX, 1 << 33)] {
+                    let mut seen = [0u64; 200_000 / 64 + 1];
+                    for i in start..start + cells {
+                        let x = radical_inverse_affine(base, i, seed) as u128;
+                        let cell = ((x * cells as u128) >> 32) as usize;
+                        let bit = 1 << (cell % 64);
+                        assert!(
+                            seen[cell / 64] & bit == 0,
+                            "base {base} k {k} seed {seed:#x}: cell {cell} twice"
+                        );
+                        seen[cell / 64] |= bit;
+                    }
                 }
             }
         }
@@ -500,21 +627,39 @@ mod tests {
     }
 
     #[test]
-    fn the_placement_reciprocal_is_exact_at_every_numerator_edge() {
-        // ⌊x·2³¹ / b^K⌋ by the table's multiply-shift, at the ends of every cell range and
-        // for x near multiples of b^K (where the quotient steps), for every tabulated prime.
+    fn the_reciprocal_divides_exactly_at_every_edge() {
+        // For every tabulated prime: the cell midpoint ⌊x·2³¹ / b^K⌋ at the ends of its range
+        // and on both sides of 256 quotient steps, and y mod b^K near multiples of b^K and at
+        // the ends of the affine map's range (below 2⁶²) and of the reduction's (2⁶³).
         for constants in &PRIME_CONSTANTS[1..] {
             let cells = constants.cells as u64;
-            let ends = [1u64, 2, 3, 2 * cells - 1, 2 * cells - 3, u32::MAX as u64];
+            let limit = 2 * cells;
+            let ends = [1u64, 2, 3, limit - 1, limit - 3];
             // The smallest x whose quotient reaches q = k·2²⁴, and its neighbours.
             let steps = (0..256u64).flat_map(|k| {
                 let x = ((k << 24) * cells).div_ceil(1 << 31);
                 [x.saturating_sub(1), x, x + 1]
             });
-            for x in ends.into_iter().chain(steps).filter(|&x| x < 1 << 32) {
+            for x in ends.into_iter().chain(steps).filter(|&x| x < limit) {
                 let expected = (x << 31) / cells;
-                let got = (constants.placement as u128 * x as u128) >> constants.placement_shift;
+                let got = constants.midpoint(x as u32);
                 assert_eq!(got as u64, expected, "base {} x {x}", constants.base);
+            }
+            let multiples = (0..64u64).flat_map(|k| {
+                let y = (cells * cells - 1) / 64 * k / cells * cells;
+                [y.saturating_sub(1), y, y + 1]
+            });
+            let tops = [cells * cells - 1, (1 << 62) - 1, (1 << 63) - 1];
+            for y in multiples
+                .chain(tops)
+                .chain([((1 << 63) - 1) / cells * cells])
+            {
+                assert_eq!(
+                    constants.reduce(y),
+                    y % cells,
+                    "base {} y {y}",
+                    constants.base
+                );
             }
         }
     }

@@ -10,7 +10,7 @@
 //! | [`inverse_radical_inverse`] | the `i < b^m` whose `Φ_b(i)` has given leading digits |
 //! | [`permute`] | a hashed permutation of `0..len` (Kensler 2013) |
 //! | [`radical_inverse_permuted`] | random digit permutations per base and position |
-//! | [`radical_inverse_affine`] | one b-adic affine map per block of digits (fast Halton scramble) |
+//! | [`radical_inverse_affine`] | one b-adic affine map of the leading digits (fast Halton scramble) |
 //! | [`radical_inverse_owen`], [`owen_scramble_base2`], [`owen_scramble_reversed`] | Owen's nested uniform scramble |
 //! | [`cranley_patterson`] | `(x + offset) mod 1` |
 //! | [`van_der_corput`] | `Φ₂(i)` |

@@ -4,10 +4,11 @@ use super::hash::{dimension_hash, fold_seed, pixel_key, salt};
 use super::strata::Strata;
 use super::{SamplePattern, Stream, check_samples_per_pixel};
 use crate::Error;
-use crate::qmc::affine::{is_tabulated, radical_inverse_affine_tabulated};
+use crate::qmc::affine::{
+    is_tabulated, radical_inverse_affine_inline, radical_inverse_affine_tabulated,
+};
 use crate::qmc::{
-    PRIMES, owen_scramble_reversed, radical_inverse, radical_inverse_affine, radical_inverse_owen,
-    radical_inverse_permuted,
+    PRIMES, owen_scramble_reversed, radical_inverse, radical_inverse_owen, radical_inverse_permuted,
 };
 use glam::UVec2;
 
@@ -18,10 +19,10 @@ pub enum HaltonScramble {
     /// The plain radical inverse: deterministic, with the Halton sequence's visible
     /// correlations between high dimensions.
     None,
-    /// The default: one b-adic affine map per block of digits
-    /// ([`crate::qmc::radical_inverse_affine`]), and in base 2 (dimension 0) the Owen
-    /// scramble `rev(LK(m, seed))` of [`crate::qmc::owen_scramble_reversed`]. The cost does
-    /// not grow with a hash per digit.
+    /// The default: one b-adic affine map `n ↦ (M·n + c) mod b^K` of the index's `K` lowest
+    /// digits, then their reversal ([`crate::qmc::radical_inverse_affine`]), and in base 2
+    /// (dimension 0) the Owen scramble `rev(LK(m, seed))` of
+    /// [`crate::qmc::owen_scramble_reversed`]. The cost does not grow with a hash per digit.
     #[default]
     BlockAffine,
     /// A random permutation of the digits at each position, one hash per digit
@@ -229,7 +230,7 @@ impl HaltonPattern {
             HaltonScramble::BlockAffine if base == 2 => {
                 owen_scramble_reversed(index as u32, seed).reverse_bits()
             }
-            HaltonScramble::BlockAffine => radical_inverse_affine(base, index, seed),
+            HaltonScramble::BlockAffine => radical_inverse_affine_inline(base, index, seed),
             HaltonScramble::DigitPermutation => radical_inverse_permuted(base, index, seed),
             HaltonScramble::Owen => radical_inverse_owen(base, index, seed),
         }
@@ -251,6 +252,59 @@ impl HaltonPattern {
                 }
             }
         }
+    }
+}
+
+impl HaltonPattern {
+    /// Whether dimensions `dimension … dimension + count − 1` all take the inlined path: the
+    /// default scramble and tabulated primes (dimensions 6–255, bases 17–1619, where the
+    /// prime index is the dimension).
+    #[inline(always)]
+    fn is_fast(&self, dimension: u32, count: u32) -> bool {
+        self.scramble == HaltonScramble::BlockAffine
+            && is_tabulated(dimension as usize)
+            && is_tabulated((dimension + count - 1) as usize)
+    }
+
+    /// Every other 1D request (not inlined, so the fast path stays small).
+    #[inline(never)]
+    fn bits_1d_general(&self, key: &HaltonKey, dimension: u32) -> u32 {
+        self.dimension_bits(key, dimension)
+    }
+
+    /// The default scramble's 2D requests at dimensions 0, 2 and 4 (bases 2 and 3, 5 and 7,
+    /// 11 and 13), with the bases as constants: [`HaltonPattern::dimension_bits`] without
+    /// its dispatch.
+    #[inline(never)]
+    fn bits_2d_small_primes(&self, key: &HaltonKey, dimension: u32) -> UVec2 {
+        let seed = |d: u32| dimension_hash(key.tile, d);
+        let next = dimension + 1;
+        if dimension == 0 {
+            UVec2::new(
+                owen_scramble_reversed((key.global >> self.exponents.x) as u32, seed(0))
+                    .reverse_bits(),
+                radical_inverse_affine_inline(3, key.over_three_k, seed(1)),
+            )
+        } else if dimension == 2 {
+            UVec2::new(
+                radical_inverse_affine_inline(5, key.global, seed(dimension)),
+                radical_inverse_affine_inline(7, key.global, seed(next)),
+            )
+        } else {
+            UVec2::new(
+                radical_inverse_affine_inline(11, key.global, seed(dimension)),
+                radical_inverse_affine_inline(13, key.global, seed(next)),
+            )
+        }
+    }
+
+    /// Every other 2D request.
+    #[inline(never)]
+    fn bits_2d_general(&self, key: &HaltonKey, dimension: u32) -> UVec2 {
+        UVec2::new(
+            self.dimension_bits(key, dimension),
+            self.dimension_bits(key, dimension.wrapping_add(1)),
+        )
     }
 }
 
@@ -320,15 +374,35 @@ impl SamplePattern for HaltonPattern {
 
     #[inline]
     fn bits_1d(&self, key: &HaltonKey, dimension: u32) -> u32 {
-        self.dimension_bits(key, dimension)
+        if self.is_fast(dimension, 1) {
+            let seed = dimension_hash(key.tile, dimension);
+            radical_inverse_affine_tabulated(dimension as usize, key.global, seed)
+        } else {
+            self.bits_1d_general(key, dimension)
+        }
     }
 
     #[inline]
     fn bits_2d(&self, key: &HaltonKey, dimension: u32) -> UVec2 {
-        UVec2::new(
-            self.dimension_bits(key, dimension),
-            self.dimension_bits(key, dimension.wrapping_add(1)),
-        )
+        if self.is_fast(dimension, 2) {
+            let next = dimension + 1;
+            UVec2::new(
+                radical_inverse_affine_tabulated(
+                    dimension as usize,
+                    key.global,
+                    dimension_hash(key.tile, dimension),
+                ),
+                radical_inverse_affine_tabulated(
+                    next as usize,
+                    key.global,
+                    dimension_hash(key.tile, next),
+                ),
+            )
+        } else if self.scramble == HaltonScramble::BlockAffine && matches!(dimension, 0 | 2 | 4) {
+            self.bits_2d_small_primes(key, dimension)
+        } else {
+            self.bits_2d_general(key, dimension)
+        }
     }
 }
 
@@ -357,6 +431,36 @@ mod tests {
         assert_eq!(covering_exponent(3, 128), 5);
         assert_eq!(covering_exponent(2, 1), 0);
         assert_eq!(covering_exponent(3, 10), 3);
+    }
+
+    #[test]
+    fn the_inlined_paths_equal_the_general_one() {
+        // bits_1d / bits_2d / bits_4d take shortcuts for the default scramble (tabulated
+        // primes, dimensions 0–5 with constant bases); every dimension they cover, and the
+        // edges of each shortcut, must give dimension_bits' values.
+        for (seed, resolution) in [(7u64, 128u32), (0, 16), (u64::MAX, 1)] {
+            let pattern =
+                HaltonPattern::with_resolution(8, seed, UVec2::splat(resolution)).unwrap();
+            for (pixel, index) in [(UVec2::new(3, 5), 2u32), (UVec2::new(200, 17), 1 << 20)] {
+                let key = pattern.key(pixel, index);
+                let dims = (0..300u32).chain([1020, 1021, 1022, 1023, u32::MAX - 3, u32::MAX]);
+                for d in dims {
+                    let one = |k: u32| pattern.dimension_bits(&key, d.wrapping_add(k));
+                    assert_eq!(pattern.bits_1d(&key, d), one(0), "1D at {d}");
+                    assert_eq!(
+                        pattern.bits_2d(&key, d),
+                        UVec2::new(one(0), one(1)),
+                        "2D at {d}"
+                    );
+                    let four = pattern.bits_4d(&key, d);
+                    assert_eq!(
+                        four.to_array(),
+                        [one(0), one(1), one(2), one(3)],
+                        "4D at {d}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]
