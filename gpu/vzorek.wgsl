@@ -430,18 +430,30 @@ fn vz_sobol_4d_bits(seed: vec2<u32>, pixel: vec2<u32>, index: u32, dimension: u3
 // ZSobol (src/sampler/zsobol.rs): Morton-ordered Sobol with blue-noise error.
 // ---------------------------------------------------------------------------------------
 
-// ZSobolPattern's parameters: the folded seed σ, M = ⌈log2 spp⌉ and the tile's log2 r.
+// ZSobolPattern's parameters: the folded seed σ, M = ⌈log2 spp⌉, the tile's log2 r and the
+// digit marks of the index scramble.
 struct VzZSobol {
     seed: u32,
     log2_samples: u32,
     log2_tile: u32,
+    digit_marks: u32,
+}
+
+// The lower bit of each Morton digit in rev(z << M | s): positions 30 − M − 2i, i < r.
+fn vz_zsobol_digit_marks(r: u32, m: u32) -> u32 {
+    var marks = 0u;
+    for (var i = 0u; i < r; i = i + 1u) {
+        marks = marks | (1u << (30u - m - 2u * i));
+    }
+    return marks;
 }
 
 // ZSobolPattern::with_log2_tile(samples_per_pixel, seed, log2_tile) for a valid input
 // (samples_per_pixel ≥ 1, log2_tile ≤ 16; the CPU constructor rejects the others).
 fn vz_zsobol(seed: vec2<u32>, samples_per_pixel: u32, log2_tile: u32) -> VzZSobol {
     let m = 32u - countLeadingZeros(max(samples_per_pixel, 1u) - 1u);
-    return VzZSobol(vz_fold_seed(seed, VZ_SALT_ZSOBOL), m, min(log2_tile, (32u - m) / 2u));
+    let r = min(log2_tile, (32u - m) / 2u);
+    return VzZSobol(vz_fold_seed(seed, VZ_SALT_ZSOBOL), m, r, vz_zsobol_digit_marks(r, m));
 }
 
 // ZSobol::new(samples_per_pixel, seed): tiles of 2^8 pixels.
@@ -449,30 +461,29 @@ fn vz_zsobol_default(seed: vec2<u32>, samples_per_pixel: u32) -> VzZSobol {
     return vz_zsobol(seed, samples_per_pixel, 8u);
 }
 
-// The 24 permutations of a base-4 digit, each four 2-bit images with their two bits swapped
-// (the digit as it sits in a bit-reversed word): image of d = (w >> 2d) & 3.
-const VZ_ZSOBOL_DIGIT_IMAGES = array<u32, 24>(
-    0xd8u, 0x78u, 0xe4u, 0xb4u, 0x6cu, 0x9cu, 0xd2u, 0x72u, 0xc6u, 0x36u, 0x4eu, 0x1eu,
-    0xe1u, 0xb1u, 0xc9u, 0x39u, 0x8du, 0x2du, 0x63u, 0x93u, 0x4bu, 0x1bu, 0x87u, 0x27u);
-
 // `>>` that gives 0 for a shift of 32 or more (Rust's checked_shr(..).unwrap_or(0)).
 fn vz_shr_or_zero(x: u32, k: u32) -> u32 {
     return select(x >> (k & 31u), 0u, k >= 32u);
 }
 
-// The key (tile-and-round key k, Morton code z, rev(s)).
-fn vz_zsobol_key(p: VzZSobol, pixel: vec2<u32>, index: u32) -> vec3<u32> {
+// `<<` that gives 0 for a shift of 32 or more.
+fn vz_shl_or_zero(x: u32, k: u32) -> u32 {
+    return select(x << (k & 31u), 0u, k >= 32u);
+}
+
+// The key (tile-and-round key k = κ ⊕ mix32(q), reversed index rev(z << M | s)).
+fn vz_zsobol_key(p: VzZSobol, pixel: vec2<u32>, index: u32) -> vec2<u32> {
     let r = p.log2_tile;
     let m = p.log2_samples;
-    let tile = vec2<u32>(vz_shr_or_zero(pixel.x, r), vz_shr_or_zero(pixel.y, r));
+    let tile = vec2<u32>(pixel.x >> r, pixel.y >> r);
     let local_mask = (1u << r) - 1u;
     let round = vz_shr_or_zero(index, m);
     let sample_mask = select(0xffffffffu >> ((32u - m) & 31u), 0u, m == 0u);
     let sample = index & sample_mask;
-    return vec3<u32>(
-        vz_sample_key(vz_pixel_key(p.seed, tile), round),
-        vz_morton_2d(pixel.x & local_mask, pixel.y & local_mask),
-        reverseBits(sample));
+    let morton = vz_morton_2d(pixel.x & local_mask, pixel.y & local_mask);
+    return vec2<u32>(
+        vz_pixel_key(p.seed, tile) ^ vz_mix32(round),
+        reverseBits(vz_shl_or_zero(morton, m) | sample));
 }
 
 fn vz_spread_bits(v0: u32) -> u32 {
@@ -488,44 +499,40 @@ fn vz_morton_2d(x: u32, y: u32) -> u32 {
     return vz_spread_bits(x) | (vz_spread_bits(y) << 1u);
 }
 
-// rev(I), the bit-reversed global Sobol index of the request with hash h.
-fn vz_zsobol_reversed_index(p: VzZSobol, key: vec3<u32>, h: u32) -> u32 {
-    let r = p.log2_tile;
-    let morton = key.y;
-    var permuted = 0u;
-    for (var level = 0u; level < r; level = level + 1u) {
-        let shift = 2u * level;
-        let node = ((morton >> shift) >> 2u) | (1u << (2u * (r - 1u - level)));
-        let choice = ((((node * VZ_GOLDEN) ^ h) * 0x85ebca6bu >> 24u) * 24u) >> 8u;
-        let digit = (morton >> shift) & 3u;
-        let image = (VZ_ZSOBOL_DIGIT_IMAGES[choice] >> (2u * digit)) & 3u;
-        permuted = permuted | (image << (30u - shift));
-    }
-    let m = p.log2_samples;
-    if (m == 0u) {
-        return permuted;
-    }
-    let sample = vz_owen_scramble_reversed(key.z, vz_mix32(h ^ morton)) & ~vz_shr_or_zero(0xffffffffu, m);
-    return vz_shr_or_zero(permuted, m) | sample;
+// The nested base-4 scramble of a reversed index (owen_scramble_reversed_base4 in
+// src/sampler/zsobol.rs): the Laine–Karras steps with a digit-coupling step after the first
+// and the third, on the digits marked in `digits`.
+fn vz_owen_scramble_reversed_base4(v0: u32, seed: u32, digits: u32) -> u32 {
+    var v = v0;
+    v = v ^ (v * 0x745ef2acu);
+    v = v ^ ((v >> 1u) & (v << 1u) & digits);
+    v = v + seed;
+    v = v * ((seed >> 16u) | 1u);
+    v = v ^ ((v >> 1u) & (v << 1u) & digits);
+    v = v ^ (v * 0x4d4f172cu);
+    v = v ^ (v * 0xa9190b34u);
+    return v;
 }
 
-fn vz_zsobol_request(p: VzZSobol, key: vec3<u32>, dimension: u32) -> vec2<u32> {
+fn vz_zsobol_request(p: VzZSobol, key: vec2<u32>, dimension: u32) -> vec2<u32> {
     let h = vz_dimension_hash(key.x, dimension);
-    return vec2<u32>(vz_zsobol_reversed_index(p, key, h), h ^ VZ_SALT_SOBOL_COORDINATES);
+    return vec2<u32>(
+        vz_owen_scramble_reversed_base4(key.y, h, p.digit_marks),
+        h ^ VZ_SALT_SOBOL_COORDINATES);
 }
 
 // The values at `dimension` from the key vz_zsobol_key(p, pixel, index).
-fn vz_zsobol_keyed_1d_bits(p: VzZSobol, key: vec3<u32>, dimension: u32) -> u32 {
+fn vz_zsobol_keyed_1d_bits(p: VzZSobol, key: vec2<u32>, dimension: u32) -> u32 {
     let rg = vz_zsobol_request(p, key, dimension);
     return reverseBits(vz_owen_scramble_reversed(reverseBits(rg.x), rg.y));
 }
 
-fn vz_zsobol_keyed_2d_bits(p: VzZSobol, key: vec3<u32>, dimension: u32) -> vec2<u32> {
+fn vz_zsobol_keyed_2d_bits(p: VzZSobol, key: vec2<u32>, dimension: u32) -> vec2<u32> {
     let rg = vz_zsobol_request(p, key, dimension);
     return vz_scramble_pair(vz_sobol_reversed_01(rg.x), rg.y, vz_rotate_right(rg.y, 8u));
 }
 
-fn vz_zsobol_keyed_4d_bits(p: VzZSobol, key: vec3<u32>, dimension: u32) -> vec4<u32> {
+fn vz_zsobol_keyed_4d_bits(p: VzZSobol, key: vec2<u32>, dimension: u32) -> vec4<u32> {
     let rg = vz_zsobol_request(p, key, dimension);
     let g = rg.y;
     let a = vz_scramble_pair(vz_sobol_reversed_01(rg.x), g, vz_rotate_right(g, 8u));
@@ -633,7 +640,7 @@ fn vz_sobol_next_4d(s: ptr<function, VzSobolStream>) -> vec4<f32> {
 
 struct VzZSobolStream {
     params: VzZSobol,
-    key: vec3<u32>,
+    key: vec2<u32>,
     dimension: u32,
 }
 

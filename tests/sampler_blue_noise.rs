@@ -190,9 +190,10 @@ fn padded_sobol_error_is_near_white_because_it_does_not_correlate_pixels() {
 
 #[test]
 fn zsobol_error_is_blue_noise_at_low_sample_counts() {
-    // Measured (8 seeds, BENCHMARKS.md): 0.0059–0.0068 at 1, 2, 4, 16 spp against white
+    // Measured (8 seeds, BENCHMARKS.md): 0.0059–0.0071 at 1, 2, 4, 16 spp against white
     // 0.049. The bound, 0.012 (a quarter of white), holds with a margin of ~2x; a ZSobol
-    // whose pixels are not correlated (per-pixel scrambles) measures ≈ 0.049 and fails.
+    // whose pixels are not correlated (per-pixel coordinate scrambles) measures ≈ 0.050 and
+    // fails.
     for spp in [1u32, 2, 4, 16] {
         let f = mean_fraction(zsobol, spp, 4);
         assert!(f < 0.012, "ZSobol at {spp} spp: {f} vs white 0.049");

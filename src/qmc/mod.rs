@@ -29,7 +29,7 @@ mod primes;
 mod radical_inverse;
 mod scramble;
 
-pub(crate) use scramble::mix32;
+pub(crate) use scramble::{LAINE_KARRAS_MULTIPLIERS, mix32};
 
 pub use affine::radical_inverse_affine;
 pub use points::{

@@ -379,7 +379,7 @@ fn owen_in_base(base: u32, digits: u32, power: u64, mut index: u64, base_seed: u
 /// The even multipliers of [`owen_scramble_reversed`]: this crate's own, the best of a small
 /// random search by the nesting statistic of `tests/qmc_scramble.rs` (pairwise flip agreement
 /// of distinct prefixes across seeds, at every depth below 28).
-const LAINE_KARRAS_MULTIPLIERS: [u32; 3] = [0x745e_f2ac, 0x4d4f_172c, 0xa919_0b34];
+pub(crate) const LAINE_KARRAS_MULTIPLIERS: [u32; 3] = [0x745e_f2ac, 0x4d4f_172c, 0xa919_0b34];
 
 /// The Laine–Karras permutation: a bijection of `u32` in which bit `k` of the result is bit
 /// `k` of `v` flipped by a function of the seed and bits `0 … k−1` of `v` only.

@@ -1,65 +1,58 @@
 //! The Z-order (Morton) Sobol sampler: blue-noise error across pixels, without tables.
 
-use super::hash::{GOLDEN, dimension_hash, fold_seed, pixel_key, salt, sample_key};
+use super::hash::{dimension_hash, fold_seed, pixel_key, salt};
 use super::sobol::reversed_pair;
 use super::{SamplePattern, Stream, check_samples_per_pixel};
 use crate::Error;
-use crate::qmc::{mix32, owen_scramble_reversed};
+use crate::qmc::{LAINE_KARRAS_MULTIPLIERS, mix32, owen_scramble_reversed};
 use glam::{UVec2, UVec4};
 
-/// The 24 permutations of a base-4 digit, each packed as four 2-bit images
-/// (`π(d) = PERMUTATIONS[p] >> 2d & 3`), in lexicographic order.
-const PERMUTATIONS: [u8; 24] = [
-    0xe4, 0xb4, 0xd8, 0x78, 0x9c, 0x6c, 0xe1, 0xb1, 0xc9, 0x39, 0x8d, 0x2d, 0xd2, 0x72, 0xc6, 0x36,
-    0x4e, 0x1e, 0x93, 0x63, 0x87, 0x27, 0x4b, 0x1b,
-];
+/// The nested base-4 scramble of a reversed index: a bijection of `u32` that permutes the
+/// base-4 digits marked by `digits` (the lower bit of each 2-bit digit, the digit's more
+/// significant one once reversed back) each by a function of the seed and the digits before
+/// it, and flips every other bit by a function of the seed and the bits before it.
+///
+/// The Laine–Karras steps of [`owen_scramble_reversed`] (`v ^= v·e₁; v += seed;
+/// v ·= (seed >> 16) | 1; v ^= v·e₂; v ^= v·e₃`), each of which changes bit `k` by a function
+/// of bits `0 … k−1` only, with the step `v ^= (v >> 1) & (v << 1) & digits` inserted after
+/// the first and the third: it flips bit `p` of a marked digit `(p, p + 1)` when bit `p + 1`
+/// (the same digit) and bit `p − 1` (the digit before) are set. For a fixed bit `p − 1` that
+/// is the identity or the invertible map `(a, b) ↦ (a ⊕ b, b)` of the digit, so the digit
+/// stays permuted as a whole, and with it the base-2 steps reach permutations of a digit that
+/// flipping its bits one at a time cannot (B. Burley's and N. Vegdahl's *A fast hash for base-4
+/// Owen scrambling*, psychopath.io 2022, the scheme Blender Cycles uses for its Morton-ordered
+/// blue-noise pattern; the multipliers are this crate's [`owen_scramble_reversed`] ones).
+///
+/// Every step maps the first `2j` bits (a digit prefix) to a function of themselves,
+/// bijectively, so digit `j` of the result depends on the seed and digits `0 … j` only: the
+/// nested, per-node digit permutation of Owen's scramble in base 4. Outside `digits` the bit
+/// prefixes are kept as well (the inserted step reads bit `p + 1` only for marked `p`).
+#[inline(always)]
+const fn owen_scramble_reversed_base4(mut v: u32, seed: u32, digits: u32) -> u32 {
+    let [e1, e2, e3] = LAINE_KARRAS_MULTIPLIERS;
+    v ^= v.wrapping_mul(e1);
+    v ^= (v >> 1) & (v << 1) & digits;
+    v = v.wrapping_add(seed);
+    v = v.wrapping_mul((seed >> 16) | 1);
+    v ^= (v >> 1) & (v << 1) & digits;
+    v ^= v.wrapping_mul(e2);
+    v ^= v.wrapping_mul(e3);
+    v
+}
 
-/// `DIGIT_IMAGES[4p + d]`: the image of digit `d` under permutation `p` of [`PERMUTATIONS`],
-/// with its two bits swapped (the digit as it sits in a bit-reversed word).
-const DIGIT_IMAGES: [u8; 96] = {
-    let mut images = [0u8; 96];
+/// The marks of [`owen_scramble_reversed_base4`] for a reversed index `rev(z << M | s)` with
+/// a `2r`-bit Morton code `z`: the Morton digit `i` (bits `2i`, `2i + 1` of `z`) sits at
+/// positions `31 − M − 2i − 1` and `31 − M − 2i` of the reversed word, and the lower one is
+/// marked, for `i < r`. The in-pixel index bits (positions `32 − M …`) are left to base 2, so
+/// every power-of-two prefix of a pixel stays one aligned block of the sequence.
+const fn morton_digit_marks(log2_tile: u32, log2_samples: u32) -> u32 {
+    let mut marks = 0u32;
     let mut i = 0;
-    while i < 96 {
-        let image = PERMUTATIONS[i / 4] >> (2 * (i % 4)) & 3;
-        images[i] = (image & 1) << 1 | image >> 1;
+    while i < log2_tile {
+        marks |= 1 << (30 - log2_samples - 2 * i);
         i += 1;
     }
-    images
-};
-
-/// The permutation `⌊((n·0x9e3779b9 ⊕ h)·0x85ebca6b >> 24)·24 / 256⌋` of the digit below
-/// quadtree node `n` for the request hash `h`, applied to `digit`, bits swapped.
-#[inline(always)]
-fn permute_digit(node: u32, h: u32, digit: u32) -> u32 {
-    let choice = (((node.wrapping_mul(GOLDEN) ^ h).wrapping_mul(0x85eb_ca6b) >> 24) * 24) >> 8;
-    DIGIT_IMAGES[(choice * 4 + digit) as usize] as u32
-}
-
-/// `rev(π(z))` of `R` base-4 digits (`R` a constant, so the loop unrolls): the permuted
-/// Morton code, bit-reversed, as the Sobol tables take it.
-#[inline(always)]
-fn permute_digits<const R: u32>(morton: u32, h: u32) -> u32 {
-    let mut permuted = 0u32;
-    let mut level = 0;
-    while level < R {
-        let shift = 2 * level;
-        let node = (morton >> shift >> 2) | 1 << (2 * (R - 1 - level));
-        permuted |= permute_digit(node, h, morton >> shift & 3) << (30 - shift);
-        level += 1;
-    }
-    permuted
-}
-
-/// `rev(π(z))` of `r` base-4 digits.
-#[inline]
-fn permute_digits_of(morton: u32, h: u32, r: u32) -> u32 {
-    let mut permuted = 0u32;
-    for level in 0..r {
-        let shift = 2 * level;
-        let node = (morton >> shift >> 2) | 1 << (2 * (r - 1 - level));
-        permuted |= permute_digit(node, h, morton >> shift & 3) << (30 - shift);
-    }
-    permuted
+    marks
 }
 
 /// The tile side `new` assumes: 2⁸ = 256 pixels.
@@ -86,7 +79,8 @@ pub type ZSobol = Stream<ZSobolPattern>;
 /// neighbouring pixels is anti-correlated and spreads as blue noise (A. G. M. Ahmed and
 /// P. Wonka, *Screen-space blue-noise diffusion of Monte Carlo sampling error via
 /// hierarchical ordering of pixels*, SIGGRAPH Asia 2020; the facts follow PBRT-v4's
-/// `ZSobolSampler`, with 32-bit hashes so a shader can reproduce it).
+/// `ZSobolSampler` and Blender Cycles' Morton-ordered pattern, with 32-bit hashes so a shader
+/// can reproduce it).
 ///
 /// The image is cut into square tiles of `2^r` pixels (`r` = [`ZSOBOL_DEFAULT_LOG2_TILE`]
 /// = 8 for [`SamplePattern::new`], or [`ZSobolPattern::with_log2_tile`]); with
@@ -95,14 +89,16 @@ pub type ZSobol = Stream<ZSobolPattern>;
 /// `s = index mod 2^M`:
 ///
 /// 1. at construction, `σ = mix32(mix32(seed_hi ⊕ 0x8a91f2c3) ⊕ seed_lo)`;
-/// 2. per pixel sample, the tile key `k = mix32(κ ⊕ mix32(q))`, `κ = mix32(σ ⊕ t.x ⊕ rotl(t.y, 16))`;
-/// 3. per request at dimension `d`, `h = mix32(k + d·0x9e3779b9)`, and the global Sobol
-///    index `I = (π(z) << M) | ς(s)`, where `π` permutes each base-4 digit `zᵢ` of `z` by one of
-///    the 24 permutations chosen by `(((n·0x9e3779b9 ⊕ h)·0x85ebca6b) >> 24)·24 >> 8` for the
-///    quadtree node `n = (z >> 2i + 2) | 4^{r−1−i}` above the digit (so the four children of
-///    every node get the four quarters of its block in a random order per `d`), and `ς` is
-///    the nested Owen scramble `rev(LK(rev(s), mix32(h ⊕ z)))` of the `M` index bits (bit `j`
-///    flips with a hash of the bits above it);
+/// 2. per pixel sample, the tile key `k = κ ⊕ mix32(q)`, `κ = mix32(σ ⊕ t.x ⊕ rotl(t.y, 16))`,
+///    and the reversed index `ρ = rev(z << M | s)`;
+/// 3. per request at dimension `d`, `h = mix32(k + d·0x9e3779b9)` and the reversed global
+///    Sobol index `rev(I) = LK₄(ρ, h)`, the nested base-4 scramble (Laine–Karras steps with
+///    two digit-coupling steps, see the source): each base-4 digit of `z` is permuted by a
+///    function of `h` and the digits of `z` above it (so the four children of every quadtree
+///    node get the four quarters of its block, in an order of their own per node and `d`),
+///    each bit of `s` is flipped by a function of `h`, `z` and the bits of `s` above it (Owen's
+///    scramble of the in-pixel index), and the `32 − 2r − M` unused top index bits become
+///    a constant of the tile and request (a random aligned block of the sequence);
 /// 4. the value is Sobol dimensions 0–3 at `I`, Owen-scrambled with the tile's seeds (`LK`
 ///    with `g = h ⊕ 0x9b05688c` and its byte rotations, as [`super::Sobol`]), so the scramble
 ///    is shared by all pixels of a tile and request.
@@ -124,6 +120,7 @@ pub struct ZSobolPattern {
     seed: u32,
     log2_samples: u32,
     log2_tile: u32,
+    digit_marks: u32,
 }
 
 /// The per-(pixel, index) key of [`ZSobolPattern`].
@@ -131,10 +128,9 @@ pub struct ZSobolPattern {
 pub struct ZSobolKey {
     /// The tile-and-round key `k`.
     pub tile: u32,
-    /// The pixel's Morton code `z` inside its tile.
-    pub morton: u32,
-    /// The reversed in-pixel index `rev(s)`.
-    pub reversed_sample: u32,
+    /// The reversed, unscrambled index `ρ = rev(z << M | s)` of the pixel's Morton code `z`
+    /// and the in-pixel index `s`.
+    pub reversed_index: u32,
 }
 
 /// Interleaves the low 16 bits of `x` (even bits) and `y` (odd bits).
@@ -169,11 +165,13 @@ impl ZSobolPattern {
             });
         }
         let log2_samples = 32 - (samples_per_pixel - 1).leading_zeros();
+        let log2_tile = log2_tile.min((32 - log2_samples) / 2);
         Ok(ZSobolPattern {
             samples_per_pixel,
             seed: fold_seed(seed, salt::ZSOBOL),
             log2_samples,
-            log2_tile: log2_tile.min((32 - log2_samples) / 2),
+            log2_tile,
+            digit_marks: morton_digit_marks(log2_tile, log2_samples),
         })
     }
 
@@ -182,33 +180,12 @@ impl ZSobolPattern {
         self.log2_tile
     }
 
-    /// `rev(I)`, the bit-reversed global Sobol index of the request with hash `h` (step 3 of
-    /// the type's doc), computed in the reversed domain: `rev(π(z) << M) = rev(π(z)) >> M`
-    /// and `rev(ς(s))` is the top `M` bits of `LK(rev(s), ·)`.
-    #[inline(always)]
-    fn reversed_sobol_index(&self, key: &ZSobolKey, h: u32) -> u32 {
-        // The default tile size unrolled (its digit loop has a constant length).
-        let permuted = if self.log2_tile == ZSOBOL_DEFAULT_LOG2_TILE {
-            permute_digits::<{ ZSOBOL_DEFAULT_LOG2_TILE }>(key.morton, h)
-        } else {
-            permute_digits_of(key.morton, h, self.log2_tile)
-        };
-        let m = self.log2_samples;
-        if m == 0 {
-            return permuted;
-        }
-        let sample = owen_scramble_reversed(key.reversed_sample, mix32(h ^ key.morton))
-            & !u32::MAX.checked_shr(m).unwrap_or(0);
-        // 2r + M ≤ 32, so no digit is lost (checked_shr: M = 32 leaves r = 0).
-        permuted.checked_shr(m).unwrap_or(0) | sample
-    }
-
     /// The shared request step: `(rev(I), g)`.
     #[inline(always)]
     fn request(&self, key: &ZSobolKey, dimension: u32) -> (u32, u32) {
         let h = dimension_hash(key.tile, dimension);
         (
-            self.reversed_sobol_index(key, h),
+            owen_scramble_reversed_base4(key.reversed_index, h, self.digit_marks),
             h ^ salt::SOBOL_COORDINATES,
         )
     }
@@ -239,18 +216,17 @@ impl SamplePattern for ZSobolPattern {
     #[inline]
     fn key(&self, pixel: UVec2, index: u32) -> ZSobolKey {
         let (r, m) = (self.log2_tile, self.log2_samples);
-        // r ≤ 16 and M ≤ 32: checked shifts cover r = 0 / M = 32 without overflow.
-        let tile = UVec2::new(
-            pixel.x.checked_shr(r).unwrap_or(0),
-            pixel.y.checked_shr(r).unwrap_or(0),
-        );
+        // r ≤ 16 and M ≤ 32: the checked shift covers M = 32 without overflow.
+        let tile = UVec2::new(pixel.x >> r, pixel.y >> r);
         let local_mask = (1u32 << r) - 1;
         let round = index.checked_shr(m).unwrap_or(0);
         let sample = index & (u64::from(u32::MAX) >> (32 - m)) as u32;
+        let morton = morton_2d(pixel.x & local_mask, pixel.y & local_mask);
+        // 2r + M ≤ 32, so the Morton code's digits all fit above the in-pixel index.
+        let index_bits = (u64::from(morton) << m) as u32 | sample;
         ZSobolKey {
-            tile: sample_key(pixel_key(self.seed, tile), round),
-            morton: morton_2d(pixel.x & local_mask, pixel.y & local_mask),
-            reversed_sample: sample.reverse_bits(),
+            tile: pixel_key(self.seed, tile) ^ mix32(round),
+            reversed_index: index_bits.reverse_bits(),
         }
     }
 
@@ -277,39 +253,130 @@ impl SamplePattern for ZSobolPattern {
 
 #[cfg(test)]
 mod tests {
-    use super::{PERMUTATIONS, morton_2d, permute_digits, permute_digits_of};
+    use super::{morton_2d, morton_digit_marks, owen_scramble_reversed_base4};
+    extern crate std;
+    use std::{vec, vec::Vec};
 
+    /// `π(z)`: the permuted Morton code of a `2r`-bit `z` as the index scramble leaves it,
+    /// for `M` in-pixel index bits (all zero).
+    fn permuted_morton(z: u32, h: u32, r: u32, m: u32) -> u32 {
+        let reversed = ((u64::from(z) << m) as u32).reverse_bits();
+        let scrambled = owen_scramble_reversed_base4(reversed, h, morton_digit_marks(r, m));
+        (scrambled.reverse_bits() >> m) & ((1u64 << (2 * r)) - 1) as u32
+    }
+
+    /// For every digit `i` of every 16-bit Morton code: the image `π(z) >> 2i` is a function
+    /// of `z >> 2i` only (the digit and the digits above it), the four values of digit `i`
+    /// under one node go to four distinct values, and the permutation differs between nodes
+    /// (not a permutation by position only): at the finest levels most of the 24 occur. The
+    /// request hashes `h` are `mix32` outputs (a degenerate `h` such as 0 makes the
+    /// Laine–Karras multiplier 1 and reaches only 4 of the 24, still a bijection per node).
     #[test]
-    fn unrolled_and_runtime_digit_permutations_agree() {
-        for (morton, h) in [
-            (0u32, 1u32),
-            (0xffff, 0xdead_beef),
-            (0x1234, 7),
-            (0xabcd, u32::MAX),
-        ] {
-            assert_eq!(
-                permute_digits::<8>(morton, h),
-                permute_digits_of(morton, h, 8)
-            );
-            assert_eq!(
-                permute_digits::<3>(morton & 63, h),
-                permute_digits_of(morton & 63, h, 3)
-            );
+    fn the_index_scramble_permutes_each_morton_digit_by_a_function_of_the_digits_above() {
+        let r = 8;
+        for m in [0u32, 1, 2, 5, 16] {
+            for h in [1u32, 2, 3, 0x51ed, 0xdead_beef].map(crate::qmc::mix32) {
+                let images: Vec<u32> = (0..1u32 << 16)
+                    .map(|z| permuted_morton(z, h, r, m))
+                    .collect();
+                assert!(
+                    {
+                        let mut seen = vec![false; 1 << 16];
+                        images
+                            .iter()
+                            .all(|&p| !core::mem::replace(&mut seen[p as usize], true))
+                    },
+                    "π is not a bijection (M {m}, h {h:#x})"
+                );
+                for i in 0..r {
+                    // perms[node] = the four images of digit i under that node, packed.
+                    let nodes = 1usize << (2 * (r - 1 - i));
+                    let mut perms = vec![u8::MAX; nodes];
+                    let mut prefix_image = vec![u32::MAX; 1 << (2 * (r - i))];
+                    for (z, &p) in images.iter().enumerate() {
+                        let z = z as u32;
+                        let prefix = (z >> (2 * i)) as usize;
+                        let image = p >> (2 * i);
+                        if prefix_image[prefix] == u32::MAX {
+                            prefix_image[prefix] = image;
+                        }
+                        assert_eq!(
+                            prefix_image[prefix], image,
+                            "digit {i} of π({z:#x}) depends on a lower digit (M {m}, h {h:#x})"
+                        );
+                    }
+                    let mut distinct = [false; 256];
+                    for (node, slot) in perms.iter_mut().enumerate() {
+                        let mut packed = 0u8;
+                        let mut hit = [false; 4];
+                        for d in 0..4 {
+                            let image = prefix_image[node << 2 | d] & 3;
+                            hit[image as usize] = true;
+                            packed |= (image as u8) << (2 * d);
+                        }
+                        assert_eq!(hit, [true; 4], "digit {i} under node {node:#x} (M {m})");
+                        *slot = packed;
+                        distinct[packed as usize] = true;
+                    }
+                    let kinds = distinct.iter().filter(|&&b| b).count();
+                    if nodes >= 64 {
+                        assert!(
+                            kinds >= 20,
+                            "digit {i}: {kinds} of the 24 permutations over {nodes} nodes (M {m}, h {h:#x})"
+                        );
+                    } else if nodes >= 4 {
+                        assert!(
+                            kinds >= 2,
+                            "digit {i}: one permutation for all {nodes} nodes"
+                        );
+                    }
+                }
+            }
         }
     }
 
+    /// The digit steps make the scramble reach permutations of a digit that base 2 (flipping
+    /// the digit's two bits one at a time) cannot: some node's permutation of the first digit
+    /// is not an XOR-by-bits map. Without the marks it is base 2 exactly.
     #[test]
-    fn permutation_table_holds_the_24_distinct_permutations_of_four() {
-        let mut seen = [false; 256];
-        for &p in &PERMUTATIONS {
-            let mut images = [false; 4];
-            for d in 0..4 {
-                images[(p >> (2 * d) & 3) as usize] = true;
+    fn the_digit_steps_reach_more_than_the_base_2_permutations() {
+        let (mut base4, mut unmarked_base4) = (0, 0);
+        for h in 0..64u32 {
+            let h = crate::qmc::mix32(h);
+            for node in 0..16u32 {
+                let image = |d: u32, marks: u32| {
+                    let z = node << 2 | d;
+                    let reversed = (z << 16).reverse_bits();
+                    (owen_scramble_reversed_base4(reversed, h, marks).reverse_bits() >> 16) & 3
+                };
+                for (marks, count) in [
+                    (morton_digit_marks(8, 8), &mut base4),
+                    (0, &mut unmarked_base4),
+                ] {
+                    let p: Vec<u32> = (0..4).map(|d| image(d, marks)).collect();
+                    // Base 2 flips the digit's high bit by a constant and its low bit by a
+                    // function of the high bit: digits 0 and 1 keep a common high bit.
+                    let base_2 = p[0] >> 1 == p[1] >> 1;
+                    if !base_2 {
+                        *count += 1;
+                    }
+                }
             }
-            assert_eq!(images, [true; 4], "{p:#x} is not a permutation");
-            assert!(!seen[p as usize], "{p:#x} twice");
-            seen[p as usize] = true;
         }
+        assert_eq!(unmarked_base4, 0);
+        assert!(
+            base4 > 64,
+            "{base4} of 1024 digit permutations outside base 2"
+        );
+    }
+
+    #[test]
+    fn digit_marks_sit_on_the_morton_digits() {
+        assert_eq!(morton_digit_marks(8, 0), 0x5555_0000);
+        assert_eq!(morton_digit_marks(8, 1), 0x2aaa_8000);
+        assert_eq!(morton_digit_marks(8, 16), 0x5555);
+        assert_eq!(morton_digit_marks(0, 32), 0);
+        assert_eq!(morton_digit_marks(15, 2), 0x1555_5555);
     }
 
     #[test]
