@@ -82,8 +82,8 @@ c++ "${CXXFLAGS[@]}" -c "$O/header.cpp" -o "$O/header_hpp.o"
 
 vectors=tests/golden/vectors.txt
 cc -std=c11 -Wall -Wextra -Werror -pedantic -O2 -c "$T/no_malloc.c" -o "$O/no_malloc.o"
-c_sources=("$T/test_c.c" "$T/golden.c" "$T/errors.c")
-cpp_sources=(-x c++ "$T/golden.c" "$T/errors.c" "$T/test_cpp.cpp" -x none)
+c_sources=("$T/test_c.c" "$T/golden.c" "$T/errors.c" "$T/tables.c")
+cpp_sources=(-x c++ "$T/golden.c" "$T/errors.c" "$T/tables.c" "$T/test_cpp.cpp" -x none)
 for profile in capi release; do
   lib=$root/target/$profile
   step "C11 and C++17 tests against target/$profile: static and shared, allocation forbidden"
@@ -98,7 +98,10 @@ for profile in capi release; do
     "$O/${test}_$profile" "$vectors"
   done
 done
-ldd "$O/test_c_shared_capi" | grep -q "$root/target/capi/libvzorek_c.so"
+# Through a file: `grep -q` stops reading at the match, and ldd writing on into the closed
+# pipe would fail the pipeline (SIGPIPE under pipefail).
+ldd "$O/test_c_shared_capi" >"$O/ldd.txt"
+grep -q "$root/target/capi/libvzorek_c.so" "$O/ldd.txt"
 
 step "negative controls: the golden check fails on one changed bit, the interposer on an allocation"
 # The second sampler.sobol value with its lowest bit flipped.

@@ -1,6 +1,6 @@
 /* A C program that uses the C ABI the way firmware would (static storage, no heap, no libc):
- * a light-selection distribution, a Sobol stream warped to cosine-weighted directions, a
- * Phong bounce and the error path. It prints `name 0xBITS` lines through platform_write.
+ * a light-selection distribution, built in RAM and loaded from a table in flash, a Sobol
+ * stream warped to cosine-weighted directions, a Phong bounce and the error path. It prints `name 0xBITS` lines through platform_write.
  *
  * Built twice by .ci/capi.sh: for the Cortex-M4F (arm-none-eabi-gcc, with startup.c, linked
  * against the thumbv7em-none-eabihf libvzorek_c.a, run under QEMU mps2-an386 with
@@ -45,18 +45,33 @@ static void put_vec3(const char *name, vzorek_vec3 v) {
 /* Light powers: zero and tiny ones included (a tiny one must stay reachable). */
 static const float light_power[6] = {0.0f, 120.0f, 1.0e-20f, 35.5f, 0.0f, 800.0f};
 static uint32_t light_storage[16];
+/* The table vzorek_discrete1d_init writes for light_power (vzorek_discrete1d_table), kept in
+ * flash (.rodata) and read there by vzorek_discrete1d_from_table. */
+static const uint32_t light_table[14] = {
+    0x00000000u, 0x00000000u, 0x202694b2u, 0x202694b3u, 0x29a97605u, 0x29a97605u, 0x00000001u,
+    0x00000005u, 0x00000005u, 0x00000005u, 0x00000005u, 0x00000005u, 0x00000005u, 0x00000004u};
 
 int firmware_main(void) {
-  vzorek_discrete1d lights;
+  vzorek_discrete1d lights, flash_lights;
+  vzorek_table_error bad;
   vzorek_sampler sampler;
   vzorek_phong phong;
   vzorek_vec3 diffuse, specular, wo, n;
-  uint32_t pixel, index;
-  int status;
+  uint32_t pixel, index, differ;
+  int status, table_status;
 
   status = vzorek_discrete1d_init(&lights, light_power, 6, light_storage,
                                   vzorek_discrete1d_storage_words(6));
   put_hex("discrete1d_init", (uint32_t)status);
+  table_status = vzorek_discrete1d_from_table(&flash_lights, light_table, 14, &bad);
+  put_hex("discrete1d_from_table", (uint32_t)table_status);
+  {
+    size_t words = 0, k;
+    const uint32_t *built = vzorek_discrete1d_table(&lights, &words);
+    differ = built == NULL || words != 14;
+    for (k = 0; k < words && k < 14; k++) differ |= built[k] != light_table[k];
+    put_hex("discrete1d_table.differs_from_flash", differ);
+  }
   status = vzorek_sampler_init(&sampler, VZOREK_SAMPLER_SOBOL, 16, 2026);
   put_hex("sampler_init", (uint32_t)status);
   put_hex("sampler_init.spp0", (uint32_t)vzorek_sampler_init(NULL, VZOREK_SAMPLER_SOBOL, 16, 1));
@@ -68,13 +83,18 @@ int firmware_main(void) {
 
   for (pixel = 0; pixel < 3; pixel++) {
     for (index = 0; index < 4; index++) {
-      vzorek_discrete_sample light;
+      vzorek_discrete_sample light, flash_light;
       vzorek_brdf_sample bounce;
+      uint32_t u_light;
       vzorek_vec2 u;
       vzorek_sampler_start_pixel_sample(&sampler, pixel * 17, pixel + 3, index);
-      light = vzorek_discrete1d_sample_bits(&lights, vzorek_sampler_next_bits(&sampler));
+      u_light = vzorek_sampler_next_bits(&sampler);
+      light = vzorek_discrete1d_sample_bits(&lights, u_light);
       put_hex("light.index", (uint32_t)light.index);
       put_hex("light.pmf", bits_of(light.pmf));
+      flash_light = vzorek_discrete1d_sample_bits(&flash_lights, u_light);
+      put_hex("flash_light.index", (uint32_t)flash_light.index);
+      put_hex("flash_light.pmf", bits_of(flash_light.pmf));
       u = vzorek_sampler_next_2d(&sampler);
       put_vec3("cosine_hemisphere", vzorek_sample_cosine_hemisphere(u));
       u = vzorek_sampler_next_2d(&sampler);
@@ -89,5 +109,5 @@ int firmware_main(void) {
   }
   put_hex("halton_f32", bits_of(vzorek_halton_f32(3, 12345)));
   put_hex("radical_inverse", vzorek_radical_inverse(7, 987654321u));
-  return status == VZOREK_OK ? 0 : 1;
+  return status == VZOREK_OK && table_status == VZOREK_OK && differ == 0 ? 0 : 1;
 }

@@ -3,8 +3,9 @@
  * sampling core for renderers. C11 (and C++ through extern "C").
  *
  * - Every object is a plain struct the caller owns, sized here; nothing allocates.
- * - Constructors (`..._init`) return an int status: VZOREK_OK (0) or a VZOREK_ERROR_... code,
- *   described by vzorek_error_message(). NULL pointers and too-small storage are errors.
+ * - Constructors (`..._init`, `..._from_table`) return an int status: VZOREK_OK (0) or a
+ *   VZOREK_ERROR_... code, described by vzorek_error_message(). NULL pointers, too-small
+ *   storage and corrupted tables are errors.
  * - Sampling calls accept every input (u outside [0, 1) is clamped, NaN read as 0) and return
  *   finite values; on a NULL or uninitialised object they return zeros.
  * - The same inputs give the same bits as the Rust API, on every target.
@@ -107,6 +108,19 @@
  * A `vzorek::Error` kind newer than this header (never returned by this version).
  */
 #define VZOREK_ERROR_OTHER 12
+
+/**
+ * A word of a table given to a `…_from_table` function breaks an invariant of the tables
+ * the `…_init` functions write: the table is corrupted, or was written for another shape or
+ * distribution. The function's `vzorek_table_error` names the word, its value and the
+ * invariant.
+ */
+#define VZOREK_ERROR_BAD_TABLE 13
+
+/**
+ * Bytes of `vzorek_table_error::reason`, its terminating NUL included.
+ */
+#define VZOREK_TABLE_ERROR_REASON_BYTES 96
 
 /**
  * `uint64_t` words of a sampler's state: room for every sampler kind with headroom for
@@ -224,6 +238,28 @@ typedef struct vzorek_discrete1d {
 } vzorek_discrete1d;
 
 /**
+ * Where a table given to a `…_from_table` function is broken, written by the function when
+ * it returns `VZOREK_ERROR_BAD_TABLE` (`vzorek::Error::BadTable`): the first word that
+ * breaks an invariant, its value and the invariant. All zeros (`reason` empty) after any
+ * other status.
+ */
+typedef struct vzorek_table_error {
+  /**
+   * Position of the offending word in the table: `table[index]`.
+   */
+  size_t index;
+  /**
+   * The offending word, `table[index]`.
+   */
+  uint32_t value;
+  /**
+   * The invariant it breaks (e.g. "the starts decrease"): English, UTF-8, NUL-terminated,
+   * cut at a character boundary if it were longer than the array.
+   */
+  char reason[VZOREK_TABLE_ERROR_REASON_BYTES];
+} vzorek_table_error;
+
+/**
  * One draw from a `vzorek_discrete1d`.
  */
 typedef struct vzorek_discrete_sample {
@@ -320,24 +356,6 @@ typedef struct vzorek_envmap {
 } vzorek_envmap;
 
 /**
- * One direction drawn from a `vzorek_envmap`.
- */
-typedef struct vzorek_direction_sample {
-  /**
-   * The unit direction, pointing towards the environment.
-   */
-  struct vzorek_vec3 direction;
-  /**
-   * Its density per steradian.
-   */
-  float pdf;
-  /**
-   * The pixel `(column, row)` it came from: look the radiance up there.
-   */
-  struct vzorek_uvec2 pixel;
-} vzorek_direction_sample;
-
-/**
  * An orthonormal frame: `z` is the normal, `x` and `y` span the tangent plane.
  */
 typedef struct vzorek_frame {
@@ -354,6 +372,24 @@ typedef struct vzorek_frame {
    */
   struct vzorek_vec3 z;
 } vzorek_frame;
+
+/**
+ * One direction drawn from a `vzorek_envmap`.
+ */
+typedef struct vzorek_direction_sample {
+  /**
+   * The unit direction, pointing towards the environment.
+   */
+  struct vzorek_vec3 direction;
+  /**
+   * Its density per steradian.
+   */
+  float pdf;
+  /**
+   * The pixel `(column, row)` it came from: look the radiance up there.
+   */
+  struct vzorek_uvec2 pixel;
+} vzorek_direction_sample;
 
 /**
  * A sampler of any kind, owned by the caller (on the stack, in an array, one per thread):
@@ -643,6 +679,42 @@ size_t vzorek_discrete2d_storage_words(size_t columns, size_t rows);
 int vzorek_discrete1d_init(struct vzorek_discrete1d *d, const float *weights, size_t bins, uint32_t *storage, size_t words);
 
 /**
+ * Loads the distribution whose table an earlier build wrote out
+ * (`vzorek_discrete1d_table`): `table[0..words]`, exactly
+ * `vzorek_discrete1d_storage_words(bins)` words (so `bins` is read from `words`), read in
+ * place and never written: a `static const uint32_t` array in flash works
+ * (`Discrete1D::from_table`). The table is checked in O(bins) against the invariants of
+ * the tables `vzorek_discrete1d_init` writes, so a corrupted one is an error, never a
+ * sample outside a positive bin. The loaded object samples exactly as the one that wrote
+ * the table; only `vzorek_discrete1d_weight_sum` differs (1: the scale of the weights is
+ * not in the table).
+ *
+ * Returns `VZOREK_OK`, or: `VZOREK_ERROR_NULL_POINTER` (`d` or `table` NULL);
+ * `VZOREK_ERROR_MISALIGNED`; `VZOREK_ERROR_SIZE_MISMATCH` (`words` is not `2·bins + 2`
+ * for some `bins ≥ 1`); `VZOREK_ERROR_CAPACITY_EXCEEDED` (more than 2³² − 1 bins);
+ * `VZOREK_ERROR_BAD_TABLE` (a word breaks an invariant: `*error`, when not NULL, names
+ * it, its value and the invariant; zeros after any other status). On failure `*d` is left
+ * empty.
+ *
+ * # Safety
+ * `d` is NULL or writable; `table` is NULL or points to `words` `uint32_t`s that outlive
+ * `*d` and are not written while it is in use; `error` is NULL or writable.
+ */
+int vzorek_discrete1d_from_table(struct vzorek_discrete1d *d, const uint32_t *table, size_t words, struct vzorek_table_error *error);
+
+/**
+ * The words of the distribution's table (`Discrete1D::table`), exactly
+ * `vzorek_discrete1d_storage_words(len)` of them, their number written to `*words` (when
+ * not NULL): what `vzorek_discrete1d_from_table` loads back. The pointer is into the
+ * object's storage (or the table it was loaded from) and lives as long as that. NULL (and
+ * 0 written) for NULL or an empty object.
+ *
+ * # Safety
+ * As `vzorek_discrete1d_sample_bits`; `words` is NULL or writable.
+ */
+const uint32_t *vzorek_discrete1d_table(const struct vzorek_discrete1d *d, size_t *words);
+
+/**
  * Draws a bin with a 0.32 fixed-point sample `u` (every `uint32_t` is valid): the bin whose
  * CDF interval holds `u`. `{0, 0, 0}` for NULL or an empty object.
  *
@@ -717,7 +789,8 @@ uint32_t vzorek_discrete1d_invert_bits(const struct vzorek_discrete1d *d, size_t
 size_t vzorek_discrete1d_len(const struct vzorek_discrete1d *d);
 
 /**
- * The sum of the weights (in `double`, in index order); 0 for NULL or an empty object.
+ * The sum of the weights (in `double`, in index order; 1 for a distribution loaded by
+ * `vzorek_discrete1d_from_table`); 0 for NULL or an empty object.
  *
  * # Safety
  * As `vzorek_discrete1d_sample_bits`.
@@ -736,6 +809,38 @@ double vzorek_discrete1d_weight_sum(const struct vzorek_discrete1d *d);
  * As `vzorek_discrete1d_init`, with `weights` pointing to `columns · rows` floats.
  */
 int vzorek_discrete2d_init(struct vzorek_discrete2d *d, size_t columns, size_t rows, const float *weights, uint32_t *storage, size_t words);
+
+/**
+ * Loads the `columns × rows` distribution whose table an earlier build wrote out
+ * (`vzorek_discrete2d_table`): `table[0..words]`, exactly
+ * `vzorek_discrete2d_storage_words(columns, rows)` words, read in place and never written
+ * (`Discrete2D::from_table`). Checked in O(columns · rows) as
+ * `vzorek_discrete1d_from_table` checks one table (the marginal and every row), with every
+ * stored row sum finite and non-negative and a row drawable exactly when its sum is
+ * positive. The loaded object samples exactly as the one that wrote the table.
+ *
+ * Returns `VZOREK_OK`, or: `VZOREK_ERROR_NULL_POINTER`; `VZOREK_ERROR_MISALIGNED`;
+ * `VZOREK_ERROR_EMPTY` (a zero `columns` or `rows`); `VZOREK_ERROR_SIZE_MISMATCH` (`words`
+ * is not `vzorek_discrete2d_storage_words(columns, rows)`);
+ * `VZOREK_ERROR_CAPACITY_EXCEEDED` (a size that overflows); `VZOREK_ERROR_BAD_TABLE` (as
+ * `vzorek_discrete1d_from_table`, the index counted from `table[0]`). On failure `*d` is
+ * left empty.
+ *
+ * # Safety
+ * As `vzorek_discrete1d_from_table`.
+ */
+int vzorek_discrete2d_from_table(struct vzorek_discrete2d *d, size_t columns, size_t rows, const uint32_t *table, size_t words, struct vzorek_table_error *error);
+
+/**
+ * The words of the distribution's table (`Discrete2D::table`), exactly
+ * `vzorek_discrete2d_storage_words(columns, rows)` of them, their number written to
+ * `*words` (when not NULL): what `vzorek_discrete2d_from_table` loads back. NULL (and 0
+ * written) for NULL or an empty object.
+ *
+ * # Safety
+ * As `vzorek_discrete2d_sample`; `words` is NULL or writable.
+ */
+const uint32_t *vzorek_discrete2d_table(const struct vzorek_discrete2d *d, size_t *words);
 
 /**
  * Draws a cell with `u` (clamped into [0, 1)²): the row by `u.y` from the marginal, the
@@ -813,6 +918,68 @@ int vzorek_envmap_init(struct vzorek_envmap *env, size_t width, size_t height, c
 int vzorek_envmap_init_rgb(struct vzorek_envmap *env, size_t width, size_t height, const float *rgb, uint32_t *storage, size_t words);
 
 /**
+ * Loads the `width × height` map whose table an earlier build wrote out
+ * (`vzorek_envmap_table`): `table[0..words]`, exactly
+ * `vzorek_discrete2d_storage_words(width, height)` words, read in place and never written
+ * (`EnvMap::from_table`), checked as `vzorek_discrete2d_from_table` checks a table (with
+ * the rows weighted by their solid angle, as the map builds them). The loaded map samples
+ * exactly as the one that wrote the table; its orientation is the identity (set it again
+ * with `vzorek_envmap_set_orientation`: it is not in the table).
+ *
+ * Returns `VZOREK_OK`, or the codes of `vzorek_discrete2d_from_table`. On failure `*env`
+ * is left empty.
+ *
+ * # Safety
+ * As `vzorek_discrete1d_from_table`, with `env` for `d`.
+ */
+int vzorek_envmap_from_table(struct vzorek_envmap *env, size_t width, size_t height, const uint32_t *table, size_t words, struct vzorek_table_error *error);
+
+/**
+ * The words of the map's table (`EnvMap::table`), exactly
+ * `vzorek_discrete2d_storage_words(width, height)` of them, their number written to
+ * `*words` (when not NULL): what `vzorek_envmap_from_table` loads back. NULL (and 0
+ * written) for NULL or an empty object.
+ *
+ * # Safety
+ * As `vzorek_envmap_sample`; `words` is NULL or writable.
+ */
+const uint32_t *vzorek_envmap_table(const struct vzorek_envmap *env, size_t *words);
+
+/**
+ * Orients the map in the world by `to_world` (map → world: the map's `x`, `y`, `z` axes go
+ * to the frame's; `EnvMap::set_orientation`): from then on every direction the map takes
+ * or returns is a world direction, and densities per steradian are unchanged. The identity
+ * frame gives back the unrotated map, bit for bit; `vzorek_mitsuba_to_world()` reads the
+ * image as Mitsuba 3 and Blender do, with world +y up.
+ *
+ * Returns `VZOREK_OK`; `VZOREK_ERROR_NULL_POINTER` for NULL; `VZOREK_ERROR_INVALID` for an
+ * empty object; `VZOREK_ERROR_OUT_OF_RANGE` when the frame is not orthonormal within 10⁻⁵
+ * (the orientation is left as it was).
+ *
+ * # Safety
+ * `env` is NULL or points to a writable `vzorek_envmap` (initialised or zeroed) that no
+ * other thread uses meanwhile.
+ */
+int vzorek_envmap_set_orientation(struct vzorek_envmap *env, struct vzorek_frame to_world);
+
+/**
+ * The map's orientation, map → world (the identity frame unless set); the zero frame for
+ * NULL or an empty object.
+ *
+ * # Safety
+ * As `vzorek_envmap_sample`.
+ */
+struct vzorek_frame vzorek_envmap_orientation(const struct vzorek_envmap *env);
+
+/**
+ * The orientation for `vzorek_envmap_set_orientation` that reads a lat-long image as
+ * Mitsuba 3's `envmap` plugin and Blender's equirectangular lookup do, with world +y up:
+ * the map's +z is world +y, its φ = 0 (+x) is world −z, its φ = π/2 (+y) world +x
+ * (`vzorek::distribution::MITSUBA_TO_WORLD`).
+ */
+struct vzorek_frame vzorek_mitsuba_to_world(void);
+
+/**
  * Draws a direction with `u` (clamped into [0, 1)²): a pixel by its weight `L · sin θ`,
  * then a direction uniform in solid angle inside it. All zeros for NULL or an empty object.
  *
@@ -850,10 +1017,22 @@ struct vzorek_vec2 vzorek_envmap_invert(const struct vzorek_envmap *env, struct 
 bool vzorek_envmap_pixel(const struct vzorek_envmap *env, struct vzorek_vec3 direction, struct vzorek_uvec2 *pixel);
 
 /**
+ * The flat index `row · width + column` of `pixel` in the row-major `width × height` image
+ * the map was built from, with the pixel clamped into the map (`EnvMap::texel_index`): keep
+ * the radiance beside the map and read it at `texel_index(sample.pixel)`. 0 for NULL or an
+ * empty object.
+ *
+ * # Safety
+ * As `vzorek_envmap_sample`.
+ */
+size_t vzorek_envmap_texel_index(const struct vzorek_envmap *env, struct vzorek_uvec2 pixel);
+
+/**
  * The unit direction through continuous texel coordinates `texel` of the map (`(0, 0)` the
  * top-left corner, `(column + ½, row + ½)` a pixel's centre): `φ = 2π·texel.x/W`,
- * `θ = π·texel.y/H` (clamped to [0, π]), `(sin θ cos φ, sin θ sin φ, cos θ)`; a non-finite
- * coordinate counts as 0. (0, 0, 0) for NULL or an empty object.
+ * `θ = π·texel.y/H` (clamped to [0, π]), `(sin θ cos φ, sin θ sin φ, cos θ)`, in the world
+ * frame of the map's orientation; a non-finite coordinate counts as 0. (0, 0, 0) for NULL
+ * or an empty object.
  *
  * # Safety
  * As `vzorek_envmap_sample`.
@@ -872,14 +1051,14 @@ bool vzorek_envmap_texel_position(const struct vzorek_envmap *env, struct vzorek
 
 /**
  * `vzorek_envmap_texel_direction` for a `width × height` map that does not exist yet (to
- * generate one); a zero width or height counts as 1.
+ * generate one), unoriented; a zero width or height counts as 1.
  */
 struct vzorek_vec3 vzorek_latlong_texel_direction(struct vzorek_vec2 texel, size_t width, size_t height);
 
 /**
- * `vzorek_envmap_texel_position` for a `width × height` map that does not exist yet;
- * `false` (nothing written) for a zero or non-finite direction, a zero width or height, or
- * a NULL `texel`.
+ * `vzorek_envmap_texel_position` for a `width × height` map that does not exist yet,
+ * unoriented; `false` (nothing written) for a zero or non-finite direction, a zero width or
+ * height, or a NULL `texel`.
  *
  * # Safety
  * `texel` is NULL or writable.

@@ -38,6 +38,8 @@ using discrete_sample = ::vzorek_discrete_sample;
 using cell_sample = ::vzorek_cell_sample;
 using direction_sample = ::vzorek_direction_sample;
 using brdf_sample = ::vzorek_brdf_sample;
+/// Which word of a table `from_table` rejected (`status::bad_table`), its value and why.
+using table_error = ::vzorek_table_error;
 
 /// The status of a constructor: `status::ok` or the error's kind (the VZOREK_ERROR_… codes).
 enum class status : int {
@@ -54,6 +56,7 @@ enum class status : int {
   invalid = VZOREK_ERROR_INVALID,
   misaligned = VZOREK_ERROR_MISALIGNED,
   other = VZOREK_ERROR_OTHER,
+  bad_table = VZOREK_ERROR_BAD_TABLE,
 };
 
 /// A static English description of `s` (never null).
@@ -263,6 +266,10 @@ class sampler {
   return columns != 0 && rows != 0 && rows <= SIZE_MAX / columns && columns * rows != values;
 }
 
+/// The `envmap::set_orientation` frame that reads a lat-long image as Mitsuba 3 and
+/// Blender do, with world +y up.
+[[nodiscard]] inline frame mitsuba_to_world() noexcept { return ::vzorek_mitsuba_to_world(); }
+
 /// A discrete distribution whose table lives in a caller's `uint32_t` array (which must
 /// outlive it and stay unwritten).
 class discrete1d {
@@ -273,6 +280,18 @@ class discrete1d {
   [[nodiscard]] status init(span<const float> weights, span<std::uint32_t> storage) noexcept {
     return static_cast<status>(
         ::vzorek_discrete1d_init(&raw_, weights.data(), weights.size(), storage.data(), storage.size()));
+  }
+  /// Loads a table an earlier build wrote out (`table()`), in place: it must outlive the
+  /// object and stay unwritten (a `static const` array in flash, say). `error`, when given,
+  /// names the bad word of a `status::bad_table`.
+  [[nodiscard]] status from_table(span<const std::uint32_t> table, table_error *error = nullptr) noexcept {
+    return static_cast<status>(::vzorek_discrete1d_from_table(&raw_, table.data(), table.size(), error));
+  }
+  /// The words `from_table` loads back (empty for an empty object).
+  [[nodiscard]] span<const std::uint32_t> table() const noexcept {
+    std::size_t words = 0;
+    const std::uint32_t *data = ::vzorek_discrete1d_table(&raw_, &words);
+    return span<const std::uint32_t>(data, words);
   }
   [[nodiscard]] discrete_sample sample(float u) const noexcept { return ::vzorek_discrete1d_sample(&raw_, u); }
   [[nodiscard]] discrete_sample sample_bits(std::uint32_t u) const noexcept {
@@ -307,6 +326,17 @@ class discrete2d {
     if (cells_differ(columns, rows, weights.size())) return status::size_mismatch;
     return static_cast<status>(
         ::vzorek_discrete2d_init(&raw_, columns, rows, weights.data(), storage.data(), storage.size()));
+  }
+  /// Loads the `columns × rows` table an earlier build wrote out (`table()`), in place.
+  [[nodiscard]] status from_table(std::size_t columns, std::size_t rows, span<const std::uint32_t> table,
+                                  table_error *error = nullptr) noexcept {
+    return static_cast<status>(::vzorek_discrete2d_from_table(&raw_, columns, rows, table.data(), table.size(), error));
+  }
+  /// The words `from_table` loads back (empty for an empty object).
+  [[nodiscard]] span<const std::uint32_t> table() const noexcept {
+    std::size_t words = 0;
+    const std::uint32_t *data = ::vzorek_discrete2d_table(&raw_, &words);
+    return span<const std::uint32_t>(data, words);
   }
   [[nodiscard]] cell_sample sample(vec2 u) const noexcept { return ::vzorek_discrete2d_sample(&raw_, u); }
   [[nodiscard]] cell_sample sample_bits(uvec2 u) const noexcept { return ::vzorek_discrete2d_sample_bits(&raw_, u); }
@@ -346,6 +376,26 @@ class envmap {
     return static_cast<status>(
         ::vzorek_envmap_init_rgb(&raw_, width, height, rgb.data(), storage.data(), storage.size()));
   }
+  /// Loads the `width × height` table an earlier build wrote out (`table()`), in place; the
+  /// orientation is the identity (it is not in the table).
+  [[nodiscard]] status from_table(std::size_t width, std::size_t height, span<const std::uint32_t> table,
+                                  table_error *error = nullptr) noexcept {
+    return static_cast<status>(::vzorek_envmap_from_table(&raw_, width, height, table.data(), table.size(), error));
+  }
+  /// The words `from_table` loads back (empty for an empty object).
+  [[nodiscard]] span<const std::uint32_t> table() const noexcept {
+    std::size_t words = 0;
+    const std::uint32_t *data = ::vzorek_envmap_table(&raw_, &words);
+    return span<const std::uint32_t>(data, words);
+  }
+  /// Orients the map in the world (map → world); `status::out_of_range` for a frame that is
+  /// not orthonormal (the orientation is kept).
+  [[nodiscard]] status set_orientation(frame to_world) noexcept {
+    return static_cast<status>(::vzorek_envmap_set_orientation(&raw_, to_world));
+  }
+  [[nodiscard]] frame orientation() const noexcept { return ::vzorek_envmap_orientation(&raw_); }
+  /// `row · width + column` of `pixel` (clamped into the map): where its radiance is.
+  [[nodiscard]] std::size_t texel_index(uvec2 pixel) const noexcept { return ::vzorek_envmap_texel_index(&raw_, pixel); }
   [[nodiscard]] direction_sample sample(vec2 u) const noexcept { return ::vzorek_envmap_sample(&raw_, u); }
   [[nodiscard]] float pdf(vec3 direction) const noexcept { return ::vzorek_envmap_pdf(&raw_, direction); }
   [[nodiscard]] vec2 invert(vec3 direction) const noexcept { return ::vzorek_envmap_invert(&raw_, direction); }

@@ -2,29 +2,45 @@
 //! EnvMap}`.
 //!
 //! Each object is a small caller-owned struct that refers to a `uint32_t` array the caller
-//! also owns, of the size the `…_storage_words` function gives. The array must outlive the
-//! object and must not be written while the object is in use; the object may be copied
-//! (copies share the array) and, being read-only after init, shared between threads.
+//! also owns: either storage of the size the `…_storage_words` function gives, which
+//! `…_init` builds the table in, or a table an earlier build wrote out (`…_table`), which
+//! `…_from_table` checks and then reads in place (a `static const` array in flash, say). The
+//! array must outlive the object and must not be written while the object is in use; the
+//! object may be copied (copies share the array) and, being read-only after init, shared
+//! between threads (`vzorek_envmap_set_orientation` writes the object itself, not the array).
 
 use core::ffi::c_int;
 
-use crate::error::{code, VZOREK_ERROR_NULL_POINTER, VZOREK_OK};
-use crate::opaque::{fits, load, slice, slice_mut, store, TAG_BASE};
+use crate::error::{code, vzorek_table_error, VZOREK_ERROR_NULL_POINTER, VZOREK_OK};
+use crate::frame::vzorek_frame;
+use crate::opaque::{fits, load, load_mut, slice, slice_mut, store, TAG_BASE};
 use crate::types::{vzorek_uvec2, vzorek_vec2, vzorek_vec3};
 use glam::Vec2;
-use vzorek::distribution::{storage_words, storage_words_2d, Discrete1D, Discrete2D, EnvMap};
+use vzorek::distribution::{
+    storage_words, storage_words_2d, Discrete1D, Discrete2D, Discrete2DSample, DiscreteSample,
+    EnvMap, EnvMapSample,
+};
 
 /// A distribution over the caller's words. The lifetime is not `'static`: the C caller
 /// keeps the storage alive and unwritten while the object is in use (the documented
 /// contract), and no reference to it leaves an entry point.
 /// cbindgen:ignore
 type Words = &'static mut [u32];
+/// A table loaded read-only, under the same contract as [`Words`].
+/// cbindgen:ignore
+type Table = &'static [u32];
 /// cbindgen:ignore
 type RustDiscrete1D = Discrete1D<Words>;
 /// cbindgen:ignore
+type TableDiscrete1D = Discrete1D<Table>;
+/// cbindgen:ignore
 type RustDiscrete2D = Discrete2D<Words>;
 /// cbindgen:ignore
+type TableDiscrete2D = Discrete2D<Table>;
+/// cbindgen:ignore
 type RustEnvMap = EnvMap<Words>;
+/// cbindgen:ignore
+type TableEnvMap = EnvMap<Table>;
 
 /// `uint64_t` words of a `vzorek_discrete1d` (the table lives in the caller's storage).
 pub const VZOREK_DISCRETE1D_WORDS: usize = 11;
@@ -32,12 +48,20 @@ pub const VZOREK_DISCRETE1D_WORDS: usize = 11;
 pub const VZOREK_DISCRETE2D_WORDS: usize = 15;
 
 const _: () = assert!(fits::<RustDiscrete1D>(VZOREK_DISCRETE1D_WORDS));
+const _: () = assert!(fits::<TableDiscrete1D>(VZOREK_DISCRETE1D_WORDS));
 const _: () = assert!(fits::<RustDiscrete2D>(VZOREK_DISCRETE2D_WORDS));
+const _: () = assert!(fits::<TableDiscrete2D>(VZOREK_DISCRETE2D_WORDS));
 const _: () = assert!(fits::<RustEnvMap>(VZOREK_DISCRETE2D_WORDS));
+const _: () = assert!(fits::<TableEnvMap>(VZOREK_DISCRETE2D_WORDS));
 
+// One tag per Rust type: built by `…_init` in mutable storage ("D1", "D2", "EM"), or
+// loaded by `…_from_table` from a read-only table ("T1", "T2", "TE").
 const TAG_DISCRETE1D: u32 = TAG_BASE | 0x4431;
+const TAG_DISCRETE1D_TABLE: u32 = TAG_BASE | 0x5431;
 const TAG_DISCRETE2D: u32 = TAG_BASE | 0x4432;
+const TAG_DISCRETE2D_TABLE: u32 = TAG_BASE | 0x5432;
 const TAG_ENVMAP: u32 = TAG_BASE | 0x454d;
+const TAG_ENVMAP_TABLE: u32 = TAG_BASE | 0x5445;
 
 /// A discrete distribution over bins `0..bins`, proportional to non-negative weights, with
 /// its fixed-point CDF in caller storage (`vzorek::distribution::Discrete1D`). Initialise
@@ -121,27 +145,199 @@ pub struct vzorek_direction_sample {
     pub pixel: vzorek_uvec2,
 }
 
-macro_rules! empty {
-    ($t:ident, $n:expr) => {
-        $t {
-            tag: 0,
-            reserved: 0,
-            opaque: [0; $n],
+impl From<DiscreteSample> for vzorek_discrete_sample {
+    #[inline(always)]
+    fn from(s: DiscreteSample) -> vzorek_discrete_sample {
+        vzorek_discrete_sample {
+            index: s.index,
+            pmf: s.pmf,
+            reused: s.reused,
         }
-    };
+    }
 }
 
-/// The Rust object in `$c` (a `*const` C object) if its tag is `$tag`, else `None`.
-macro_rules! object {
-    ($c:expr, $tag:expr, $t:ty, $n:expr) => {{
+impl From<Discrete2DSample> for vzorek_cell_sample {
+    #[inline(always)]
+    fn from(s: Discrete2DSample) -> vzorek_cell_sample {
+        vzorek_cell_sample {
+            column: s.column,
+            row: s.row,
+            pmf: s.pmf,
+            reused: s.reused.into(),
+        }
+    }
+}
+
+impl From<EnvMapSample> for vzorek_direction_sample {
+    #[inline(always)]
+    fn from(s: EnvMapSample) -> vzorek_direction_sample {
+        vzorek_direction_sample {
+            direction: s.direction.into(),
+            pdf: s.pdf,
+            pixel: s.pixel.into(),
+        }
+    }
+}
+
+/// A C distribution object, `{ tag, reserved, opaque[N] }`.
+trait Object<const N: usize> {
+    fn from_parts(tag: u32, opaque: [u64; N]) -> Self;
+}
+
+macro_rules! c_object {
+    ($($t:ident: $n:expr),*) => {$(
+        impl Object<{ $n }> for $t {
+            #[inline(always)]
+            fn from_parts(tag: u32, opaque: [u64; $n]) -> $t {
+                $t {
+                    tag,
+                    reserved: 0,
+                    opaque,
+                }
+            }
+        }
+    )*};
+}
+c_object!(
+    vzorek_discrete1d: VZOREK_DISCRETE1D_WORDS,
+    vzorek_discrete2d: VZOREK_DISCRETE2D_WORDS,
+    vzorek_envmap: VZOREK_DISCRETE2D_WORDS
+);
+
+/// Writes to `*out` the Rust object `build` returns, stored under `tag`, and returns
+/// `VZOREK_OK`; when `build` fails, the empty object (tag 0, which every entry point rejects
+/// with its neutral value) and the failure's code. `VZOREK_ERROR_NULL_POINTER`, without
+/// building, for a NULL `out`.
+fn write_object<C: Object<N>, T, const N: usize>(
+    out: *mut C,
+    tag: u32,
+    build: impl FnOnce() -> Result<T, c_int>,
+) -> c_int {
+    if out.is_null() {
+        return VZOREK_ERROR_NULL_POINTER;
+    }
+    let mut opaque = [0; N];
+    let (tag, status) = match build() {
+        Ok(value) => {
+            store::<T, N>(&mut opaque, value);
+            (tag, VZOREK_OK)
+        }
+        Err(code) => (0, code),
+    };
+    // SAFETY: `out` is non-null and, by the contract of every entry point calling this,
+    // writable; `write` does not read the (possibly uninitialised) old contents.
+    unsafe { out.write(C::from_parts(tag, opaque)) };
+    status
+}
+
+/// [`write_object`] for the distribution `load` reads from the caller's `words`-word
+/// `table`; a `VZOREK_ERROR_BAD_TABLE`'s word, value and reason written to `*error` when it
+/// is not NULL (zeros after any other status).
+///
+/// # Safety
+/// `table` is NULL or points to `words` `uint32_t`s that outlive the object and are not
+/// written while it is in use; `error` is NULL or writable.
+unsafe fn load_table<C: Object<N>, T, const N: usize>(
+    out: *mut C,
+    tag: u32,
+    table: *const u32,
+    words: usize,
+    error: *mut vzorek_table_error,
+    load: impl FnOnce(Table) -> Result<T, vzorek::Error>,
+) -> c_int {
+    let mut detail = vzorek_table_error::NONE;
+    let status = write_object(out, tag, || {
+        // SAFETY: the caller's contract on `table`.
+        let table = unsafe { slice(table, words)? };
+        load(table).map_err(|e| {
+            detail = vzorek_table_error::of(&e);
+            code(&e)
+        })
+    });
+    if !error.is_null() {
+        // SAFETY: non-null and writable by the contract.
+        unsafe { error.write(detail) };
+    }
+    status
+}
+
+/// `Some($body)` with `$d` bound to the Rust distribution in `$c` (a `*const` C object),
+/// whichever of its two types the tag says it holds (`$built`, written by `…_init`, or
+/// `$table`, by `…_from_table`), so `$body` is compiled for both; `None` for NULL or an
+/// empty object.
+macro_rules! with_object {
+    ($c:expr, $n:expr, $built_tag:ident => $built:ty, $table_tag:ident => $table:ty,
+     |$d:ident| $body:expr) => {{
         // SAFETY: every function taking this pointer requires it to be NULL or to point to
         // a live object of its type (initialised or zeroed).
         match unsafe { $c.as_ref() } {
-            // SAFETY: only `init` writes the tag, right after storing this type.
-            Some(c) if c.tag == $tag => Some(unsafe { load::<$t, { $n }>(&c.opaque) }),
+            Some(c) if c.tag == $built_tag => {
+                // SAFETY: only `write_object` writes a tag, right after storing its type.
+                let $d = unsafe { load::<$built, { $n }>(&c.opaque) };
+                Some($body)
+            }
+            Some(c) if c.tag == $table_tag => {
+                // SAFETY: as above.
+                let $d = unsafe { load::<$table, { $n }>(&c.opaque) };
+                Some($body)
+            }
             _ => None,
         }
     }};
+}
+
+/// [`with_object!`] for a `vzorek_discrete1d`.
+macro_rules! discrete1d {
+    ($c:expr, |$d:ident| $body:expr) => {
+        with_object!($c, VZOREK_DISCRETE1D_WORDS, TAG_DISCRETE1D => RustDiscrete1D,
+            TAG_DISCRETE1D_TABLE => TableDiscrete1D, |$d| $body)
+    };
+}
+
+/// [`with_object!`] for a `vzorek_discrete2d`.
+macro_rules! discrete2d {
+    ($c:expr, |$d:ident| $body:expr) => {
+        with_object!($c, VZOREK_DISCRETE2D_WORDS, TAG_DISCRETE2D => RustDiscrete2D,
+            TAG_DISCRETE2D_TABLE => TableDiscrete2D, |$d| $body)
+    };
+}
+
+/// [`with_object!`] for a `vzorek_envmap`.
+macro_rules! envmap {
+    ($c:expr, |$d:ident| $body:expr) => {
+        with_object!($c, VZOREK_DISCRETE2D_WORDS, TAG_ENVMAP => RustEnvMap,
+            TAG_ENVMAP_TABLE => TableEnvMap, |$d| $body)
+    };
+}
+
+/// Writes `value` to `*out` and returns `true` when both are there; `false` (nothing
+/// written) for `None` or a NULL `out`.
+///
+/// # Safety
+/// `out` is NULL or writable.
+unsafe fn write_some<T>(value: Option<T>, out: *mut T) -> bool {
+    match value {
+        Some(v) if !out.is_null() => {
+            // SAFETY: non-null and writable by the contract.
+            unsafe { out.write(v) };
+            true
+        }
+        _ => false,
+    }
+}
+
+/// The pointer and length of `table`, the length written to `*words` when not NULL; NULL
+/// and 0 for `None`.
+///
+/// # Safety
+/// `words` is NULL or writable.
+unsafe fn table_out(table: Option<&[u32]>, words: *mut usize) -> *const u32 {
+    let (pointer, len) = table.map_or((core::ptr::null(), 0), |t| (t.as_ptr(), t.len()));
+    if !words.is_null() {
+        // SAFETY: non-null and writable by the contract.
+        unsafe { words.write(len) };
+    }
+    pointer
 }
 
 /// Words of storage a `vzorek_discrete1d` of `bins` bins needs: `2·bins + 2` (CDF, guide
@@ -181,22 +377,64 @@ pub unsafe extern "C" fn vzorek_discrete1d_init(
     storage: *mut u32,
     words: usize,
 ) -> c_int {
-    if d.is_null() {
-        return VZOREK_ERROR_NULL_POINTER;
-    }
-    let mut out = empty!(vzorek_discrete1d, VZOREK_DISCRETE1D_WORDS);
-    let status = (|| {
+    write_object(d, TAG_DISCRETE1D, || {
         // SAFETY: the function's contract on `weights` and `storage`.
         let (weights, storage) = unsafe { (slice(weights, bins)?, slice_mut(storage, words)?) };
-        let built = RustDiscrete1D::new_in(weights, storage).map_err(|e| code(&e))?;
-        store::<RustDiscrete1D, VZOREK_DISCRETE1D_WORDS>(&mut out.opaque, built);
-        out.tag = TAG_DISCRETE1D;
-        Ok(VZOREK_OK)
-    })()
-    .unwrap_or_else(|code| code);
-    // SAFETY: `d` is non-null and writable by the contract.
-    unsafe { d.write(out) };
-    status
+        RustDiscrete1D::new_in(weights, storage).map_err(|e| code(&e))
+    })
+}
+
+/// Loads the distribution whose table an earlier build wrote out
+/// (`vzorek_discrete1d_table`): `table[0..words]`, exactly
+/// `vzorek_discrete1d_storage_words(bins)` words (so `bins` is read from `words`), read in
+/// place and never written: a `static const uint32_t` array in flash works
+/// (`Discrete1D::from_table`). The table is checked in O(bins) against the invariants of
+/// the tables `vzorek_discrete1d_init` writes, so a corrupted one is an error, never a
+/// sample outside a positive bin. The loaded object samples exactly as the one that wrote
+/// the table; only `vzorek_discrete1d_weight_sum` differs (1: the scale of the weights is
+/// not in the table).
+///
+/// Returns `VZOREK_OK`, or: `VZOREK_ERROR_NULL_POINTER` (`d` or `table` NULL);
+/// `VZOREK_ERROR_MISALIGNED`; `VZOREK_ERROR_SIZE_MISMATCH` (`words` is not `2·bins + 2`
+/// for some `bins ≥ 1`); `VZOREK_ERROR_CAPACITY_EXCEEDED` (more than 2³² − 1 bins);
+/// `VZOREK_ERROR_BAD_TABLE` (a word breaks an invariant: `*error`, when not NULL, names
+/// it, its value and the invariant; zeros after any other status). On failure `*d` is left
+/// empty.
+///
+/// # Safety
+/// `d` is NULL or writable; `table` is NULL or points to `words` `uint32_t`s that outlive
+/// `*d` and are not written while it is in use; `error` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_discrete1d_from_table(
+    d: *mut vzorek_discrete1d,
+    table: *const u32,
+    words: usize,
+    error: *mut vzorek_table_error,
+) -> c_int {
+    // SAFETY: the function's contract on `table` and `error`.
+    unsafe {
+        load_table(d, TAG_DISCRETE1D_TABLE, table, words, error, |t| {
+            TableDiscrete1D::from_table(t)
+        })
+    }
+}
+
+/// The words of the distribution's table (`Discrete1D::table`), exactly
+/// `vzorek_discrete1d_storage_words(len)` of them, their number written to `*words` (when
+/// not NULL): what `vzorek_discrete1d_from_table` loads back. The pointer is into the
+/// object's storage (or the table it was loaded from) and lives as long as that. NULL (and
+/// 0 written) for NULL or an empty object.
+///
+/// # Safety
+/// As `vzorek_discrete1d_sample_bits`; `words` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_discrete1d_table(
+    d: *const vzorek_discrete1d,
+    words: *mut usize,
+) -> *const u32 {
+    let table = discrete1d!(d, |d| d.table());
+    // SAFETY: `words` by the contract.
+    unsafe { table_out(table, words) }
 }
 
 /// Draws a bin with a 0.32 fixed-point sample `u` (every `uint32_t` is valid): the bin whose
@@ -210,17 +448,7 @@ pub unsafe extern "C" fn vzorek_discrete1d_sample_bits(
     d: *const vzorek_discrete1d,
     u: u32,
 ) -> vzorek_discrete_sample {
-    match object!(d, TAG_DISCRETE1D, RustDiscrete1D, VZOREK_DISCRETE1D_WORDS) {
-        Some(d) => {
-            let s = d.sample_bits(u);
-            vzorek_discrete_sample {
-                index: s.index,
-                pmf: s.pmf,
-                reused: s.reused,
-            }
-        }
-        None => vzorek_discrete_sample::default(),
-    }
+    discrete1d!(d, |d| d.sample_bits(u).into()).unwrap_or_default()
 }
 
 /// Draws a bin with a 0.32 sample `u` and keeps every bit of the position inside it: returns
@@ -235,17 +463,10 @@ pub unsafe extern "C" fn vzorek_discrete1d_sample_index_and_reused_bits(
     u: u32,
     reused_bits: *mut u32,
 ) -> usize {
-    match object!(d, TAG_DISCRETE1D, RustDiscrete1D, VZOREK_DISCRETE1D_WORDS) {
-        Some(d) => {
-            let (index, reused) = d.sample_index_and_reused_bits(u);
-            if !reused_bits.is_null() {
-                // SAFETY: non-null and writable by the contract.
-                unsafe { reused_bits.write(reused) };
-            }
-            index
-        }
-        None => 0,
-    }
+    let drawn = discrete1d!(d, |d| d.sample_index_and_reused_bits(u));
+    // SAFETY: `reused_bits` by the contract.
+    unsafe { write_some(drawn.map(|(_, reused)| reused), reused_bits) };
+    drawn.map_or(0, |(index, _)| index)
 }
 
 /// Draws a bin with a `float` sample `u` (clamped into [0, 1), NaN read as 0):
@@ -259,17 +480,7 @@ pub unsafe extern "C" fn vzorek_discrete1d_sample(
     d: *const vzorek_discrete1d,
     u: f32,
 ) -> vzorek_discrete_sample {
-    match object!(d, TAG_DISCRETE1D, RustDiscrete1D, VZOREK_DISCRETE1D_WORDS) {
-        Some(d) => {
-            let s = d.sample(u);
-            vzorek_discrete_sample {
-                index: s.index,
-                pmf: s.pmf,
-                reused: s.reused,
-            }
-        }
-        None => vzorek_discrete_sample::default(),
-    }
+    discrete1d!(d, |d| d.sample(u).into()).unwrap_or_default()
 }
 
 /// The exact probability of drawing bin `index` (0 for a zero weight, an index out of range,
@@ -279,8 +490,7 @@ pub unsafe extern "C" fn vzorek_discrete1d_sample(
 /// As `vzorek_discrete1d_sample_bits`.
 #[no_mangle]
 pub unsafe extern "C" fn vzorek_discrete1d_pmf(d: *const vzorek_discrete1d, index: usize) -> f32 {
-    object!(d, TAG_DISCRETE1D, RustDiscrete1D, VZOREK_DISCRETE1D_WORDS)
-        .map_or(0.0, |d| d.pmf(index))
+    discrete1d!(d, |d| d.pmf(index)).unwrap_or(0.0)
 }
 
 /// The CDF below bin `index` as a 0.32 fraction widened to 64 bits (`cdf_bits(bins) = 2³²`);
@@ -293,8 +503,7 @@ pub unsafe extern "C" fn vzorek_discrete1d_cdf_bits(
     d: *const vzorek_discrete1d,
     index: usize,
 ) -> u64 {
-    object!(d, TAG_DISCRETE1D, RustDiscrete1D, VZOREK_DISCRETE1D_WORDS)
-        .map_or(0, |d| d.cdf_bits(index))
+    discrete1d!(d, |d| d.cdf_bits(index)).unwrap_or(0)
 }
 
 /// The `float` sample that draws bin `index` with `reused == within`: the inverse of
@@ -308,8 +517,7 @@ pub unsafe extern "C" fn vzorek_discrete1d_invert(
     index: usize,
     within: f32,
 ) -> f32 {
-    object!(d, TAG_DISCRETE1D, RustDiscrete1D, VZOREK_DISCRETE1D_WORDS)
-        .map_or(0.0, |d| d.invert(index, within))
+    discrete1d!(d, |d| d.invert(index, within)).unwrap_or(0.0)
 }
 
 /// The 0.32 sample that draws bin `index` at the 0.32 position `within` inside it: the
@@ -323,8 +531,7 @@ pub unsafe extern "C" fn vzorek_discrete1d_invert_bits(
     index: usize,
     within: u32,
 ) -> u32 {
-    object!(d, TAG_DISCRETE1D, RustDiscrete1D, VZOREK_DISCRETE1D_WORDS)
-        .map_or(0, |d| d.invert_bits(index, within))
+    discrete1d!(d, |d| d.invert_bits(index, within)).unwrap_or(0)
 }
 
 /// The number of bins; 0 for NULL or an empty object.
@@ -333,26 +540,17 @@ pub unsafe extern "C" fn vzorek_discrete1d_invert_bits(
 /// As `vzorek_discrete1d_sample_bits`.
 #[no_mangle]
 pub unsafe extern "C" fn vzorek_discrete1d_len(d: *const vzorek_discrete1d) -> usize {
-    object!(d, TAG_DISCRETE1D, RustDiscrete1D, VZOREK_DISCRETE1D_WORDS).map_or(0, |d| d.len())
+    discrete1d!(d, |d| d.len()).unwrap_or(0)
 }
 
-/// The sum of the weights (in `double`, in index order); 0 for NULL or an empty object.
+/// The sum of the weights (in `double`, in index order; 1 for a distribution loaded by
+/// `vzorek_discrete1d_from_table`); 0 for NULL or an empty object.
 ///
 /// # Safety
 /// As `vzorek_discrete1d_sample_bits`.
 #[no_mangle]
 pub unsafe extern "C" fn vzorek_discrete1d_weight_sum(d: *const vzorek_discrete1d) -> f64 {
-    object!(d, TAG_DISCRETE1D, RustDiscrete1D, VZOREK_DISCRETE1D_WORDS)
-        .map_or(0.0, |d| d.weight_sum())
-}
-
-fn sample_2d(s: vzorek::distribution::Discrete2DSample) -> vzorek_cell_sample {
-    vzorek_cell_sample {
-        column: s.column,
-        row: s.row,
-        pmf: s.pmf,
-        reused: s.reused.into(),
-    }
+    discrete1d!(d, |d| d.weight_sum()).unwrap_or(0.0)
 }
 
 /// Builds the distribution of the row-major `columns × rows` `weights` in
@@ -373,24 +571,12 @@ pub unsafe extern "C" fn vzorek_discrete2d_init(
     storage: *mut u32,
     words: usize,
 ) -> c_int {
-    if d.is_null() {
-        return VZOREK_ERROR_NULL_POINTER;
-    }
-    let mut out = empty!(vzorek_discrete2d, VZOREK_DISCRETE2D_WORDS);
-    let status = (|| {
+    write_object(d, TAG_DISCRETE2D, || {
         let cells = cell_count(columns, rows)?;
         // SAFETY: the function's contract on `weights` and `storage`.
         let (weights, storage) = unsafe { (slice(weights, cells)?, slice_mut(storage, words)?) };
-        let built =
-            RustDiscrete2D::new_in(columns, rows, weights, storage).map_err(|e| code(&e))?;
-        store::<RustDiscrete2D, VZOREK_DISCRETE2D_WORDS>(&mut out.opaque, built);
-        out.tag = TAG_DISCRETE2D;
-        Ok(VZOREK_OK)
-    })()
-    .unwrap_or_else(|code| code);
-    // SAFETY: `d` is non-null and writable by the contract.
-    unsafe { d.write(out) };
-    status
+        RustDiscrete2D::new_in(columns, rows, weights, storage).map_err(|e| code(&e))
+    })
 }
 
 /// `columns · rows`, or the code for a product that does not fit.
@@ -398,6 +584,57 @@ fn cell_count(columns: usize, rows: usize) -> Result<usize, c_int> {
     columns
         .checked_mul(rows)
         .ok_or(crate::error::VZOREK_ERROR_CAPACITY_EXCEEDED)
+}
+
+/// Loads the `columns × rows` distribution whose table an earlier build wrote out
+/// (`vzorek_discrete2d_table`): `table[0..words]`, exactly
+/// `vzorek_discrete2d_storage_words(columns, rows)` words, read in place and never written
+/// (`Discrete2D::from_table`). Checked in O(columns · rows) as
+/// `vzorek_discrete1d_from_table` checks one table (the marginal and every row), with every
+/// stored row sum finite and non-negative and a row drawable exactly when its sum is
+/// positive. The loaded object samples exactly as the one that wrote the table.
+///
+/// Returns `VZOREK_OK`, or: `VZOREK_ERROR_NULL_POINTER`; `VZOREK_ERROR_MISALIGNED`;
+/// `VZOREK_ERROR_EMPTY` (a zero `columns` or `rows`); `VZOREK_ERROR_SIZE_MISMATCH` (`words`
+/// is not `vzorek_discrete2d_storage_words(columns, rows)`);
+/// `VZOREK_ERROR_CAPACITY_EXCEEDED` (a size that overflows); `VZOREK_ERROR_BAD_TABLE` (as
+/// `vzorek_discrete1d_from_table`, the index counted from `table[0]`). On failure `*d` is
+/// left empty.
+///
+/// # Safety
+/// As `vzorek_discrete1d_from_table`.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_discrete2d_from_table(
+    d: *mut vzorek_discrete2d,
+    columns: usize,
+    rows: usize,
+    table: *const u32,
+    words: usize,
+    error: *mut vzorek_table_error,
+) -> c_int {
+    // SAFETY: the function's contract on `table` and `error`.
+    unsafe {
+        load_table(d, TAG_DISCRETE2D_TABLE, table, words, error, |t| {
+            TableDiscrete2D::from_table(columns, rows, t)
+        })
+    }
+}
+
+/// The words of the distribution's table (`Discrete2D::table`), exactly
+/// `vzorek_discrete2d_storage_words(columns, rows)` of them, their number written to
+/// `*words` (when not NULL): what `vzorek_discrete2d_from_table` loads back. NULL (and 0
+/// written) for NULL or an empty object.
+///
+/// # Safety
+/// As `vzorek_discrete2d_sample`; `words` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_discrete2d_table(
+    d: *const vzorek_discrete2d,
+    words: *mut usize,
+) -> *const u32 {
+    let table = discrete2d!(d, |d| d.table());
+    // SAFETY: `words` by the contract.
+    unsafe { table_out(table, words) }
 }
 
 /// Draws a cell with `u` (clamped into [0, 1)²): the row by `u.y` from the marginal, the
@@ -411,8 +648,7 @@ pub unsafe extern "C" fn vzorek_discrete2d_sample(
     d: *const vzorek_discrete2d,
     u: vzorek_vec2,
 ) -> vzorek_cell_sample {
-    object!(d, TAG_DISCRETE2D, RustDiscrete2D, VZOREK_DISCRETE2D_WORDS)
-        .map_or_else(Default::default, |d| sample_2d(d.sample(u.into())))
+    discrete2d!(d, |d| d.sample(u.into()).into()).unwrap_or_default()
 }
 
 /// Draws a cell with two 0.32 fractions (`u.x` for the column, `u.y` for the row).
@@ -424,8 +660,7 @@ pub unsafe extern "C" fn vzorek_discrete2d_sample_bits(
     d: *const vzorek_discrete2d,
     u: vzorek_uvec2,
 ) -> vzorek_cell_sample {
-    object!(d, TAG_DISCRETE2D, RustDiscrete2D, VZOREK_DISCRETE2D_WORDS)
-        .map_or_else(Default::default, |d| sample_2d(d.sample_bits(u.into())))
+    discrete2d!(d, |d| d.sample_bits(u.into()).into()).unwrap_or_default()
 }
 
 /// Draws a cell with one sample: the row from `u`, the column from the row's reused value.
@@ -437,8 +672,7 @@ pub unsafe extern "C" fn vzorek_discrete2d_sample_reusing(
     d: *const vzorek_discrete2d,
     u: f32,
 ) -> vzorek_cell_sample {
-    object!(d, TAG_DISCRETE2D, RustDiscrete2D, VZOREK_DISCRETE2D_WORDS)
-        .map_or_else(Default::default, |d| sample_2d(d.sample_reusing(u)))
+    discrete2d!(d, |d| d.sample_reusing(u).into()).unwrap_or_default()
 }
 
 /// The exact probability of cell `(column, row)`; 0 out of range, for NULL or an empty
@@ -452,8 +686,7 @@ pub unsafe extern "C" fn vzorek_discrete2d_pmf(
     column: usize,
     row: usize,
 ) -> f32 {
-    object!(d, TAG_DISCRETE2D, RustDiscrete2D, VZOREK_DISCRETE2D_WORDS)
-        .map_or(0.0, |d| d.pmf(column, row))
+    discrete2d!(d, |d| d.pmf(column, row)).unwrap_or(0.0)
 }
 
 /// The marginal probability of `row`; 0 out of range, for NULL or an empty object.
@@ -462,8 +695,7 @@ pub unsafe extern "C" fn vzorek_discrete2d_pmf(
 /// As `vzorek_discrete2d_sample`.
 #[no_mangle]
 pub unsafe extern "C" fn vzorek_discrete2d_row_pmf(d: *const vzorek_discrete2d, row: usize) -> f32 {
-    object!(d, TAG_DISCRETE2D, RustDiscrete2D, VZOREK_DISCRETE2D_WORDS)
-        .map_or(0.0, |d| d.row_pmf(row))
+    discrete2d!(d, |d| d.row_pmf(row)).unwrap_or(0.0)
 }
 
 /// The `u` that draws cell `(column, row)` with `reused == within`: the inverse of
@@ -478,10 +710,7 @@ pub unsafe extern "C" fn vzorek_discrete2d_invert(
     row: usize,
     within: vzorek_vec2,
 ) -> vzorek_vec2 {
-    object!(d, TAG_DISCRETE2D, RustDiscrete2D, VZOREK_DISCRETE2D_WORDS)
-        .map_or_else(Default::default, |d| {
-            d.invert(column, row, within.into()).into()
-        })
+    discrete2d!(d, |d| d.invert(column, row, within.into()).into()).unwrap_or_default()
 }
 
 /// Builds the environment-map sampler of a `width × height` luminance image (row-major,
@@ -503,10 +732,12 @@ pub unsafe extern "C" fn vzorek_envmap_init(
     storage: *mut u32,
     words: usize,
 ) -> c_int {
-    // SAFETY: the function's contract on `luminance`, for `width · height` floats.
-    envmap_init(env, storage, words, width, height, |cells| unsafe {
-        let luminance = slice(luminance, cells)?;
-        Ok(move |s| RustEnvMap::new_in(width, height, luminance, s))
+    write_object(env, TAG_ENVMAP, || {
+        let cells = cell_count(width, height)?;
+        // SAFETY: the function's contract on `luminance` and `storage`.
+        let (luminance, storage) =
+            unsafe { (slice(luminance, cells)?, slice_mut(storage, words)?) };
+        RustEnvMap::new_in(width, height, luminance, storage).map_err(|e| code(&e))
     })
 }
 
@@ -524,42 +755,121 @@ pub unsafe extern "C" fn vzorek_envmap_init_rgb(
     storage: *mut u32,
     words: usize,
 ) -> c_int {
-    // SAFETY: the function's contract on `rgb`: `cells` pixels of three floats each, and
-    // `[f32; 3]` has the alignment of `f32`.
-    envmap_init(env, storage, words, width, height, |cells| unsafe {
-        let rgb = slice(rgb.cast::<[f32; 3]>(), cells)?;
-        Ok(move |s| RustEnvMap::from_rgb_in(width, height, rgb, s))
+    write_object(env, TAG_ENVMAP, || {
+        let cells = cell_count(width, height)?;
+        // SAFETY: the function's contract on `rgb` (`cells` pixels of three floats each, and
+        // `[f32; 3]` has the alignment of `f32`) and on `storage`.
+        let (rgb, storage) = unsafe {
+            (
+                slice(rgb.cast::<[f32; 3]>(), cells)?,
+                slice_mut(storage, words)?,
+            )
+        };
+        RustEnvMap::from_rgb_in(width, height, rgb, storage).map_err(|e| code(&e))
     })
 }
 
-fn envmap_init<B>(
+/// Loads the `width × height` map whose table an earlier build wrote out
+/// (`vzorek_envmap_table`): `table[0..words]`, exactly
+/// `vzorek_discrete2d_storage_words(width, height)` words, read in place and never written
+/// (`EnvMap::from_table`), checked as `vzorek_discrete2d_from_table` checks a table (with
+/// the rows weighted by their solid angle, as the map builds them). The loaded map samples
+/// exactly as the one that wrote the table; its orientation is the identity (set it again
+/// with `vzorek_envmap_set_orientation`: it is not in the table).
+///
+/// Returns `VZOREK_OK`, or the codes of `vzorek_discrete2d_from_table`. On failure `*env`
+/// is left empty.
+///
+/// # Safety
+/// As `vzorek_discrete1d_from_table`, with `env` for `d`.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_envmap_from_table(
     env: *mut vzorek_envmap,
-    storage: *mut u32,
-    words: usize,
     width: usize,
     height: usize,
-    pixels: impl FnOnce(usize) -> Result<B, c_int>,
-) -> c_int
-where
-    B: FnOnce(Words) -> Result<RustEnvMap, vzorek::Error>,
-{
-    if env.is_null() {
-        return VZOREK_ERROR_NULL_POINTER;
+    table: *const u32,
+    words: usize,
+    error: *mut vzorek_table_error,
+) -> c_int {
+    // SAFETY: the function's contract on `table` and `error`.
+    unsafe {
+        load_table(env, TAG_ENVMAP_TABLE, table, words, error, |t| {
+            TableEnvMap::from_table(width, height, t)
+        })
     }
-    let mut out = empty!(vzorek_envmap, VZOREK_DISCRETE2D_WORDS);
-    let status = (|| {
-        let build = pixels(cell_count(width, height)?)?;
-        // SAFETY: the contract of the calling entry point on `storage`.
-        let storage = unsafe { slice_mut(storage, words)? };
-        let built = build(storage).map_err(|e| code(&e))?;
-        store::<RustEnvMap, VZOREK_DISCRETE2D_WORDS>(&mut out.opaque, built);
-        out.tag = TAG_ENVMAP;
-        Ok(VZOREK_OK)
-    })()
-    .unwrap_or_else(|code| code);
-    // SAFETY: `env` is non-null and writable by the contract.
-    unsafe { env.write(out) };
-    status
+}
+
+/// The words of the map's table (`EnvMap::table`), exactly
+/// `vzorek_discrete2d_storage_words(width, height)` of them, their number written to
+/// `*words` (when not NULL): what `vzorek_envmap_from_table` loads back. NULL (and 0
+/// written) for NULL or an empty object.
+///
+/// # Safety
+/// As `vzorek_envmap_sample`; `words` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_envmap_table(
+    env: *const vzorek_envmap,
+    words: *mut usize,
+) -> *const u32 {
+    let table = envmap!(env, |e| e.table());
+    // SAFETY: `words` by the contract.
+    unsafe { table_out(table, words) }
+}
+
+/// Orients the map in the world by `to_world` (map → world: the map's `x`, `y`, `z` axes go
+/// to the frame's; `EnvMap::set_orientation`): from then on every direction the map takes
+/// or returns is a world direction, and densities per steradian are unchanged. The identity
+/// frame gives back the unrotated map, bit for bit; `vzorek_mitsuba_to_world()` reads the
+/// image as Mitsuba 3 and Blender do, with world +y up.
+///
+/// Returns `VZOREK_OK`; `VZOREK_ERROR_NULL_POINTER` for NULL; `VZOREK_ERROR_INVALID` for an
+/// empty object; `VZOREK_ERROR_OUT_OF_RANGE` when the frame is not orthonormal within 10⁻⁵
+/// (the orientation is left as it was).
+///
+/// # Safety
+/// `env` is NULL or points to a writable `vzorek_envmap` (initialised or zeroed) that no
+/// other thread uses meanwhile.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_envmap_set_orientation(
+    env: *mut vzorek_envmap,
+    to_world: vzorek_frame,
+) -> c_int {
+    // SAFETY: `env` is NULL or a live, exclusively borrowed object by the contract.
+    let Some(c) = (unsafe { env.as_mut() }) else {
+        return VZOREK_ERROR_NULL_POINTER;
+    };
+    let frame = to_world.into();
+    let oriented = match c.tag {
+        // SAFETY: only `write_object` writes a tag, right after storing its type.
+        TAG_ENVMAP => unsafe { load_mut::<RustEnvMap, VZOREK_DISCRETE2D_WORDS>(&mut c.opaque) }
+            .set_orientation(frame),
+        // SAFETY: as above.
+        TAG_ENVMAP_TABLE => {
+            unsafe { load_mut::<TableEnvMap, VZOREK_DISCRETE2D_WORDS>(&mut c.opaque) }
+                .set_orientation(frame)
+        }
+        _ => return crate::error::VZOREK_ERROR_INVALID,
+    };
+    oriented.map_or_else(|e| code(&e), |()| VZOREK_OK)
+}
+
+/// The map's orientation, map → world (the identity frame unless set); the zero frame for
+/// NULL or an empty object.
+///
+/// # Safety
+/// As `vzorek_envmap_sample`.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_envmap_orientation(env: *const vzorek_envmap) -> vzorek_frame {
+    envmap!(env, |e| e.orientation().into()).unwrap_or_default()
+}
+
+/// The orientation for `vzorek_envmap_set_orientation` that reads a lat-long image as
+/// Mitsuba 3's `envmap` plugin and Blender's equirectangular lookup do, with world +y up:
+/// the map's +z is world +y, its φ = 0 (+x) is world −z, its φ = π/2 (+y) world +x
+/// (`vzorek::distribution::MITSUBA_TO_WORLD`).
+#[no_mangle]
+pub extern "C" fn vzorek_mitsuba_to_world() -> vzorek_frame {
+    vzorek::distribution::MITSUBA_TO_WORLD.into()
 }
 
 /// Draws a direction with `u` (clamped into [0, 1)²): a pixel by its weight `L · sin θ`,
@@ -573,17 +883,7 @@ pub unsafe extern "C" fn vzorek_envmap_sample(
     env: *const vzorek_envmap,
     u: vzorek_vec2,
 ) -> vzorek_direction_sample {
-    match object!(env, TAG_ENVMAP, RustEnvMap, VZOREK_DISCRETE2D_WORDS) {
-        Some(env) => {
-            let s = env.sample(Vec2::from(u));
-            vzorek_direction_sample {
-                direction: s.direction.into(),
-                pdf: s.pdf,
-                pixel: s.pixel.into(),
-            }
-        }
-        None => vzorek_direction_sample::default(),
-    }
+    envmap!(env, |e| e.sample(Vec2::from(u)).into()).unwrap_or_default()
 }
 
 /// The density per steradian of `direction` (any length; 0 for a zero or non-finite one,
@@ -596,8 +896,7 @@ pub unsafe extern "C" fn vzorek_envmap_pdf(
     env: *const vzorek_envmap,
     direction: vzorek_vec3,
 ) -> f32 {
-    object!(env, TAG_ENVMAP, RustEnvMap, VZOREK_DISCRETE2D_WORDS)
-        .map_or(0.0, |e| e.pdf(direction.into()))
+    envmap!(env, |e| e.pdf(direction.into())).unwrap_or(0.0)
 }
 
 /// The `u` that `vzorek_envmap_sample` maps to `direction`; (0, 0) for NULL or an empty
@@ -610,8 +909,7 @@ pub unsafe extern "C" fn vzorek_envmap_invert(
     env: *const vzorek_envmap,
     direction: vzorek_vec3,
 ) -> vzorek_vec2 {
-    object!(env, TAG_ENVMAP, RustEnvMap, VZOREK_DISCRETE2D_WORDS)
-        .map_or_else(Default::default, |e| e.invert(direction.into()).into())
+    envmap!(env, |e| e.invert(direction.into()).into()).unwrap_or_default()
 }
 
 /// The pixel `direction` looks up, written to `*pixel`; `false` (and `*pixel` untouched)
@@ -625,22 +923,31 @@ pub unsafe extern "C" fn vzorek_envmap_pixel(
     direction: vzorek_vec3,
     pixel: *mut vzorek_uvec2,
 ) -> bool {
-    let found = object!(env, TAG_ENVMAP, RustEnvMap, VZOREK_DISCRETE2D_WORDS)
-        .and_then(|e| e.pixel(direction.into()));
-    match found {
-        Some(p) if !pixel.is_null() => {
-            // SAFETY: non-null and writable by the contract.
-            unsafe { pixel.write(vzorek_uvec2::from(p)) };
-            true
-        }
-        _ => false,
-    }
+    let found = envmap!(env, |e| e.pixel(direction.into())).flatten();
+    // SAFETY: `pixel` by the contract.
+    unsafe { write_some(found.map(vzorek_uvec2::from), pixel) }
+}
+
+/// The flat index `row · width + column` of `pixel` in the row-major `width × height` image
+/// the map was built from, with the pixel clamped into the map (`EnvMap::texel_index`): keep
+/// the radiance beside the map and read it at `texel_index(sample.pixel)`. 0 for NULL or an
+/// empty object.
+///
+/// # Safety
+/// As `vzorek_envmap_sample`.
+#[no_mangle]
+pub unsafe extern "C" fn vzorek_envmap_texel_index(
+    env: *const vzorek_envmap,
+    pixel: vzorek_uvec2,
+) -> usize {
+    envmap!(env, |e| e.texel_index(pixel.into())).unwrap_or(0)
 }
 
 /// The unit direction through continuous texel coordinates `texel` of the map (`(0, 0)` the
 /// top-left corner, `(column + ½, row + ½)` a pixel's centre): `φ = 2π·texel.x/W`,
-/// `θ = π·texel.y/H` (clamped to [0, π]), `(sin θ cos φ, sin θ sin φ, cos θ)`; a non-finite
-/// coordinate counts as 0. (0, 0, 0) for NULL or an empty object.
+/// `θ = π·texel.y/H` (clamped to [0, π]), `(sin θ cos φ, sin θ sin φ, cos θ)`, in the world
+/// frame of the map's orientation; a non-finite coordinate counts as 0. (0, 0, 0) for NULL
+/// or an empty object.
 ///
 /// # Safety
 /// As `vzorek_envmap_sample`.
@@ -649,8 +956,7 @@ pub unsafe extern "C" fn vzorek_envmap_texel_direction(
     env: *const vzorek_envmap,
     texel: vzorek_vec2,
 ) -> vzorek_vec3 {
-    object!(env, TAG_ENVMAP, RustEnvMap, VZOREK_DISCRETE2D_WORDS)
-        .map_or_else(Default::default, |e| e.texel_direction(texel.into()).into())
+    envmap!(env, |e| e.texel_direction(texel.into()).into()).unwrap_or_default()
 }
 
 /// The continuous texel coordinates of `direction` (any length), the inverse of
@@ -665,20 +971,13 @@ pub unsafe extern "C" fn vzorek_envmap_texel_position(
     direction: vzorek_vec3,
     texel: *mut vzorek_vec2,
 ) -> bool {
-    let found = object!(env, TAG_ENVMAP, RustEnvMap, VZOREK_DISCRETE2D_WORDS)
-        .and_then(|e| e.texel_position(direction.into()));
-    match found {
-        Some(t) if !texel.is_null() => {
-            // SAFETY: non-null and writable by the contract.
-            unsafe { texel.write(t.into()) };
-            true
-        }
-        _ => false,
-    }
+    let found = envmap!(env, |e| e.texel_position(direction.into())).flatten();
+    // SAFETY: `texel` by the contract.
+    unsafe { write_some(found.map(vzorek_vec2::from), texel) }
 }
 
 /// `vzorek_envmap_texel_direction` for a `width × height` map that does not exist yet (to
-/// generate one); a zero width or height counts as 1.
+/// generate one), unoriented; a zero width or height counts as 1.
 #[no_mangle]
 pub extern "C" fn vzorek_latlong_texel_direction(
     texel: vzorek_vec2,
@@ -688,9 +987,9 @@ pub extern "C" fn vzorek_latlong_texel_direction(
     vzorek::distribution::latlong_texel_direction(texel.into(), width, height).into()
 }
 
-/// `vzorek_envmap_texel_position` for a `width × height` map that does not exist yet;
-/// `false` (nothing written) for a zero or non-finite direction, a zero width or height, or
-/// a NULL `texel`.
+/// `vzorek_envmap_texel_position` for a `width × height` map that does not exist yet,
+/// unoriented; `false` (nothing written) for a zero or non-finite direction, a zero width or
+/// height, or a NULL `texel`.
 ///
 /// # Safety
 /// `texel` is NULL or writable.
@@ -701,14 +1000,9 @@ pub unsafe extern "C" fn vzorek_latlong_texel_position(
     height: usize,
     texel: *mut vzorek_vec2,
 ) -> bool {
-    match vzorek::distribution::latlong_texel_position(direction.into(), width, height) {
-        Some(t) if !texel.is_null() => {
-            // SAFETY: non-null and writable by the contract.
-            unsafe { texel.write(t.into()) };
-            true
-        }
-        _ => false,
-    }
+    let found = vzorek::distribution::latlong_texel_position(direction.into(), width, height);
+    // SAFETY: `texel` by the contract.
+    unsafe { write_some(found.map(vzorek_vec2::from), texel) }
 }
 
 /// The solid angle of a pixel in `row` (the same for every column), in steradians; 0 out of
@@ -721,8 +1015,7 @@ pub unsafe extern "C" fn vzorek_envmap_pixel_solid_angle(
     env: *const vzorek_envmap,
     row: usize,
 ) -> f64 {
-    object!(env, TAG_ENVMAP, RustEnvMap, VZOREK_DISCRETE2D_WORDS)
-        .map_or(0.0, |e| e.pixel_solid_angle(row))
+    envmap!(env, |e| e.pixel_solid_angle(row)).unwrap_or(0.0)
 }
 
 #[cfg(test)]
@@ -732,7 +1025,7 @@ mod tests {
 
     #[test]
     fn bad_weights_and_small_storage_are_typed_errors() {
-        let mut d = empty!(vzorek_discrete1d, VZOREK_DISCRETE1D_WORDS);
+        let mut d = vzorek_discrete1d::from_parts(0, [0; VZOREK_DISCRETE1D_WORDS]);
         let mut words = [0u32; 8];
         let w = words.as_mut_ptr();
         // SAFETY: all pointers are live arrays of the lengths given.
@@ -763,6 +1056,62 @@ mod tests {
             );
             assert_eq!(vzorek_discrete1d_pmf(&d, 2), 0.75);
             assert_eq!(vzorek_discrete1d_sample(&d, 0.5).index, 2);
+        }
+    }
+
+    #[test]
+    fn a_written_table_loads_back_and_a_corrupted_word_is_named() {
+        // Discrete1D::from_table's documented example: weights 1, 2, 1.
+        static LIGHTS: [u32; 8] = [0, 0x4000_0000, 0xC000_0000, 0, 1, 1, 2, 1];
+        let mut built = vzorek_discrete1d::from_parts(0, [0; VZOREK_DISCRETE1D_WORDS]);
+        let mut loaded = built;
+        let mut storage = [0u32; 8];
+        let mut error = vzorek_table_error::NONE;
+        let mut words = 0;
+        // SAFETY: all pointers are live arrays of the lengths given.
+        unsafe {
+            let weights = [1.0f32, 2.0, 1.0];
+            assert_eq!(
+                vzorek_discrete1d_init(&mut built, weights.as_ptr(), 3, storage.as_mut_ptr(), 8),
+                VZOREK_OK
+            );
+            let table = vzorek_discrete1d_table(&built, &mut words);
+            assert_eq!(core::slice::from_raw_parts(table, words), &LIGHTS[..]);
+            assert_eq!(
+                vzorek_discrete1d_from_table(&mut loaded, LIGHTS.as_ptr(), 8, &mut error),
+                VZOREK_OK
+            );
+            assert_eq!(error, vzorek_table_error::NONE);
+            for u in [
+                0,
+                1,
+                0x3FFF_FFFF,
+                0x4000_0000,
+                0xBFFF_FFFF,
+                0xC000_0000,
+                u32::MAX,
+            ] {
+                assert_eq!(
+                    vzorek_discrete1d_sample_bits(&loaded, u),
+                    vzorek_discrete1d_sample_bits(&built, u)
+                );
+            }
+            let mut corrupted = LIGHTS;
+            corrupted[2] = 0x3000_0000;
+            assert_eq!(
+                vzorek_discrete1d_from_table(&mut loaded, corrupted.as_ptr(), 8, &mut error),
+                VZOREK_ERROR_BAD_TABLE
+            );
+            assert_eq!((error.index, error.value), (2, 0x3000_0000));
+            let reason = core::ffi::CStr::from_ptr(error.reason.as_ptr());
+            assert_eq!(reason.to_str(), Ok("the starts decrease"));
+            assert_eq!(vzorek_discrete1d_len(&loaded), 0, "a failed load is empty");
+            assert!(vzorek_discrete1d_table(&loaded, &mut words).is_null() && words == 0);
+            assert_eq!(
+                vzorek_discrete1d_from_table(&mut loaded, LIGHTS.as_ptr(), 7, &mut error),
+                VZOREK_ERROR_SIZE_MISMATCH
+            );
+            assert_eq!(error, vzorek_table_error::NONE);
         }
     }
 }

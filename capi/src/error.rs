@@ -1,5 +1,6 @@
 //! Status codes: `VZOREK_OK`, one code per `vzorek::Error` kind, and the C-only failures
-//! (null pointer, misaligned pointer, unknown kind), with their messages.
+//! (null pointer, misaligned pointer, unknown kind), with their messages; the detail of a
+//! bad table.
 
 use core::ffi::{c_char, c_int};
 use vzorek::Error;
@@ -32,6 +33,63 @@ pub const VZOREK_ERROR_INVALID: c_int = 10;
 pub const VZOREK_ERROR_MISALIGNED: c_int = 11;
 /// A `vzorek::Error` kind newer than this header (never returned by this version).
 pub const VZOREK_ERROR_OTHER: c_int = 12;
+/// A word of a table given to a `…_from_table` function breaks an invariant of the tables
+/// the `…_init` functions write: the table is corrupted, or was written for another shape or
+/// distribution. The function's `vzorek_table_error` names the word, its value and the
+/// invariant.
+pub const VZOREK_ERROR_BAD_TABLE: c_int = 13;
+
+/// Bytes of `vzorek_table_error::reason`, its terminating NUL included.
+pub const VZOREK_TABLE_ERROR_REASON_BYTES: usize = 96;
+
+/// Where a table given to a `…_from_table` function is broken, written by the function when
+/// it returns `VZOREK_ERROR_BAD_TABLE` (`vzorek::Error::BadTable`): the first word that
+/// breaks an invariant, its value and the invariant. All zeros (`reason` empty) after any
+/// other status.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct vzorek_table_error {
+    /// Position of the offending word in the table: `table[index]`.
+    pub index: usize,
+    /// The offending word, `table[index]`.
+    pub value: u32,
+    /// The invariant it breaks (e.g. "the starts decrease"): English, UTF-8, NUL-terminated,
+    /// cut at a character boundary if it were longer than the array.
+    pub reason: [c_char; VZOREK_TABLE_ERROR_REASON_BYTES],
+}
+
+impl vzorek_table_error {
+    /// No bad word: the detail of every status but `VZOREK_ERROR_BAD_TABLE`.
+    pub(crate) const NONE: vzorek_table_error = vzorek_table_error {
+        index: 0,
+        value: 0,
+        reason: [0; VZOREK_TABLE_ERROR_REASON_BYTES],
+    };
+
+    /// The detail of `error`: its word, value and reason for a `BadTable`, else [`Self::NONE`].
+    pub(crate) fn of(error: &Error) -> vzorek_table_error {
+        let mut detail = Self::NONE;
+        if let Error::BadTable {
+            index,
+            value,
+            reason,
+            ..
+        } = *error
+        {
+            detail.index = index;
+            detail.value = value;
+            // The longest prefix that leaves room for the NUL and ends on a character.
+            let mut len = reason.len().min(VZOREK_TABLE_ERROR_REASON_BYTES - 1);
+            while !reason.is_char_boundary(len) {
+                len -= 1;
+            }
+            for (to, &from) in detail.reason.iter_mut().zip(&reason.as_bytes()[..len]) {
+                *to = from as c_char;
+            }
+        }
+        detail
+    }
+}
 
 /// The code of a `vzorek::Error`.
 pub(crate) fn code(error: &Error) -> c_int {
@@ -45,6 +103,7 @@ pub(crate) fn code(error: &Error) -> c_int {
         Error::OutOfRange { .. } => VZOREK_ERROR_OUT_OF_RANGE,
         Error::EnergyNotConserved { .. } => VZOREK_ERROR_ENERGY_NOT_CONSERVED,
         Error::Invalid { .. } => VZOREK_ERROR_INVALID,
+        Error::BadTable { .. } => VZOREK_ERROR_BAD_TABLE,
         _ => VZOREK_ERROR_OTHER,
     }
 }
@@ -70,8 +129,38 @@ pub extern "C" fn vzorek_error_message(code: c_int) -> *const c_char {
         VZOREK_ERROR_INVALID => b"an argument is invalid\0",
         VZOREK_ERROR_MISALIGNED => b"a pointer is not aligned for its type\0",
         VZOREK_ERROR_OTHER => b"an error this version of the header does not name\0",
+        VZOREK_ERROR_BAD_TABLE => {
+            b"a word of the table breaks its invariants (corrupted, or written for another shape)\0"
+        }
         _ => b"unknown status code\0",
     };
     // Every arm is a NUL-terminated byte string.
     message.as_ptr().cast()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_long_reason_is_cut_at_a_character_and_terminated() {
+        // 32 three-byte characters and "ab" (98 bytes): 95 fit, and the character boundary
+        // at or below 95 is 93.
+        let reason: &'static str = "−−−−−−−−−−−−−−−−−−−−−−−−−−−−−−−−ab";
+        let e = Error::BadTable {
+            what: "table",
+            index: 7,
+            value: 9,
+            reason,
+        };
+        assert_eq!(code(&e), VZOREK_ERROR_BAD_TABLE);
+        let detail = vzorek_table_error::of(&e);
+        assert_eq!((detail.index, detail.value), (7, 9));
+        // SAFETY: `of` NUL-terminates within the array.
+        let kept = unsafe { core::ffi::CStr::from_ptr(detail.reason.as_ptr()) };
+        assert_eq!(kept.to_bytes(), &reason.as_bytes()[..93]);
+        assert!(kept.to_str().is_ok());
+        let other = Error::Empty { what: "table" };
+        assert_eq!(vzorek_table_error::of(&other), vzorek_table_error::NONE);
+    }
 }

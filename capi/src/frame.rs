@@ -27,17 +27,23 @@ impl From<vzorek_frame> for Frame {
     }
 }
 
+impl From<Frame> for vzorek_frame {
+    #[inline(always)]
+    fn from(f: Frame) -> vzorek_frame {
+        vzorek_frame {
+            x: f.x.into(),
+            y: f.y.into(),
+            z: f.z.into(),
+        }
+    }
+}
+
 /// The frame around `n` (normalised first; a zero or non-finite `n` gives the identity
 /// frame), with the tangents of Duff et al., "Building an Orthonormal Basis, Revisited"
 /// (JCGT 2017), as glam's `any_orthonormal_pair` computes them.
 #[no_mangle]
 pub extern "C" fn vzorek_frame_from_normal(n: vzorek_vec3) -> vzorek_frame {
-    let f = Frame::from_normal(Vec3::from(n));
-    vzorek_frame {
-        x: f.x.into(),
-        y: f.y.into(),
-        z: f.z.into(),
-    }
+    Frame::from_normal(Vec3::from(n)).into()
 }
 
 /// `v` in the frame's coordinates: `(v·x, v·y, v·z)`.

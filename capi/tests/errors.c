@@ -259,7 +259,7 @@ static void phong_errors(void) {
 
 static void messages(void) {
   int code, other;
-  for (code = VZOREK_OK; code <= VZOREK_ERROR_OTHER; code++) {
+  for (code = VZOREK_OK; code <= VZOREK_ERROR_BAD_TABLE; code++) {
     const char *message = vzorek_error_message(code);
     expect_true("every code has a message", message != NULL && message[0] != '\0');
     for (other = VZOREK_OK; other < code; other++) {

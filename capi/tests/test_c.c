@@ -1,6 +1,7 @@
 #define _POSIX_C_SOURCE 200809L /* strdup, for the negative control */
-/* The C11 test of the C ABI: typed errors for every bad input, then the golden vectors
- * replayed through the library with allocation forbidden (when linked with no_malloc.c).
+/* The C11 test of the C ABI: the golden vectors replayed through the library, typed errors
+ * for every bad input, and tables written out and loaded back, with allocation forbidden
+ * (when linked with no_malloc.c).
  *
  *   test_c path/to/tests/golden/vectors.txt [--negative-control]
  */
@@ -9,6 +10,7 @@
 
 #include "errors.h"
 #include "golden.h"
+#include "tables.h"
 #include "vzorek.h"
 
 int main(int argc, char **argv) {
@@ -36,6 +38,7 @@ int main(int argc, char **argv) {
 
   alloc_guard(1);
   failures += errors_check();
+  failures += tables_check();
   alloc_guard(0);
 
   if (compared == 0) failures++;

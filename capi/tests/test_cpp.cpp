@@ -12,6 +12,7 @@
 
 #include "errors.h"
 #include "golden.h"
+#include "tables.h"
 #include "vzorek.hpp"
 
 namespace {
@@ -130,6 +131,40 @@ void distributions_match() {
   expect(same(env.pdf(s.direction), s.pdf), "envmap pdf at its own sample");
   vzorek::uvec2 pixel{};
   expect(env.pixel(s.direction, pixel) && pixel.x == s.pixel.x && pixel.y == s.pixel.y, "envmap pixel");
+  expect(env.texel_index(pixel) == pixel.y * 8 + pixel.x, "envmap texel_index");
+
+  // Tables written out and loaded back through the wrappers.
+  std::vector<std::uint32_t> written(d.table().data(), d.table().data() + d.table().size());
+  vzorek::discrete1d loaded;
+  expect(written.size() == 12 && loaded.from_table(written) == vzorek::status::ok, "discrete1d from_table");
+  expect(loaded.table().data() == written.data() && loaded.size() == 5, "discrete1d table of a loaded one");
+  for (std::uint32_t u : {0u, 1u, 0x80000000u, 0xDEADBEEFu, 0xFFFFFFFFu}) {
+    vzorek::discrete_sample a = d.sample_bits(u), b = loaded.sample_bits(u);
+    expect(a.index == b.index && same(a.pmf, b.pmf) && same(a.reused, b.reused), "loaded discrete1d sample_bits");
+  }
+  written[0] = 7;  // the first bin must start at 0
+  vzorek::table_error bad{};
+  expect(loaded.from_table(written, &bad) == vzorek::status::bad_table && bad.index == 0 && bad.value == 7,
+         "discrete1d bad_table names word 0");
+  expect(std::strcmp(bad.reason, "the first bin does not start at 0") == 0, "bad_table reason");
+  expect(loaded.size() == 0 && loaded.table().size() == 0, "a failed load is empty");
+  vzorek::discrete2d d2_loaded;
+  expect(d2_loaded.from_table(3, 2, d2.table()) == vzorek::status::ok &&
+             same(d2_loaded.pmf(2, 1), d2.pmf(2, 1)),
+         "discrete2d from_table");
+  vzorek::envmap env_loaded;
+  expect(env_loaded.from_table(8, 4, env.table()) == vzorek::status::ok, "envmap from_table");
+  expect(env.set_orientation(vzorek::mitsuba_to_world()) == vzorek::status::ok &&
+             env_loaded.set_orientation(env.orientation()) == vzorek::status::ok,
+         "envmap set_orientation");
+  vzorek::direction_sample a = env.sample(vzorek::vec2{0.3f, 0.6f}), b = env_loaded.sample(vzorek::vec2{0.3f, 0.6f});
+  expect(same(a.direction, b.direction) && same(a.pdf, b.pdf) && a.direction.y != s.direction.y,
+         "oriented loaded envmap samples as the built one");
+  vzorek::frame skewed = vzorek::mitsuba_to_world();
+  skewed.z.y = 3.0f;
+  expect(env_loaded.set_orientation(skewed) == vzorek::status::out_of_range, "not orthonormal");
+  expect(std::strcmp(vzorek::message(vzorek::status::bad_table), vzorek::message(vzorek::status::other)) != 0,
+         "bad_table has its own message");
 }
 
 void phong_matches() {
@@ -178,6 +213,7 @@ int main(int argc, char **argv) {
   int problems = golden_report();
   alloc_guard(1);
   problems += errors_check();
+  problems += tables_check();
   alloc_guard(0);
 
   // The golden pairs were consumed by the replay; reload them for the wrapper checks.
