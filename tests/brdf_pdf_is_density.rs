@@ -21,6 +21,9 @@ use core::f32::consts::TAU;
 
 use glam::{Vec2, Vec3};
 use vzorek::brdf::{Phong, PhongAt, Selection};
+#[path = "support/quantile.rs"]
+mod quantile;
+use quantile::two_sided_z;
 use vzorek::chi2::sidak_alpha;
 use vzorek::estimate::power_heuristic;
 use vzorek::frame::Frame;
@@ -130,20 +133,6 @@ fn mean_and_standard_error(seed: u64, mut estimate: impl FnMut(&mut Pcg32) -> f6
         mean,
         ((sum_sq / n - mean * mean).max(0.0) / (n - 1.0)).sqrt(),
     )
-}
-
-/// The two-sided normal quantile `z` with `P(|Z| > z) = alpha`, by bisection on `erfc`.
-fn two_sided_z(alpha: f64) -> f64 {
-    let (mut lo, mut hi) = (0.0f64, 40.0f64);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if libm::erfc(mid / std::f64::consts::SQRT_2) > alpha {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    hi
 }
 
 /// Comparisons in this file: 3 unbiased estimators and 1 negative control.

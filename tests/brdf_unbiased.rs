@@ -12,6 +12,9 @@
 
 use glam::{Vec2, Vec3};
 use vzorek::brdf::{Component, Phong, Selection};
+#[path = "support/quantile.rs"]
+mod quantile;
+use quantile::two_sided_z;
 use vzorek::chi2::sidak_alpha;
 use vzorek::frame::Frame;
 use vzorek::rng::Pcg32;
@@ -101,20 +104,6 @@ fn cases() -> Vec<Case> {
             ..grey(0.25, 0.5, 10.0, 0.0)
         },
     ]
-}
-
-/// The two-sided normal quantile `z` with `P(|Z| > z) = alpha`, by bisection on `erfc`.
-fn two_sided_z(alpha: f64) -> f64 {
-    let (mut lo, mut hi) = (0.0f64, 40.0f64);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if libm::erfc(mid / std::f64::consts::SQRT_2) > alpha {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    hi
 }
 
 /// `max(3, Šidák-corrected z)` for `comparisons` comparisons at family-wise level 1 %.

@@ -10,6 +10,9 @@
 //! The source density is poor on purpose: `p(x) = 1.5 − x` puts most candidates where
 //! `f(x) = 4x³` is small.
 
+#[path = "support/quantile.rs"]
+mod quantile;
+use quantile::two_sided_z;
 use vzorek::chi2::sidak_alpha;
 use vzorek::estimate::{
     Reservoir, balance_mis_weight, pairwise_mis_weight_canonical, pairwise_mis_weight_neighbour,
@@ -40,19 +43,6 @@ fn source_pdf(x: f32) -> f32 {
 
 fn sample_source(u: f32) -> f32 {
     (1.5 - (2.25 - 2.0 * u).sqrt()).clamp(0.0, vzorek::ONE_MINUS_EPSILON)
-}
-
-fn two_sided_z(alpha: f64) -> f64 {
-    let (mut lo, mut hi) = (0.0f64, 40.0f64);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if libm::erfc(mid / std::f64::consts::SQRT_2) > alpha {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    hi
 }
 
 fn z_critical() -> f64 {
