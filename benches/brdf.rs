@@ -1,6 +1,6 @@
 //! Phong BRDF (#6): time per `sample` (which evaluates the BRDF and pdf at the sampled
 //! direction) for each selection strategy, and `eval` + `pdf` at a given direction, against
-//! the lecture's own selection code (the slide's component-only estimator, in its right,
+//! the selection code of Křivánek's notes (its component-only estimator, in its one right,
 //! Russian-roulette reading) as the baseline in the same group.
 //!
 //! Before the timings, the binary prints the variance of the one-sample albedo estimate
@@ -58,9 +58,9 @@ fn scenes() -> Vec<Scene> {
     ]
 }
 
-/// The lecture's selection (u ∈ [0,1), absorb above pd + ps, pdf × pd): the component's own
+/// The selection of Křivánek's notes (u ∈ [0,1), absorb above pd + ps, pdf × pd): the component's own
 /// value over its own pdf times its selection probability.
-fn lecture_sample(p: &Phong, wo: Vec3, n: Vec3, u_select: f32, u: Vec2) -> Option<Vec3> {
+fn notes_sample(p: &Phong, wo: Vec3, n: Vec3, u_select: f32, u: Vec2) -> Option<Vec3> {
     let (pd, ps) = (p.diffuse().max_element(), p.specular().max_element());
     let (component, factor) = if u_select < pd {
         (Component::Diffuse, pd)
@@ -110,7 +110,7 @@ fn print_variance_table() {
         "variance of the one-sample albedo estimate (channel mean), {COUNT} samples, seed 2024"
     );
     println!(
-        "| scene | albedo | Reflectance | ReflectanceWithAbsorption | Value | lecture (roulette) |"
+        "| scene | albedo | Reflectance | ReflectanceWithAbsorption | Value | Křivánek's notes (roulette) |"
     );
     println!("|---|---|---|---|---|---|");
     for scene in scenes() {
@@ -125,7 +125,7 @@ fn print_variance_table() {
             row += &format!(" {var:.4} |");
         }
         let (_, var) = estimate_variance(COUNT, |us, u| {
-            lecture_sample(p, wo, n, us, u).unwrap_or(Vec3::ZERO)
+            notes_sample(p, wo, n, us, u).unwrap_or(Vec3::ZERO)
         });
         row += &format!(" {var:.4} |");
         println!("{row}");
@@ -142,11 +142,11 @@ fn bench_brdf(c: &mut Criterion) {
         let wo = scene.wo;
         let label = scene.name.split(' ').next().unwrap();
         group.throughput(Throughput::Elements(BATCH as u64));
-        group.bench_function(format!("{label}/lecture selection (baseline)"), |b| {
+        group.bench_function(format!("{label}/notes selection (baseline)"), |b| {
             b.iter(|| {
                 let mut acc = Vec3::ZERO;
                 for &(us, u) in &draws {
-                    acc += lecture_sample(&p, black_box(wo), n, us, u).unwrap_or(Vec3::ZERO);
+                    acc += notes_sample(&p, black_box(wo), n, us, u).unwrap_or(Vec3::ZERO);
                 }
                 acc
             })
@@ -195,7 +195,7 @@ fn count_instructions(spec: &str) {
     for i in 0..count {
         let (us, u) = draws[i % BATCH];
         acc += match kernel {
-            "lecture" => lecture_sample(p, black_box(wo), n, us, u).unwrap_or(Vec3::ZERO),
+            "notes" => notes_sample(p, black_box(wo), n, us, u).unwrap_or(Vec3::ZERO),
             "eval+pdf" => {
                 let wi = Vec3::new(0.1 * u.x, 0.1 * u.y, 0.99).normalize();
                 p.eval(black_box(wo), wi, n) * p.pdf(wo, wi, n, Selection::Reflectance)

@@ -1,6 +1,6 @@
 //! QMC core benchmarks: radical inverse in base 2 and 3, 8-D Halton points and scrambling,
-//! against the lecture's floating-point loop, a bare bit reversal, the `halton` crate and
-//! `sobol_burley`, all in the same criterion groups.
+//! against the floating-point loop of Křivánek's notes, a bare bit reversal, the `halton`
+//! crate and `sobol_burley`, all in the same criterion groups.
 //!
 //! Time: `taskset -c 1 cargo bench --bench qmc -- --warm-up-time 1 --measurement-time 2`.
 //! Instructions (repeatable on a loaded machine): build with `cargo bench --bench qmc
@@ -20,9 +20,9 @@ const FIRST_INDEX: u64 = 1 << 20;
 const BATCH: u64 = 1024;
 const BASES_8D: [i32; 8] = [2, 3, 5, 7, 11, 13, 17, 19];
 
-/// The lecture's `RadicalInverse`, transcribed: accumulates digits in `f64`.
+/// `RadicalInverse` of Křivánek's notes, transcribed: accumulates digits in `f64`.
 #[inline(always)]
-fn slide_radical_inverse(base: i32, mut i: i32) -> f64 {
+fn notes_radical_inverse(base: i32, mut i: i32) -> f64 {
     let radical = 1.0 / base as f64;
     let mut digit = radical;
     let mut inverse = 0.0;
@@ -90,10 +90,10 @@ variants! {
         |i| qmc::radical_inverse_f32(black_box(2), i).to_bits();
     variant_b2_vzorek_const, "radical_inverse_base2", "vzorek radical_inverse_base::<2> (u32)",
         |i| qmc::radical_inverse_base::<2>(i);
-    variant_b2_slide_runtime, "radical_inverse_base2", "slide f64 loop (runtime base)",
-        |i| (slide_radical_inverse(black_box(2), i as i32) as f32).to_bits();
-    variant_b2_slide_const, "radical_inverse_base2", "slide f64 loop (constant base)",
-        |i| (slide_radical_inverse(2, i as i32) as f32).to_bits();
+    variant_b2_notes_runtime, "radical_inverse_base2", "notes f64 loop (runtime base)",
+        |i| (notes_radical_inverse(black_box(2), i as i32) as f32).to_bits();
+    variant_b2_notes_const, "radical_inverse_base2", "notes f64 loop (constant base)",
+        |i| (notes_radical_inverse(2, i as i32) as f32).to_bits();
     variant_b2_bare_reverse_bits, "radical_inverse_base2", "bare reverse_bits -> f32",
         |i| vzorek::fixed::to_f32((i as u32).reverse_bits()).to_bits();
     variant_b2_halton_number, "radical_inverse_base2", "halton::number",
@@ -110,10 +110,10 @@ variants! {
         |i| qmc::radical_inverse(black_box(59), i);
     variant_b3_vzorek_const59, "radical_inverse_base3", "vzorek radical_inverse_base::<59> (constant divisor)",
         |i| qmc::radical_inverse_base::<59>(i);
-    variant_b3_slide_runtime, "radical_inverse_base3", "slide f64 loop (runtime base)",
-        |i| (slide_radical_inverse(black_box(3), i as i32) as f32).to_bits();
-    variant_b3_slide_const, "radical_inverse_base3", "slide f64 loop (constant base)",
-        |i| (slide_radical_inverse(3, i as i32) as f32).to_bits();
+    variant_b3_notes_runtime, "radical_inverse_base3", "notes f64 loop (runtime base)",
+        |i| (notes_radical_inverse(black_box(3), i as i32) as f32).to_bits();
+    variant_b3_notes_const, "radical_inverse_base3", "notes f64 loop (constant base)",
+        |i| (notes_radical_inverse(3, i as i32) as f32).to_bits();
     variant_b3_halton_number, "radical_inverse_base3", "halton::number",
         |i| (halton::number(black_box(3), i as usize) as f32).to_bits();
     variant_b3_sobol, "radical_inverse_base3", "sobol_burley::sample (1 dimension)",
@@ -122,10 +122,10 @@ variants! {
         |i| fold8(qmc::halton::<8>(i));
     variant_h8_vzorek_runtime, "halton_8d", "vzorek halton_f32 (runtime dimension)",
         |i| fold8(core::array::from_fn(|d| qmc::halton_f32(black_box(d), i)));
-    variant_h8_slide_runtime, "halton_8d", "slide f64 loop (runtime bases)",
-        |i| fold8(core::array::from_fn(|d| slide_radical_inverse(black_box(BASES_8D[d]), i as i32) as f32));
-    variant_h8_slide_const, "halton_8d", "slide f64 loop (constant bases)",
-        |i| fold8(core::array::from_fn(|d| slide_radical_inverse(BASES_8D[d], i as i32) as f32));
+    variant_h8_notes_runtime, "halton_8d", "notes f64 loop (runtime bases)",
+        |i| fold8(core::array::from_fn(|d| notes_radical_inverse(black_box(BASES_8D[d]), i as i32) as f32));
+    variant_h8_notes_const, "halton_8d", "notes f64 loop (constant bases)",
+        |i| fold8(core::array::from_fn(|d| notes_radical_inverse(BASES_8D[d], i as i32) as f32));
     variant_h8_halton_number, "halton_8d", "halton::number",
         |i| fold8(core::array::from_fn(|d| halton::number(black_box(BASES_8D[d] as u8), i as usize) as f32));
     variant_h8_sobol, "halton_8d", "sobol_burley::sample_4d x2",

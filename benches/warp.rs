@@ -107,7 +107,7 @@ fn cosine_hemispheres(c: &mut Criterion) {
         "warp/cosine_hemisphere",
         &[
             ("concentric lift (default)", &sample_cosine_hemisphere),
-            ("lecture polar", &sample_cosine_hemisphere_polar),
+            ("polar formula", &sample_cosine_hemisphere_polar),
         ],
     );
 }

@@ -1,4 +1,4 @@
-//! The lecture's wrong and right disk mappings side by side, and the concentric one.
+//! The wrong and right disk mappings of Křivánek's notes side by side, and the concentric one.
 //!
 //! 4 096 independent uniform points through `r = u₂` (WRONG: the density piles up at the
 //! centre, since the area of a ring grows with r), `r = √u₂` (RIGHT: equal-area polar map)
@@ -14,7 +14,7 @@ use vzorek::warp::{sample_uniform_disk_concentric, sample_uniform_disk_polar};
 
 const POINTS: usize = 4096;
 
-/// The lecture's WRONG mapping: `θ = 2π u₁`, `r = u₂`.
+/// The WRONG mapping of Křivánek's notes: `θ = 2π u₁`, `r = u₂`.
 fn wrong_polar(u: Vec2) -> Vec2 {
     let (sin, cos) = libm::sincosf(core::f32::consts::TAU * u.x);
     Vec2::new(cos, sin) * u.y

@@ -59,16 +59,20 @@
 //! Beyond the library, in the repository: the example path tracer (`examples/pathtracer`:
 //! NEE on area lights and the environment, MIS with the power heuristic, Russian roulette,
 //! every sampler, a convergence report), cross-target golden vectors (`examples/golden`,
-//! `tests/golden/vectors.txt`, checked on wasm32 and Cortex-M by `.ci/targets.sh`), and the
-//! robustness checks (`fuzz/`, `tests/properties_*.rs`, `tests/regressions.rs`, `.ci/miri.sh`).
+//! `tests/golden/vectors.txt`, checked on wasm32 and Cortex-M by `.ci/targets.sh`), the
+//! robustness checks (`fuzz/`, `tests/properties_*.rs`, `tests/regressions.rs`, `.ci/miri.sh`),
+//! the C ABI (`capi/`: `vzorek.h`, `vzorek.hpp`, `.ci/capi.sh`), the browser playground
+//! (`examples/web`) and the WGSL port (`gpu/`: the fixed-point core, the `Independent`,
+//! `Sobol` and `ZSobol` samplers and the float warps).
 //!
 //! ## Where a new piece goes
 //!
 //! * a warp: its own file in `src/warp/`, as a `sample_`/`pdf_`/`invert_` trio, plus one
 //!   entry in the test-side warp table `tests/support/warps.rs` (χ², round trips, ∫pdf and
 //!   special floats walk it);
-//! * a distribution: `src/distribution/`, on top of the fixed-point CDF table in `table.rs`
-//!   (the module documentation of [`distribution`] lists what it implements);
+//! * a distribution: `src/distribution/`, on top of the fixed-point CDF table in `table.rs`,
+//!   with its input and `from_table` checks in `validate.rs` (the module documentation of
+//!   [`distribution`] lists what it implements);
 //! * a sampler: `src/sampler/`, as a pure [`sampler::SamplePattern`] keyed by
 //!   (pixel, index, dimension), with the stateful [`sampler::Sampler`] layer on top;
 //! * a BRDF: `src/brdf/`, with `eval`, `sample`, `pdf` and an unbiasedness test against a

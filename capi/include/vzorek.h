@@ -1313,7 +1313,7 @@ struct vzorek_uvec2 vzorek_sampler_next_2d_bits(struct vzorek_sampler *sampler);
 
 /**
  * A point of the unit disk, uniform in area, by polar mapping: `r = √u.x`, `φ = 2π u.y` (the
- * lecture's RIGHT disk; PBRT-v4 §A.5.1). `u` is clamped into [0, 1)², NaN read as 0.
+ * RIGHT disk of Křivánek's notes; PBRT-v4 §A.5.1). `u` is clamped into [0, 1)², NaN read as 0.
  */
 struct vzorek_vec2 vzorek_sample_uniform_disk_polar(struct vzorek_vec2 u);
 
@@ -1372,7 +1372,7 @@ float vzorek_pdf_cosine_hemisphere(struct vzorek_vec3 w);
 struct vzorek_vec2 vzorek_invert_cosine_hemisphere(struct vzorek_vec3 w);
 
 /**
- * A cosine-weighted direction by the lecture's polar formula: `φ = 2π u.x`, `cos θ = √(1 −
+ * A cosine-weighted direction by the polar formula of Křivánek's notes: `φ = 2π u.x`, `cos θ = √(1 −
  * u.y)`; the same density as `vzorek_sample_cosine_hemisphere`, a different mapping.
  */
 struct vzorek_vec3 vzorek_sample_cosine_hemisphere_polar(struct vzorek_vec2 u);

@@ -7,7 +7,7 @@ use crate::types::{vzorek_vec2, vzorek_vec3};
 use vzorek::warp;
 
 /// A point of the unit disk, uniform in area, by polar mapping: `r = √u.x`, `φ = 2π u.y` (the
-/// lecture's RIGHT disk; PBRT-v4 §A.5.1). `u` is clamped into [0, 1)², NaN read as 0.
+/// RIGHT disk of Křivánek's notes; PBRT-v4 §A.5.1). `u` is clamped into [0, 1)², NaN read as 0.
 #[no_mangle]
 pub extern "C" fn vzorek_sample_uniform_disk_polar(u: vzorek_vec2) -> vzorek_vec2 {
     warp::sample_uniform_disk_polar(u.into()).into()
@@ -77,7 +77,7 @@ pub extern "C" fn vzorek_invert_cosine_hemisphere(w: vzorek_vec3) -> vzorek_vec2
     warp::invert_cosine_hemisphere(w.into()).into()
 }
 
-/// A cosine-weighted direction by the lecture's polar formula: `φ = 2π u.x`, `cos θ = √(1 −
+/// A cosine-weighted direction by the polar formula of Křivánek's notes: `φ = 2π u.x`, `cos θ = √(1 −
 /// u.y)`; the same density as `vzorek_sample_cosine_hemisphere`, a different mapping.
 #[no_mangle]
 pub extern "C" fn vzorek_sample_cosine_hemisphere_polar(u: vzorek_vec2) -> vzorek_vec3 {

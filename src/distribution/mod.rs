@@ -15,8 +15,9 @@
 //! positive bin is always reachable and an empty one never sampled (an `f32` CDF, as in
 //! `rand_distr::WeightedIndex<f32>`, loses bins whose weight vanishes against the running
 //! sum). They are generic over where the words live ([`CdfStorage`]: `heapless::Vec<u32, N>`,
-//! `&mut [u32]`, or `Vec<u32>` with feature `alloc`), build without allocating into storage
-//! of [`storage_words`] (1D) or [`storage_words_2d`] (2D) words, and never allocate or panic
+//! `&mut [u32]`, `Vec<u32>` with feature `alloc`, or a read-only `&[u32]` table that
+//! `from_table` checks and loads), build without allocating into storage of
+//! [`storage_words`] (1D) or [`storage_words_2d`] (2D) words, and never allocate or panic
 //! while sampling.
 //!
 //! Inversion (not an alias table) on purpose: it is monotone, so stratified and low-discrepancy
