@@ -218,7 +218,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         for y in 0..tile {
             for x in 0..tile {
                 let e = cell.image[(y / ZOOM) * SIZE + x / ZOOM] / scale;
-                let grey = (127.5 + 127.5 * e.clamp(-1.0, 1.0)) as u8;
+                // 17 grey levels: the picture compresses (the spectra use full precision).
+                let grey = ((8.0 + 8.0 * e.clamp(-1.0, 1.0)).round() * 15.9375) as u8;
                 images.draw_pixel(
                     ((x0 + x) as i32, (y0 + label + y) as i32),
                     &RGBColor(grey, grey, grey),

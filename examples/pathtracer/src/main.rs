@@ -119,8 +119,9 @@ struct Cli {
     /// Write docs/cornell.png, docs/envmap.png and docs/pt-convergence.png (and print the figures).
     #[arg(long, conflicts_with_all = ["output", "generate_sky"])]
     report: bool,
-    /// Write only the report's docs/pt-error-spectra.png (error images at 1 and 4 spp of
-    /// independent, sobol, zsobol and their radially averaged power spectra).
+    /// Write only the report's docs/pt-error-spectra.png (normalised error images at 1, 4
+    /// and 16 spp of independent, sobol, zsobol over 8 seeds at 256 × 256, and their
+    /// radially averaged power spectra); with --max-depth N, docs/pt-error-spectra-depth-N.png.
     #[arg(long, conflicts_with_all = ["output", "generate_sky", "report"])]
     error_spectra: bool,
     /// Write the procedural HDR sky (the envmap scene's) to this .exr file and exit.
@@ -157,6 +158,7 @@ fn run(cli: Cli) -> Result<(), String> {
     if cli.error_spectra {
         return pathtracer::report::write_error_spectra_report(
             &pathtracer::report::ReportConfig::full(),
+            cli.max_depth,
         );
     }
     if let Some(budget) = cli.time_budget

@@ -1,8 +1,8 @@
 //! Report mode (`pathtracer --report`): renders the Cornell box and the env-map scene into
 //! `docs/`, and measures RMSE against a high-spp reference for every sampler at 1, 2, 4, …
 //! spp, plotted log-log in `docs/pt-convergence.png` (with the ideal N^-1/2 slope drawn) and
-//! printed as a table; and the error images at 1 and 4 spp of independent, Sobol and ZSobol
-//! with their radially averaged power spectra, `docs/pt-error-spectra.png`.
+//! printed as a table; and the normalised error images at 1, 4 and 16 spp of independent,
+//! Sobol and ZSobol with their radially averaged power spectra, `docs/pt-error-spectra.png`.
 
 use crate::image_io::{RgbImage, write_image, write_png_bytes};
 use crate::integrator::PathSettings;
@@ -123,8 +123,7 @@ pub fn convergence_table(
 }
 
 /// The Cornell box at the convergence study's resolution and its independent-sampler
-/// reference render (`config.reference_spp`, seed 9999), shared by the full report and
-/// `--error-spectra`.
+/// reference render (`config.reference_spp`, seed 9999).
 fn convergence_reference(config: &ReportConfig) -> Result<(Job, RenderOutcome), String> {
     let size = config.convergence_size;
     let job = load_job(
@@ -214,22 +213,22 @@ pub fn write_report(config: &ReportConfig) -> Result<(), String> {
         }
         println!(" {:.2} |", slope(row));
     }
-    error_spectrum::write_error_spectra(
-        &job,
-        &reference.image,
-        &config.out_dir.join("pt-error-spectra.png"),
-    )
+    error_spectrum::write_error_spectra(&config.out_dir.join("pt-error-spectra.png"), None)
 }
 
-/// Only the error-spectra picture of the report (`pathtracer --error-spectra`): the
-/// reference and the six low-spp renders at the study's resolution.
-pub fn write_error_spectra_report(config: &ReportConfig) -> Result<(), String> {
-    let (job, reference) = convergence_reference(config)?;
-    error_spectrum::write_error_spectra(
-        &job,
-        &reference.image,
-        &config.out_dir.join("pt-error-spectra.png"),
-    )
+/// Only the error-spectra picture of the report (`pathtracer --error-spectra`): 8 seeds of
+/// each sampler at 1, 4 and 16 spp, 256 × 256 (no reference render: see [`error_spectrum`]).
+/// With `max_depth` (`--max-depth`) the paths are cut there and the picture is
+/// `pt-error-spectra-depth-N.png`.
+pub fn write_error_spectra_report(
+    config: &ReportConfig,
+    max_depth: Option<u32>,
+) -> Result<(), String> {
+    let name = match max_depth {
+        Some(depth) => format!("pt-error-spectra-depth-{depth}.png"),
+        None => "pt-error-spectra.png".into(),
+    };
+    error_spectrum::write_error_spectra(&config.out_dir.join(name), max_depth)
 }
 
 /// Least-squares slope of log RMSE against log spp.
