@@ -6,16 +6,22 @@
 //!
 //! * `x = −log1p(−u) / λ` (as `−ln(1 − u)` where `1 − u` is exact, e.g. for every `u` on the
 //!   `2⁻²⁴` grid), `u = −expm1(−λx)`;
-//! * trimmed: `x = −log1p(u · expm1(−λ x_max)) / λ`, `u = expm1(−λx) / expm1(−λ x_max)`,
-//!   `p(x) = λ e^{−λx} / (−expm1(−λ x_max))`.
+//! * trimmed: `x = −log1p(−u · m) / λ`, `u = −expm1(−λx) / m`, `p(x) = λ e^{−λx} / m`, with
+//!   the mass `m = 1 − e^{−λ x_max}` as `−expm1(−λ x_max)` for `λ x_max ≤ ln 2` and as
+//!   `1 − e^{−λ x_max}` above, where `e^{−λ x_max} ≤ ½` and nothing cancels (`e`'s error is
+//!   at most 0.46 ulp of `m`, the subtraction's ½ ulp: under 1 ulp, as `expm1f`'s).
+//!
+//! The logarithms and the exponential of `m` use the crate's kernels for arguments already in
+//! range (the same bits as `libm::logf`/`libm::expf` there, without their special cases).
 //!
 //! The rate `λ` is clamped into `[SCALE_MIN, SCALE_MAX]` = `[10⁻³⁰, 10³⁰]` (NaN, zero and
 //! negatives → `10⁻³⁰`). `x_max` is clamped into `[f32::MIN_POSITIVE, +∞]` (NaN, zero and
 //! negatives → `f32::MIN_POSITIVE`); `x_max = +∞` is the untrimmed density. `u` is clamped
 //! into `[0, ONE_MINUS_EPSILON]`, so `x ≤ 24 ln 2 / λ ≈ 16.6/λ` and `p(x) ≥ 2⁻²⁴ λ > 0`.
 
+use super::maths::{EXP_ARGUMENT_MIN, exp_non_positive, ln_positive_normal};
 use super::parameter::{limit, sanitized_scale};
-use crate::fixed::clamp_unit;
+use crate::fixed::{ONE_MINUS_EPSILON, clamp_unit};
 
 /// The upper end the trimmed exponential uses.
 #[inline]
@@ -38,19 +44,23 @@ fn sanitized_x_max(x_max: f32) -> f32 {
 /// assert!((invert_exponential(2.0, x) - 0.5).abs() < 1e-7);
 /// ```
 #[inline]
+#[allow(clippy::manual_clamp)] // `f32::clamp` would pass NaN through
 pub fn sample_exponential(rate: f32, u: f32) -> f32 {
-    // + 0.0 turns the −0 of u = 0 into +0.
-    -log_one_minus(clamp_unit(u)) / sanitized_scale(rate) + 0.0
+    // `clamp_unit(u)` up to the sign of zero, in two instructions (`max` with a constant
+    // maps NaN to it); + 0.0 turns the −0 of u = ±0 into +0.
+    let u = u.max(0.0).min(ONE_MINUS_EPSILON);
+    -log_one_minus(u) / sanitized_scale(rate) + 0.0
 }
 
-/// `ln(1 − u)` for `u ∈ [0, 1)`: `logf(1 − u)` when `1 − u` is exact (every `u` on the
-/// `2⁻²⁴` grid of [`crate::fixed::to_f32`], and every `u ≥ ½`), where it is as accurate as
-/// `log1pf(−u)` and cheaper; `log1pf(−u)` otherwise.
+/// `ln(1 − u)` for `u ∈ [0, ONE_MINUS_EPSILON]`: `ln(1 − u)` when `1 − u` is exact (every
+/// `u` on the `2⁻²⁴` grid of [`crate::fixed::to_f32`], and every `u ≥ ½`), where it is as
+/// accurate as `log1pf(−u)` and cheaper; `log1pf(−u)` otherwise.
 #[inline]
 pub(crate) fn log_one_minus(u: f32) -> f32 {
     let d = 1.0 - u;
     if 1.0 - d == u {
-        libm::logf(d)
+        // d ∈ [2⁻²⁴, 1]: a positive normal f32.
+        ln_positive_normal(d)
     } else {
         libm::log1pf(-u)
     }
@@ -91,8 +101,25 @@ pub fn invert_exponential(rate: f32, x: f32) -> f32 {
 /// `expm1(−λ x_max)` would lose its digits to underflow.
 const UNIFORM_BELOW: f32 = 1.0e-30;
 
-/// A distance in `[0, x_max]` with density `λ e^{−λx} / (1 − e^{−λ x_max})`:
-/// `x = −log1p(u · expm1(−λ x_max)) / λ`, clamped into `[0, x_max]`.
+/// `λ x_max` above which the mass `1 − e^{−λ x_max}` is computed as written: `ln 2`, where
+/// `e = e^{−λ x_max} ≤ ½ ≤ m`, so `e`'s error (≤ 0.91 ulp of `e`) is at most 0.46 ulp of `m`
+/// and the subtraction adds ≤ ½ ulp.
+const MASS_BY_EXP_ABOVE: f32 = core::f32::consts::LN_2;
+
+/// The trimmed density's mass `m = 1 − e^{−t}` for `t = λ x_max ≥ UNIFORM_BELOW`, in
+/// `(0, 1]`: `−expm1(−t)` up to `ln 2`, `1 − e^{−t}` above (`t` is capped at 87, beyond which
+/// `m` rounds to 1 either way).
+#[inline]
+fn trimmed_mass(rate_x_max: f32) -> f32 {
+    if rate_x_max > MASS_BY_EXP_ABOVE {
+        1.0 - exp_non_positive((-rate_x_max).max(EXP_ARGUMENT_MIN))
+    } else {
+        -libm::expm1f(-rate_x_max)
+    }
+}
+
+/// A distance in `[0, x_max]` with density `λ e^{−λx} / m`, `m = 1 − e^{−λ x_max}`:
+/// `x = −log1p(−u m) / λ`, clamped into `[0, x_max]`.
 ///
 /// ```
 /// use vzorek::warp::{
@@ -113,11 +140,12 @@ pub fn sample_trimmed_exponential(rate: f32, x_max: f32, u: f32) -> f32 {
     let x = if rate_x_max < UNIFORM_BELOW {
         u * x_max
     } else {
-        // ln(1 + y) for y = u·expm1(−λ x_max) ∈ (−1, 0]: logf(1 + y) where 1 + y ≤ ¾ (its
-        // rounding, ≤ 2⁻²⁵, is then below 2⁻²³ of the result), log1pf(y) above.
-        let y = u * libm::expm1f(-rate_x_max);
+        // ln(1 + y) for y = −u·m ∈ (−1, 0]: ln(1 + y) where 1 + y ≤ ¾ (its rounding,
+        // ≤ 2⁻²⁵, is then below 2⁻²³ of the result; 1 + y ≥ 1 − ONE_MINUS_EPSILON = 2⁻²⁴ is
+        // a normal f32), log1pf(y) above.
+        let y = -(u * trimmed_mass(rate_x_max));
         let log = if y < -0.25 {
-            libm::logf(1.0 + y)
+            ln_positive_normal(1.0 + y)
         } else {
             libm::log1pf(y)
         };
@@ -126,7 +154,7 @@ pub fn sample_trimmed_exponential(rate: f32, x_max: f32, u: f32) -> f32 {
     limit(x, 0.0, x_max)
 }
 
-/// The density of [`sample_trimmed_exponential`]: `λ e^{−λx} / (−expm1(−λ x_max))` on
+/// The density of [`sample_trimmed_exponential`]: `λ e^{−λx} / (1 − e^{−λ x_max})` on
 /// `[0, x_max]` (`1/x_max` where `λ x_max < 10⁻³⁰`), 0 outside it and for NaN.
 ///
 /// ```
@@ -147,12 +175,12 @@ pub fn pdf_trimmed_exponential(rate: f32, x_max: f32, x: f32) -> f32 {
     let mass = if rate_x_max < UNIFORM_BELOW {
         x_max
     } else {
-        -libm::expm1f(-rate_x_max) / rate
+        trimmed_mass(rate_x_max) / rate
     };
     libm::expf(-rate * x) / mass
 }
 
-/// The inverse of [`sample_trimmed_exponential`]: `u = expm1(−λx) / expm1(−λ x_max)` for
+/// The inverse of [`sample_trimmed_exponential`]: `u = −expm1(−λx) / (1 − e^{−λ x_max})` for
 /// `x` clamped into `[0, x_max]` (NaN → 0), in `[0, ONE_MINUS_EPSILON]`.
 ///
 /// ```
@@ -169,6 +197,6 @@ pub fn invert_trimmed_exponential(rate: f32, x_max: f32, x: f32) -> f32 {
     if rate_x_max < UNIFORM_BELOW {
         clamp_unit(x / x_max)
     } else {
-        clamp_unit(libm::expm1f(-rate * x) / libm::expm1f(-rate_x_max))
+        clamp_unit(-libm::expm1f(-rate * x) / trimmed_mass(rate_x_max))
     }
 }

@@ -79,6 +79,7 @@ pub mod hemisphere;
 pub mod henyey_greenstein;
 pub mod linear;
 pub mod logistic;
+mod maths;
 pub mod normal;
 mod parameter;
 pub mod phong_lobe;

@@ -1,0 +1,173 @@
+//! `f32` logarithm and exponential kernels for arguments whose range the caller has already
+//! established, so that the special-case tests of a general `logf`/`expf` (zero, negative,
+//! subnormal, infinite and NaN arguments, overflow) are not paid per sample.
+//!
+//! Both use the reduction and the polynomial coefficients of FreeBSD msun's `e_logf.c` and
+//! `e_expf.c` (Sun Microsystems' fdlibm, as the `libm` crate ports them), in the same
+//! operations in the same order, so that on their domains they return the same bits as
+//! `libm::logf` and `libm::expf`; the tests compare them with `libm` bit for bit, and
+//! measure their error against `f64`. Plain `f32` operations only (no `mul_add`, and Rust
+//! never contracts), so the results are the same on every target.
+
+/// `ln 2` split for the logarithm: the high part has trailing zero bits, so `k · LN2_HI` is
+/// exact for the exponents `|k| ≤ 149` that occur (fdlibm's `e_logf.c` constants).
+const LOG_LN2_HI: f32 = f32::from_bits(0x3f31_7180);
+const LOG_LN2_LO: f32 = f32::from_bits(0x3717_f7d1);
+/// fdlibm's minimax coefficients of `(ln(1 + s) − ln(1 − s))/s ≈ 2 + Σ LGₙ s²ⁿ` on
+/// `s ∈ [0, 0.1716]` (error < 2⁻³⁴·²⁴).
+const LG1: f32 = f32::from_bits(0x3f2a_aaaa); // 0xaaaaaa.0p-24
+const LG2: f32 = f32::from_bits(0x3ecc_ce13); // 0xccce13.0p-25
+const LG3: f32 = f32::from_bits(0x3e91_e9ee); // 0x91e9ee.0p-25
+const LG4: f32 = f32::from_bits(0x3e78_9e26); // 0xf89e26.0p-26
+
+/// `ln x` for a positive normal finite `x` (`f32::MIN_POSITIVE ≤ x ≤ f32::MAX`): the same bits
+/// as `libm::logf(x)` there, within 0.84 ulp of the exact logarithm (0.835 ulp measured against
+/// `f64` over every `f32` in `[2⁻²⁵, 2)`, and no more over a 10⁷-point sample of the rest).
+/// Outside that domain the result is finite or ±∞ but meaningless, never a panic.
+///
+/// With `x = 2ᵏ · m`, `m ∈ [√½, √2)` and `f = m − 1` (exact), `s = f/(2 + f)`:
+/// `ln x = k ln 2 + f − f²/2 + s(f²/2 + R(s²))` with `R` fdlibm's degree-4 fit.
+#[inline]
+pub(crate) fn ln_positive_normal(x: f32) -> f32 {
+    // Shift the mantissa so that [√½, √2) shares one exponent, read k off it, and rebuild m.
+    let shifted = x.to_bits().wrapping_add(0x3f80_0000 - 0x3f35_04f3);
+    let k = (shifted >> 23) as i32 - 0x7f;
+    let m = f32::from_bits((shifted & 0x007f_ffff) + 0x3f35_04f3);
+    let f = m - 1.0;
+    let s = f / (2.0 + f);
+    let z = s * s;
+    let w = z * z;
+    let odd = w * (LG2 + w * LG4);
+    let even = z * (LG1 + w * LG3);
+    let r = even + odd;
+    let half_f2 = 0.5 * f * f;
+    let kf = k as f32;
+    s * (half_f2 + r) + kf * LOG_LN2_LO - half_f2 + f + kf * LOG_LN2_HI
+}
+
+/// `ln 2` split for the exponential's reduction (fdlibm's `e_expf.c` constants).
+const EXP_LN2_HI: f32 = f32::from_bits(0x3f31_7200);
+const EXP_LN2_LO: f32 = f32::from_bits(0x35bf_be8e);
+const INV_LN2: f32 = f32::from_bits(0x3fb8_aa3b);
+/// fdlibm's fit of `x (eˣ + 1)/(eˣ − 1) ≈ 2 + P1 x² + P2 x⁴` on `[−0.3457, 0.3457]`.
+const P1: f32 = f32::from_bits(0x3e2a_aa8f); // 0xaaaa8f.0p-26
+const P2: f32 = f32::from_bits(0xbb35_5215); // -0xb55215.0p-32
+
+/// The most negative argument of [`exp_non_positive`], `−87`: `e⁻⁸⁷ ≈ 1.6 · 10⁻³⁸` is still a
+/// normal `f32`.
+pub(crate) const EXP_ARGUMENT_MIN: f32 = -87.0;
+
+/// `eˣ` for `x ∈ [EXP_ARGUMENT_MIN, 0]` (the callers clamp): the same bits as
+/// `libm::expf(x)` there, within 0.92 ulp of the exact exponential (0.910 ulp measured against
+/// `f64` over every `f32` in `[−87, −2⁻¹⁴]`; closer to 0 it is `1 + x`, correctly rounded). A NaN or an `x` outside the range gives a
+/// finite, meaningless value, never a panic.
+///
+/// With `k = round(x / ln 2)` and `r = x − k ln 2 ∈ [−½ ln 2, ½ ln 2]` (as `hi − lo`):
+/// `eʳ = 1 + r + r·c/(2 − c)` with `c = r − r²(P1 + r² P2)`, then `eˣ = 2ᵏ eʳ`.
+#[inline]
+pub(crate) fn exp_non_positive(x: f32) -> f32 {
+    let magnitude = x.to_bits() & 0x7fff_ffff;
+    let (hi, lo, k) = if magnitude > 0x3eb1_7218 {
+        // |x| > ½ ln 2: k = −1 up to 1.5 ln 2, else x/ln 2 − ½ truncated (fdlibm's choice).
+        let k = if magnitude > 0x3f85_1592 {
+            (INV_LN2 * x - 0.5) as i32
+        } else {
+            -1
+        };
+        let kf = k as f32;
+        (x - kf * EXP_LN2_HI, kf * EXP_LN2_LO, k)
+    } else if magnitude > 0x3900_0000 {
+        (x, 0.0, 0)
+    } else {
+        // |x| ≤ 2⁻¹⁴: 1 + x is correctly rounded.
+        return 1.0 + x;
+    };
+    let r = hi - lo;
+    let rr = r * r;
+    let c = r - rr * (P1 + rr * P2);
+    let y = 1.0 + (r * c / (2.0 - c) - lo + hi);
+    // 2ᵏ for k ∈ [−126, 0] is a normal f32, and y · 2ᵏ rounds once, as scalbnf does there.
+    let k = k.clamp(-126, 0);
+    y * f32::from_bits(((0x7f + k) as u32) << 23)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Error of `approx` in units in the last place of `f32` at the exact `f64` value
+    /// (the spacing of the binade holding it, `2⁻¹⁴⁹` below the normal range).
+    fn ulps(approx: f32, exact: f64) -> f64 {
+        let exponent = ((exact.abs().to_bits() >> 52) & 0x7ff) as i32 - 1023;
+        let ulp = libm::exp2((exponent.max(-126) - 23) as f64);
+        (approx as f64 - exact).abs() / ulp
+    }
+
+    /// Every `STEP`-th bit pattern (7 in release builds, 211 in debug ones; with `STEP = 1`,
+    /// every `f32` of the ranges, the bounds asserted below were measured: 0.835 ulp for
+    /// `ln`, 0.910 ulp for `exp`).
+    const STEP: u32 = if cfg!(debug_assertions) { 211 } else { 7 };
+
+    /// Bit patterns: every f32 in `[lo, hi)` with step `step`.
+    fn patterns(lo: f32, hi: f32, step: u32) -> impl Iterator<Item = f32> {
+        (lo.to_bits()..hi.to_bits())
+            .step_by(step as usize)
+            .map(f32::from_bits)
+    }
+
+    #[test]
+    fn ln_equals_libm_and_is_within_an_ulp() {
+        let mut worst = 0.0f64;
+        let mut check = |x: f32| {
+            let ours = ln_positive_normal(x);
+            assert_eq!(ours.to_bits(), libm::logf(x).to_bits(), "ln({x:e})");
+            worst = worst.max(ulps(ours, libm::log(x as f64)));
+        };
+        // Every STEP-th f32 in [2⁻²⁵, 2): the range 1 − u takes in the exponential warps.
+        for x in patterns(2.980_232_2e-8, 2.0, STEP) {
+            check(x);
+        }
+        // A 10⁷-point sample of every other positive normal f32, and the ends.
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..10_000_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let bits = f32::MIN_POSITIVE.to_bits()
+                + (state % (f32::MAX.to_bits() - f32::MIN_POSITIVE.to_bits() + 1) as u64) as u32;
+            check(f32::from_bits(bits));
+        }
+        check(f32::MIN_POSITIVE);
+        check(f32::MAX);
+        assert!(worst < 0.84, "ln: {worst} ulp");
+    }
+
+    #[test]
+    fn exp_equals_libm_and_is_within_an_ulp() {
+        let mut worst = 0.0f64;
+        let mut check = |x: f32| {
+            let ours = exp_non_positive(x);
+            assert_eq!(ours.to_bits(), libm::expf(x).to_bits(), "exp({x:e})");
+            worst = worst.max(ulps(ours, libm::exp(x as f64)));
+        };
+        // Every STEP-th f32 in [−87, −2⁻¹⁴) (below 2⁻¹⁴ both return 1 + x: a 10⁶-point sample).
+        for x in patterns(6.103_515_6e-5, 87.0, STEP) {
+            check(-x);
+        }
+        for x in patterns(0.0, 6.103_515_6e-5, 1031) {
+            check(-x);
+        }
+        check(EXP_ARGUMENT_MIN);
+        check(0.0);
+        assert!(worst < 0.92, "exp: {worst} ulp");
+    }
+
+    #[test]
+    fn outside_their_domains_the_kernels_do_not_panic() {
+        for x in [f32::NAN, f32::INFINITY, -1.0, 0.0, 1.0e-40, -f32::MAX] {
+            let _ = ln_positive_normal(x);
+            let _ = exp_non_positive(x);
+        }
+        let _ = exp_non_positive(1.0e3);
+    }
+}
