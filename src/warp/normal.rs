@@ -1,12 +1,15 @@
 //! The normal (Gaussian) density `p(x) = e^{−(x−μ)²/2σ²} / (σ√(2π))` by its inverse CDF
-//! `x = μ + σ√2 · erf⁻¹(2u − 1)`, so that the map is monotone, takes stratified and QMC
+//! `x = μ + σ Φ⁻¹(u)` (`= μ + σ√2 · erf⁻¹(2u − 1)`), so that the map is monotone, takes stratified and QMC
 //! points, and inverts (`u = ½ erfc(−(x − μ)/(σ√2))`); Box–Muller does neither.
 //!
-//! `erf⁻¹` is M. Giles' single-precision approximation ("Approximating the erfinv
-//! function", GPU Computing Gems Jade, 2011): with `w = −ln(1 − y²)`, a degree-8 polynomial
-//! in `w − 2.5` for `w < 5` and one in `√w − 3` beyond (coefficients from the paper). Here
-//! `1 − y² = 4u(1 − u)` is formed from `u` directly, so the tails do not cancel. PBRT-v4's
-//! `SampleNormal` uses the same inverse-CDF formula with another polynomial fit of `erf⁻¹`.
+//! `Φ⁻¹` is Wichura's `PPND7` (Algorithm AS 241, 1988), evaluated in `f32`: a rational
+//! function of `(u − ½)²` for `u ∈ [0.075, 0.925]`, which takes no logarithm, and one of
+//! `√(−ln min(u, 1 − u))` in the tails (see `standard_normal_quantile` in the source for the
+//! form that keeps it monotone). Over every `u` of the `2⁻²⁴` grid the sample is monotone,
+//! exactly odd about `u = ½`, and `|Φ(z) − u| ≤ 5.1 · 10⁻⁶ · min(u, 1 − u)` (measured
+//! 5.0 · 10⁻⁶, in the far tail, where one ulp of `z` is already `2.4 · 10⁻⁶` of the tail
+//! mass). PBRT-v4's `SampleNormal` uses the same inverse-CDF map through a polynomial fit of
+//! `erf⁻¹`.
 //!
 //! Parameters: `μ` NaN → 0 and `±∞` → `±f32::MAX`; `σ` clamped into
 //! `[SCALE_MIN, SCALE_MAX]` = `[10⁻³⁰, 10³⁰]` (NaN, zero, negatives → `10⁻³⁰`). `u` is
@@ -16,41 +19,52 @@
 
 use core::f32::consts::SQRT_2;
 
+use super::maths::ln_positive_normal;
 use super::parameter::{sanitized_scale, unit_away_from_zero};
 use crate::fixed::clamp_unit;
 
 /// `1/√(2π)`.
 const INV_SQRT_TAU: f32 = 0.398_942_3;
 
-/// `erf⁻¹(y)` for `y = 2u − 1`, given `u` (Giles 2011, single precision); `u ∈ (0, 1)`.
+/// `|u − ½|` up to which [`standard_normal_quantile`] takes its central fit (Wichura's
+/// split): `u ∈ [0.075, 0.925]`, 85 % of the unit interval, without a logarithm.
+const CENTRAL_HALF_WIDTH: f32 = 0.425;
+
+/// `Φ⁻¹(u)` for `u ∈ [2⁻²⁴, 1 − 2⁻²⁴]`: Wichura's single-precision `PPND7` (Algorithm AS 241,
+/// Applied Statistics 37, 1988; its fit is good to 1.2 · 10⁻⁷ relative), evaluated in `f32`.
+/// With `q = u − ½`: for `|q| ≤ 0.425`, `z = q · A(r)/B(r)` with `r = 0.180625 − q²`; beyond,
+/// with `t = min(u, 1 − u)` (exact, so the tails keep their digits), `z = ±C(s)/D(s)` with
+/// `s = √(−ln t) − 1.6`. `A`, `B`, `C` are cubics and `D` a quadratic (the paper's
+/// coefficients); its third branch, for `√(−ln t) > 5`, lies below `u = 2⁻²⁴` and is never
+/// taken.
+///
+/// Each ratio is evaluated as its value at the branch's reference point plus a correction,
+/// `A/B = a₀ + r·N(r)/B(r)` with `N = (A − a₀B)/r` (and `C/D = c₀ + s·M(s)/D(s)` alike), the
+/// same rational function with coefficients `aᵢ − a₀bᵢ` computed in `f64`: the rounding
+/// noise is then that of the correction, below the change of one step of the `2⁻²⁴` grid, so
+/// `z` is monotone on the grid (the plain `A/B` steps back by an ulp at 1 320 grid points).
+/// The value depends on `u` only through `|q|` and `t`, so `z(1 − u) = −z(u)` exactly where
+/// `1 − u` is exact (every `u` on the grid). `tests/warp_normal_quantile.rs` checks the grid
+/// exhaustively.
 #[inline]
-fn erf_inv_of_unit(u: f32) -> f32 {
-    let y = 2.0 * u - 1.0;
-    let w = -libm::logf(4.0 * u * (1.0 - u));
-    let p = if w < 5.0 {
-        let w = w - 2.5;
-        let mut p = 2.810_226_4e-8;
-        p = 3.432_739_4e-7 + p * w;
-        p = -3.523_387_7e-6 + p * w;
-        p = -4.391_506_5e-6 + p * w;
-        p = 2.185_808_7e-4 + p * w;
-        p = -1.253_725e-3 + p * w;
-        p = -4.177_681_6e-3 + p * w;
-        p = 2.466_407_3e-1 + p * w;
-        1.501_409_4 + p * w
+#[allow(clippy::excessive_precision)] // the paper's digits, and the corrections' in f64
+fn standard_normal_quantile(u: f32) -> f32 {
+    let q = u - 0.5;
+    let magnitude = q.abs();
+    let z = if magnitude <= CENTRAL_HALF_WIDTH {
+        let r = 0.180_625 - magnitude * magnitude;
+        let n = (-168.463_820_185_547_12 * r - 107.471_845_752_173_89) * r - 10.179_042_062_815_064;
+        let b = ((67.187_563_600 * r + 78.757_757_664) * r + 17.895_169_469) * r + 1.0;
+        magnitude * (3.387_132_717_9 + r * n / b)
     } else {
-        let w = libm::sqrtf(w) - 3.0;
-        let mut p = -2.002_142_6e-4;
-        p = 1.009_505_6e-4 + p * w;
-        p = 1.349_343_2e-3 + p * w;
-        p = -3.673_428_4e-3 + p * w;
-        p = 5.739_507_7e-3 + p * w;
-        p = -7.622_461_3e-3 + p * w;
-        p = 9.438_870_5e-3 + p * w;
-        p = 1.001_674 + p * w;
-        2.832_976_8 + p * w
+        // t ∈ [2⁻²⁴, 0.075]: a positive normal f32.
+        let t = u.min(1.0 - u);
+        let s = libm::sqrtf(-ln_positive_normal(t)) - 1.6;
+        let m = (0.170_238_211_03 * s + 1.135_615_193_631_963) * s + 1.707_739_778_339_371_3;
+        let d = (0.120_211_329_75 * s + 0.737_001_642_50) * s + 1.0;
+        1.423_437_277_7 + s * m / d
     };
-    p * y
+    z.copysign(q)
 }
 
 /// `μ` as the normal functions use it.
@@ -64,7 +78,7 @@ fn sanitized_mean(mean: f32) -> f32 {
 }
 
 /// A point with the normal density of mean `μ` and standard deviation `σ`:
-/// `x = μ + σ√2 · erf⁻¹(2u − 1)`.
+/// `x = μ + σ Φ⁻¹(u)`.
 ///
 /// ```
 /// use vzorek::warp::{invert_normal, pdf_normal, sample_normal};
@@ -76,7 +90,7 @@ fn sanitized_mean(mean: f32) -> f32 {
 /// ```
 #[inline]
 pub fn sample_normal(mean: f32, sigma: f32, u: f32) -> f32 {
-    let z = SQRT_2 * erf_inv_of_unit(unit_away_from_zero(u));
+    let z = standard_normal_quantile(unit_away_from_zero(u));
     let mean = sanitized_mean(mean);
     let offset = sanitized_scale(sigma) * z;
     let x = (mean + offset).clamp(-f32::MAX, f32::MAX);
