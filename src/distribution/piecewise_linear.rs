@@ -14,18 +14,30 @@ use super::validate::{
     check_bin_support, check_bins, check_table, table_value, validate_vertices, words_for,
 };
 use crate::Error;
-use crate::fixed::{INV_2_POW_32, ONE_FIXED, ONE_MINUS_EPSILON, clamp_unit, from_f32};
+use crate::fixed::{INV_2_POW_32, ONE_FIXED, ONE_MINUS_EPSILON, clamp_unit};
+
+/// [`crate::fixed::from_f32`]`(u)`, the 0.32 fraction `⌊clamp_unit(u) · 2³²⌋`, in fewer instructions: `max`
+/// and `min` with constants (NaN → 0; −0 gives −0, whose product converts to 0 as well) and
+/// the conversion through `i64` (the product is below 2³², so the value is the same).
+#[inline]
+#[allow(clippy::manual_clamp)] // `f32::clamp` would pass NaN through
+pub(crate) fn fraction_bits(u: f32) -> u32 {
+    (u.max(0.0).min(ONE_MINUS_EPSILON) * 4_294_967_296.0) as i64 as u32
+}
 
 /// The bin of `x ∈ [0, 1)` among `n` equal bins: `min(⌊x · n⌋, n − 1)`.
 #[inline]
 pub(crate) fn bin_of(x: f32, n: usize) -> usize {
-    ((x as f64 * n as f64) as usize).min(n.saturating_sub(1))
+    // Through i64 rather than usize (the same values for n < 2⁶³, with NaN and negatives
+    // → 0 by the `max`): x86_64 converts signed integers in one instruction each way.
+    let k = (x as f64 * n as i64 as f64) as i64;
+    (k.max(0) as usize).min(n.saturating_sub(1))
 }
 
 /// `x·n − i` of a point in bin `i`, in `[0, 1]`.
 #[inline]
 pub(crate) fn offset_in_bin(x: f32, index: usize, n: usize) -> f64 {
-    (x as f64 * n as f64 - index as f64).clamp(0.0, 1.0)
+    (x as f64 * n as i64 as f64 - index as i64 as f64).clamp(0.0, 1.0)
 }
 
 /// A 0.32 fraction as the midpoint of its code point, `(r + ½) · 2⁻³² ∈ (0, 1)`: never 0,
@@ -71,17 +83,20 @@ pub(crate) fn linear_density(a: f64, b: f64, t: f64) -> f64 {
 }
 
 /// `(index + t) / n` as the `f32` nearest it whose [`bin_of`] is still `index`.
+#[inline]
 pub(crate) fn position_in_bin(index: usize, t: f64, n: usize) -> f32 {
-    let mut x = (((index as f64 + t) / n as f64) as f32).min(ONE_MINUS_EPSILON);
-    if bin_of(x, n) > index && x > 0.0 {
+    let mut x = (((index as i64 as f64 + t) / n as i64 as f64) as f32).min(ONE_MINUS_EPSILON);
+    let bin = bin_of(x, n);
+    if bin > index && x > 0.0 {
         x = f32::from_bits(x.to_bits() - 1);
-    } else if bin_of(x, n) < index {
+    } else if bin < index {
         x = f32::from_bits(x.to_bits() + 1).min(ONE_MINUS_EPSILON);
     }
     x
 }
 
 /// The next `f32` above `x ∈ [0, 1)`, kept in bin `index` of `n` (else `x`).
+#[inline]
 pub(crate) fn step_up_in_bin(x: f32, index: usize, n: usize) -> f32 {
     let up = if x == 0.0 {
         f32::from_bits(1)
@@ -334,7 +349,7 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear1D<S> {
     /// [`clamp_unit`](crate::fixed::clamp_unit)): `sample_bits(from_f32(u))`, `(x, pdf(x))`.
     #[inline]
     pub fn sample(&self, u: f32) -> (f32, f32) {
-        self.sample_bits(from_f32(u))
+        self.sample_bits(fraction_bits(u))
     }
 
     /// Samples `x ∈ [0, 1)` from the 0.32 fraction `u`: the interval `k` by the CDF, then

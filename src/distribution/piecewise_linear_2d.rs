@@ -2,11 +2,13 @@
 //! `Marginal2D` without its extra parameters (W. Jakob, `core/distr_2d.h`), on the crate's
 //! fixed-point tables and caller storage.
 
+use core::hint::select_unpredictable;
+
 use glam::{UVec2, Vec2};
 
 use super::piecewise_linear::{
-    bin_of, code_point_midpoint, linear_cdf, linear_density, linear_position, offset_in_bin,
-    position_in_bin, step_up_in_bin,
+    bin_of, code_point_midpoint, fraction_bits, linear_cdf, linear_density, linear_position,
+    offset_in_bin, position_in_bin, step_up_in_bin,
 };
 use super::storage::{CdfStorage, CdfStorageMut};
 use super::table::{self, Header, table_len};
@@ -15,7 +17,7 @@ use super::validate::{
     validate_f32, words_for,
 };
 use crate::Error;
-use crate::fixed::{INV_2_POW_32, ONE_FIXED, clamp_unit_vec2, from_f32};
+use crate::fixed::{INV_2_POW_32, ONE_FIXED, clamp_unit_vec2};
 
 /// Words of storage a [`PiecewiseLinear2D`] over a `columns × rows` grid of vertex values
 /// needs: the values, one running row integral per value (relative to the largest row
@@ -350,44 +352,63 @@ fn bad_table(words: &[u32], index: usize, reason: &'static str) -> Error {
     }
 }
 
-/// A row of the grid interpolated at `t_y` between vertex rows `j` and `j + 1`.
+/// A row of the grid interpolated at `t_y` between vertex rows `j` and `j + 1`: the two rows'
+/// values and running integrals as slices of `columns` words each, cut once.
 struct InterpolatedRow<'a> {
-    words: &'a [u32],
-    columns: usize,
-    rows: usize,
+    values: (&'a [u32], &'a [u32]),
+    running: (&'a [u32], &'a [u32]),
     j: usize,
     t: f64,
 }
 
-impl InterpolatedRow<'_> {
-    fn lerp(&self, offset: usize, i: usize) -> f64 {
-        let at = |row: usize| f32::from_bits(self.words[offset + row * self.columns + i]) as f64;
-        (1.0 - self.t) * at(self.j) + self.t * at(self.j + 1)
-    }
+/// Rows `j` and `j + 1` of a row-major block of `columns`-word rows.
+#[inline]
+fn two_rows(words: &[u32], j: usize, columns: usize) -> (&[u32], &[u32]) {
+    let (first, rest) = words[j * columns..].split_at(columns);
+    (first, &rest[..columns])
+}
 
+/// `(1 − t)·rows.0[i] + t·rows.1[i]` of two rows of `f32` bits, in `f64`.
+#[inline]
+fn lerp_rows(rows: (&[u32], &[u32]), t: f64, i: usize) -> f64 {
+    let (a, b) = (
+        f32::from_bits(rows.0[i]) as f64,
+        f32::from_bits(rows.1[i]) as f64,
+    );
+    (1.0 - t) * a + t * b
+}
+
+impl InterpolatedRow<'_> {
     /// The interpolated vertex value at column `i`.
+    #[inline]
     fn value(&self, i: usize) -> f64 {
-        self.lerp(0, i)
+        lerp_rows(self.values, self.t, i)
     }
 
     /// The interpolated running integral at column `i` (`C(0) = 0`).
+    #[inline]
     fn running(&self, i: usize) -> f64 {
-        self.lerp(self.columns * self.rows, i)
+        lerp_rows(self.running, self.t, i)
     }
 
     /// The column cell `i` with `C(i) ≤ target < C(i + 1)` (the first one whose end passes
     /// `target`, so never a cell of zero width), by binary search.
+    ///
+    /// As the largest `i ≤ cells − 1` with `C(i) ≤ target`, which is the same cell: the
+    /// interpolated `C` is non-decreasing in `i` (each product and the sum round
+    /// monotonically), `C(0) = 0 ≤ target`, and `target < C(cells)` unless every `C` is 0
+    /// (then both are the last cell). Branch-free: halving steps whose probe is a conditional
+    /// move.
+    #[inline]
     fn find(&self, target: f64) -> usize {
-        let (mut lo, mut hi) = (0usize, self.columns - 2);
-        while lo < hi {
-            let mid = (lo + hi) / 2;
-            if self.running(mid + 1) > target {
-                hi = mid;
-            } else {
-                lo = mid + 1;
-            }
+        let (mut base, mut len) = (0usize, self.running.0.len() - 1);
+        while len > 1 {
+            let half = len / 2;
+            let probe = base + half;
+            base = select_unpredictable(self.running(probe) <= target, probe, base);
+            len -= half;
         }
-        lo
+        base
     }
 }
 
@@ -423,11 +444,13 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2D<S> {
         f32::from_bits(self.storage.words()[index]) as f64
     }
 
+    #[inline]
     fn row_at(&self, j: usize, t: f64) -> InterpolatedRow<'_> {
+        let columns = self.columns;
+        let (values, running) = self.storage.words().split_at(columns * self.rows);
         InterpolatedRow {
-            words: self.storage.words(),
-            columns: self.columns,
-            rows: self.rows,
+            values: two_rows(values, j, columns),
+            running: two_rows(running, j, columns),
             j,
             t,
         }
@@ -436,12 +459,26 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2D<S> {
     /// The marginal density of `y` in row interval `j` at offset `t`.
     fn marginal_pdf(&self, j: usize, t: f64) -> f64 {
         let (start, end) = table::bin_range(self.marginal_words(), self.rows - 1, j);
+        self.marginal_density(
+            start,
+            end,
+            self.row_integral(j),
+            self.row_integral(j + 1),
+            t,
+        )
+    }
+
+    /// [`marginal_pdf`](Self::marginal_pdf) from the row interval's code points `[start, end)`
+    /// and its row integrals `M(j)`, `M(j + 1)`.
+    #[inline]
+    fn marginal_density(&self, start: u64, end: u64, m0: f64, m1: f64, t: f64) -> f64 {
         if end <= start {
             return 0.0;
         }
-        let pmf = (end - start) as f64 * INV_2_POW_32;
-        let density = linear_density(self.row_integral(j), self.row_integral(j + 1), t);
-        pmf * (self.rows - 1) as f64 * density
+        // end − start ≤ 2³²: through i64, the same value in one conversion.
+        let pmf = (end - start) as i64 as f64 * INV_2_POW_32;
+        let density = linear_density(m0, m1, t);
+        pmf * (self.rows - 1) as i64 as f64 * density
     }
 
     /// Samples a point in `[0, 1)²` from `u ∈ [0, 1)²` (each coordinate clamped by
@@ -449,13 +486,14 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2D<S> {
     /// from `u.y` and `x` from `u.x`; returns `(p, pdf(p))`.
     #[inline]
     pub fn sample(&self, u: Vec2) -> (Vec2, f32) {
-        self.sample_bits(UVec2::new(from_f32(u.x), from_f32(u.y)))
+        self.sample_bits(UVec2::new(fraction_bits(u.x), fraction_bits(u.y)))
     }
 
     /// Samples a point in `[0, 1)²` from the 0.32 fractions `u`: `y` by the marginal (its row
     /// interval by the fixed-point CDF, then the linear warp), `x` by the conditional at that
     /// `y` (its cell by the interpolated running integrals, then the linear warp); returns
     /// `(p, pdf(p))`, the pdf positive.
+    #[inline]
     pub fn sample_bits(&self, u: UVec2) -> (Vec2, f32) {
         let cells_x = self.columns - 1;
         let at = self.locate(u);
@@ -467,7 +505,7 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2D<S> {
         let marginal = at.marginal;
         let conditional = |x: f32| {
             let density = linear_density(a, b, offset_in_bin(x, i, cells_x));
-            (marginal * (end - start) / total * cells_x as f64 * density) as f32
+            (marginal * (end - start) / total * cells_x as i64 as f64 * density) as f32
         };
         let mut pdf = conditional(x);
         if pdf <= 0.0 {
@@ -516,22 +554,29 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2D<S> {
 
     /// The first steps of [`sample_bits`](Self::sample_bits): `y` and its marginal density,
     /// the interpolated row there, and the column cell of `u.x` in it.
+    #[inline]
     fn locate(&self, u: UVec2) -> Located<'_> {
-        let (cells_x, cells_y) = (self.columns - 1, self.rows - 1);
+        let cells_y = self.rows - 1;
         let found = table::find_with(self.marginal_words(), cells_y, self.header, u.y);
         let j = found.index;
         let reused_y = found.reused_bits(u.y);
         let r = code_point_midpoint(reused_y);
-        let t = linear_position(self.row_integral(j), self.row_integral(j + 1), r);
+        let (m0, m1) = (self.row_integral(j), self.row_integral(j + 1));
+        let t = linear_position(m0, m1, r);
         let mut y = position_in_bin(j, t, cells_y);
-        let mut marginal = self.marginal_pdf(j, offset_in_bin(y, j, cells_y));
+        // The found interval's [start, end) are the ones `marginal_pdf` would look up.
+        let (start, end) = (found.start, found.end);
+        let mut t_y = offset_in_bin(y, j, cells_y);
+        let mut marginal = self.marginal_density(start, end, m0, m1, t_y);
         if marginal <= 0.0 {
             y = step_up_in_bin(y, j, cells_y);
-            marginal = self.marginal_pdf(j, offset_in_bin(y, j, cells_y));
+            t_y = offset_in_bin(y, j, cells_y);
+            marginal = self.marginal_density(start, end, m0, m1, t_y);
         }
         // The conditional at the y returned, so that the pdf describes the point.
-        let row = self.row_at(j, offset_in_bin(y, j, cells_y));
-        let total = row.running(cells_x);
+        let row = self.row_at(j, t_y);
+        // row.running(cells_x): the running integrals' last words are M(j), M(j + 1).
+        let total = (1.0 - t_y) * m0 + t_y * m1;
         let target = code_point_midpoint(u.x) * total;
         let column = row.find(target);
         let (start, end) = (row.running(column), row.running(column + 1));
@@ -582,7 +627,7 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2D<S> {
         }
         let t_x = offset_in_bin(p.x, i, cells_x);
         let density = linear_density(row.value(i), row.value(i + 1), t_x);
-        (marginal * width / total * cells_x as f64 * density) as f32
+        (marginal * width / total * cells_x as i64 as f64 * density) as f32
     }
 
     /// The `u` with `sample(u) ≈ p` (`p` clamped into `[0, 1)²`): the marginal's CDF at `y`
