@@ -691,6 +691,37 @@ fn count_instructions(case: &str) {
         }
         names.push(full);
     }
+    // The rand_distr groups, RNG draws included on both sides (each draws from SmallRng).
+    let normal = Normal::new(0.5f32, 2.0).unwrap();
+    let exp = Exp::new(2.0f32).unwrap();
+    let rng_cases: [(&str, &dyn Fn(&mut SmallRng) -> f32); 5] = [
+        ("warp_family/with_rng/SmallRng f32 only", &|rng| {
+            rng.random::<f32>()
+        }),
+        ("warp_family/normal_with_rng/vzorek sample_normal", &|rng| {
+            sample_normal(0.5, 2.0, rng.random::<f32>())
+        }),
+        ("warp_family/normal_with_rng/rand_distr Normal", &|rng| {
+            normal.sample(rng)
+        }),
+        (
+            "warp_family/exponential_with_rng/vzorek sample_exponential",
+            &|rng| sample_exponential(2.0, rng.random::<f32>()),
+        ),
+        ("warp_family/exponential_with_rng/rand_distr Exp", &|rng| {
+            exp.sample(rng)
+        }),
+    ];
+    for (name, draw) in rng_cases {
+        if name == case {
+            found = true;
+            let mut rng = SmallRng::seed_from_u64(7);
+            for _ in 0..COUNT_POINTS {
+                black_box(draw(&mut rng));
+            }
+        }
+        names.push(name.to_string());
+    }
     if !found {
         println!("{}", names.join("\n"));
     }

@@ -85,11 +85,15 @@ pub(crate) fn linear_density(a: f64, b: f64, t: f64) -> f64 {
 /// `(index + t) / n` as the `f32` nearest it whose [`bin_of`] is still `index`.
 #[inline]
 pub(crate) fn position_in_bin(index: usize, t: f64, n: usize) -> f32 {
-    let mut x = (((index as i64 as f64 + t) / n as i64 as f64) as f32).min(ONE_MINUS_EPSILON);
-    let bin = bin_of(x, n);
-    if bin > index && x > 0.0 {
+    let n_f64 = n as i64 as f64;
+    let mut x = (((index as i64 as f64 + t) / n_f64) as f32).min(ONE_MINUS_EPSILON);
+    // bin_of(x, n) compared with index without the conversion back: x is a number in
+    // [0, ONE_MINUS_EPSILON] (`min` drops a NaN), so x·n ∈ [0, n) and
+    // ⌊x·n⌋ > index ⟺ x·n ≥ index + 1, ⌊x·n⌋ < index ⟺ x·n < index.
+    let scaled = x as f64 * n_f64;
+    if scaled >= (index + 1) as i64 as f64 && x > 0.0 {
         x = f32::from_bits(x.to_bits() - 1);
-    } else if bin < index {
+    } else if scaled < index as i64 as f64 {
         x = f32::from_bits(x.to_bits() + 1).min(ONE_MINUS_EPSILON);
     }
     x

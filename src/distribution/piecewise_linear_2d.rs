@@ -561,7 +561,10 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2D<S> {
         let j = found.index;
         let reused_y = found.reused_bits(u.y);
         let r = code_point_midpoint(reused_y);
-        let (m0, m1) = (self.row_integral(j), self.row_integral(j + 1));
+        // Rows j and j + 1, cut once; M(j), M(j + 1) are their running integrals' last words.
+        let mut row = self.row_at(j, 0.0);
+        let last = |words: &[u32]| f32::from_bits(words.last().copied().unwrap_or(0)) as f64;
+        let (m0, m1) = (last(row.running.0), last(row.running.1));
         let t = linear_position(m0, m1, r);
         let mut y = position_in_bin(j, t, cells_y);
         // The found interval's [start, end) are the ones `marginal_pdf` would look up.
@@ -574,7 +577,7 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2D<S> {
             marginal = self.marginal_density(start, end, m0, m1, t_y);
         }
         // The conditional at the y returned, so that the pdf describes the point.
-        let row = self.row_at(j, t_y);
+        row.t = t_y;
         // row.running(cells_x): the running integrals' last words are M(j), M(j + 1).
         let total = (1.0 - t_y) * m0 + t_y * m1;
         let target = code_point_midpoint(u.x) * total;
