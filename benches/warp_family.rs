@@ -373,6 +373,9 @@ fn unit_square_points() -> Vec<Vec2> {
         .collect()
 }
 
+/// A case of the rand_distr groups: a name and a draw from the generator.
+type RngCase<'a> = (&'a str, &'a dyn Fn(&mut SmallRng) -> f32);
+
 /// A case: a name and a map from one input to one output.
 type Case<'a, P, T> = (&'a str, &'a dyn Fn(P) -> T);
 
@@ -694,7 +697,7 @@ fn count_instructions(case: &str) {
     // The rand_distr groups, RNG draws included on both sides (each draws from SmallRng).
     let normal = Normal::new(0.5f32, 2.0).unwrap();
     let exp = Exp::new(2.0f32).unwrap();
-    let rng_cases: [(&str, &dyn Fn(&mut SmallRng) -> f32); 5] = [
+    let rng_cases: [RngCase<'_>; 5] = [
         ("warp_family/with_rng/SmallRng f32 only", &|rng| {
             rng.random::<f32>()
         }),
