@@ -12,12 +12,15 @@ which is that scene written out. Mitsuba renders with its `independent` and `lds
 prints one Markdown table row per renderer and sampler. The machine is shared, so the
 renders are interleaved: every round renders every row once, in the same order, and the
 table gives each row's median render time over the rounds (Mitsuba: `mi.render` only; vzorek:
-the render time it prints, without scene loading). The reference is vzorek's own high-spp
+the render time it prints, without scene loading or image writing), and the CPU seconds of
+the same span (Mitsuba: getrusage around `mi.render`; vzorek: the render CPU time it prints,
+read from /proc/self/stat around the sampling), so both sides are render time only. The reference is vzorek's own high-spp
 render (independent sampler, a seed used nowhere else) and, for a cross-check, Mitsuba's at
 --mitsuba-reference-spp; each RMSE is over every pixel and channel of the linear images.
 """
 
 import argparse
+import re
 import resource
 import subprocess
 import time
@@ -61,6 +64,11 @@ def ours_render(spp, sampler, seed, out):
     cpu = cpu_seconds(resource.RUSAGE_CHILDREN) - cpu_start
     line = result.stdout.strip().splitlines()[-1]
     seconds = float(line.split(" s,")[0].split(",")[-1])
+    # The binary measures the CPU time of the sampling itself (Linux: /proc/self/stat), like
+    # mi.render's; elsewhere the whole process's (loading and writing included) stands in.
+    render_cpu = re.search(r"render CPU ([0-9.]+) s", line)
+    if render_cpu:
+        cpu = float(render_cpu.group(1))
     import mitsuba as mi  # its bitmap reader handles EXR without another dependency
 
     image = np.array(mi.Bitmap(str(out)))[:, :, :3].astype(np.float64)
@@ -111,9 +119,10 @@ def main():
     median = {row: float(np.median(t)) for row, t in times.items()}
     cpu = {row: float(np.median(t)) for row, t in cpus.items()}
     print(f"{args.rounds} interleaved rounds. Wall: median render time (Mitsuba: mi.render; vzorek: "
-          "its printed render time). CPU: median user + system seconds of the render (Mitsuba: "
-          "mi.render; vzorek: the whole process, so it includes loading and writing), the ratio "
-          "that a loaded machine disturbs least.")
+          "its printed render time; neither includes scene loading or image writing). CPU: median "
+          "user + system seconds of the render alone, every thread (Mitsuba: getrusage around "
+          "mi.render; vzorek: its printed render CPU time, /proc/self/stat around the sampling), "
+          "the ratio that a loaded machine disturbs least.")
     print("| renderer | sampler | spp | wall s (rounds) | M paths/s | CPU s | × Mitsuba independent (wall / CPU) | × Mitsuba ldsampler (wall / CPU) | × vzorek independent (wall / CPU) | RMSE vs vzorek ref | RMSE vs Mitsuba ref |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     ours = ("vzorek pathtracer", "independent")

@@ -218,8 +218,12 @@ fn run(cli: Cli) -> Result<(), String> {
         pathtracer::image_io::write_image(path, &outcome.image)?;
     }
     let mean = outcome.image.mean();
+    let cpu = outcome
+        .cpu_seconds
+        .map(|c| format!(", render CPU {c:.2} s"))
+        .unwrap_or_default();
     println!(
-        "{}×{}, {} spp, sampler {}, {:.2} s, {:.2} M paths/s, mean RGB ({:.4}, {:.4}, {:.4}) → {}",
+        "{}×{}, {} spp, sampler {}, {:.2} s, {:.2} M paths/s, mean RGB ({:.4}, {:.4}, {:.4}){cpu} → {}",
         outcome.image.width,
         outcome.image.height,
         outcome.spp,

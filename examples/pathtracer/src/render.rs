@@ -92,6 +92,9 @@ pub struct RenderOutcome {
     pub spp: u32,
     /// Wall-clock seconds of the sampling.
     pub seconds: f64,
+    /// CPU seconds (user + system, all threads) of the sampling alone, without scene loading
+    /// or image writing; `None` where `/proc/self/stat` is not available (not Linux).
+    pub cpu_seconds: Option<f64>,
     /// Samples whose estimate was NaN or infinite, left out of their pixel's mean.
     pub dropped: u64,
 }
@@ -199,6 +202,7 @@ fn render_with<S: Sampler + Clone + Sync>(
     let spp = options.spp.max(1);
     let pixels = width as u64 * height as u64;
     let bar = progress_bar(options, pixels * spp as u64);
+    let cpu_start = process_cpu_seconds();
     let start = Instant::now();
     let mut done = 0u32;
     while done < spp {
@@ -229,6 +233,9 @@ fn render_with<S: Sampler + Clone + Sync>(
         }
     }
     let seconds = start.elapsed().as_secs_f64();
+    let cpu_seconds = process_cpu_seconds()
+        .zip(cpu_start)
+        .map(|(end, start)| end - start);
     bar.finish_and_clear();
     let mut image = RgbImage {
         width,
@@ -254,8 +261,23 @@ fn render_with<S: Sampler + Clone + Sync>(
         image,
         spp: done,
         seconds,
+        cpu_seconds,
         dropped,
     }
+}
+
+/// The process's CPU time so far (user + system, every thread), from fields 14 and 15 of
+/// `/proc/self/stat` (see `proc(5)`), in clock ticks of `USER_HZ` = 100 per second (the value
+/// Linux exposes to user space on every architecture it supports), so to 10 ms. `None`
+/// where the file is missing or unreadable.
+fn process_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // The command name (field 2) is in parentheses and may contain spaces: count from after it.
+    let rest = &stat[stat.rfind(')')? + 1..];
+    let mut fields = rest.split_whitespace().skip(11); // fields 3..=13
+    let user: f64 = fields.next()?.parse().ok()?;
+    let system: f64 = fields.next()?.parse().ok()?;
+    Some((user + system) / 100.0)
 }
 
 fn render_tile<S: Sampler>(
