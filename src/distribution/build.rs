@@ -131,7 +131,7 @@ fn add_lanes(lanes: &mut [f64; LANES], least: &mut [f64; LANES], values: &[f64])
 }
 
 /// `((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))`.
-fn finish_lanes(s: &[f64; LANES]) -> f64 {
+pub(crate) fn finish_lanes(s: &[f64; LANES]) -> f64 {
     ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]))
 }
 
@@ -271,6 +271,30 @@ pub(crate) fn write_table_over_guide(words: &mut [u32], n: usize, summary: &Summ
     writer.finish(guide, summary.last);
 }
 
+/// [`write_table`] for `n` `f32` weights kept (as bits) in the table's own start words
+/// `words[..n]`, summarised by `summary`: each block of weights is read just before its
+/// starts overwrite it, and the guide is written in the same pass, so the table is one pass
+/// over `2n` words. The table is the one [`write_table`] writes for those weights.
+///
+/// Returns `false` when this pass does not apply: a clamp may bind (a positive weight below
+/// one code point; then nothing is written), or the rounded total ran past 2³² (then the
+/// start words are overwritten and the weights lost, all but impossible: see
+/// [`safe_scale_factor`]). The caller then writes the weights again, e.g. into the guide
+/// words for [`write_table_over_guide`], which handles both cases.
+pub(crate) fn write_table_in_place(words: &mut [u32], n: usize, summary: &Summary) -> bool {
+    let factor = scale_factor(summary);
+    if summary.least * factor < ONE_CODE_POINT {
+        return false;
+    }
+    let (starts, guide) = words[..2 * n + 2].split_at_mut(n);
+    let total = write_ideal_starts::<true>(starts, guide, summary.last, None, factor);
+    if total >> UNIT_BITS > ONE_FIXED {
+        return false;
+    }
+    starts[summary.last + 1..].fill(u32::MAX);
+    true
+}
+
 /// `f32` weights kept as their bit patterns.
 struct F32Bits<'a>(&'a [u32]);
 
@@ -301,7 +325,7 @@ fn write_starts<const GUIDE: bool>(
     let mut factor = scale_factor(summary);
     let mut attempt = 0;
     loop {
-        let total = write_ideal_starts::<GUIDE>(starts, guide, last, weights, factor);
+        let total = write_ideal_starts::<GUIDE>(starts, guide, last, Some(weights), factor);
         if total >> UNIT_BITS <= ONE_FIXED {
             break;
         }
@@ -332,11 +356,14 @@ fn units(w: f64, factor: f64) -> u64 {
 /// The start pass over bins `0 ..= last`: `starts[i] = ⌊E_i / 2²⁰⌋` (mod 2³²; below 2³²
 /// unless a clamp is needed, see [`clamp_starts`], which then rewrites them), and the guide of
 /// those starts. Returns `E` over those bins.
+///
+/// `weights: None` reads each block's weights from the start words themselves (as `f32`
+/// bits), just before they are overwritten: see [`write_table_in_place`].
 fn write_ideal_starts<const GUIDE: bool>(
     starts: &mut [u32],
     guide: &mut [u32],
     last: usize,
-    weights: &dyn Weights,
+    weights: Option<&dyn Weights>,
     factor: f64,
 ) -> u64 {
     let n = starts.len();
@@ -347,7 +374,10 @@ fn write_ideal_starts<const GUIDE: bool>(
     for (block, starts) in starts[..=last].chunks_mut(BLOCK).enumerate() {
         let len = starts.len();
         let (values, quanta) = (&mut values[..len], &mut quanta[..len]);
-        weights.read(block * BLOCK, values);
+        match weights {
+            Some(weights) => weights.read(block * BLOCK, values),
+            None => F32Bits(&*starts).read(0, values),
+        }
         for (q, &w) in quanta.iter_mut().zip(values.iter()) {
             *q = units(w, factor);
         }
@@ -374,6 +404,106 @@ fn write_ideal_starts<const GUIDE: bool>(
         writer.finish(guide, last);
     }
     total
+}
+
+/// [`write_table`] appended to `out` (feature `alloc`): the words are pushed in the order they
+/// are produced (the starts block by block, then the guide block by block from the starts
+/// just pushed), so a new `Vec` is never zero-filled first. The same words as
+/// [`write_table`].
+#[cfg(feature = "alloc")]
+pub(crate) fn push_table(out: &mut alloc::vec::Vec<u32>, weights: &dyn Weights, summary: &Summary) {
+    let n = weights.len();
+    let base = out.len();
+    let last = summary.last;
+    let mut factor = scale_factor(summary);
+    let mut attempt = 0;
+    loop {
+        let total = push_ideal_starts(out, last, weights, factor);
+        if total >> UNIT_BITS <= ONE_FIXED {
+            break;
+        }
+        // As in `write_starts`.
+        out.truncate(base);
+        factor = match attempt {
+            0 => safe_scale_factor(n, summary),
+            _ => factor * 0.5,
+        };
+        attempt += 1;
+    }
+    if summary.least * factor < ONE_CODE_POINT {
+        clamp_starts::<false>(&mut out[base..], &mut [], last, weights, factor);
+    }
+    out.resize(base + n, u32::MAX);
+    push_guide(out, base, n, last);
+}
+
+/// The ideal starts of bins `0 ..= last` pushed onto `out` (as [`write_ideal_starts`] without
+/// the guide); returns `E` over those bins.
+#[cfg(feature = "alloc")]
+fn push_ideal_starts(
+    out: &mut alloc::vec::Vec<u32>,
+    last: usize,
+    weights: &dyn Weights,
+    factor: f64,
+) -> u64 {
+    let mut total = 0u64;
+    let mut values = [0.0f64; BLOCK];
+    let mut starts = [0u32; BLOCK];
+    let mut first = 0;
+    while first <= last {
+        let len = BLOCK.min(last + 1 - first);
+        let (values, starts) = (&mut values[..len], &mut starts[..len]);
+        weights.read(first, values);
+        for (start, &w) in starts.iter_mut().zip(values.iter()) {
+            *start = (total >> UNIT_BITS) as u32;
+            total += units(w, factor);
+        }
+        out.extend_from_slice(starts);
+        first += len;
+    }
+    total
+}
+
+/// Pushes the guide of the table whose `n` starts are `out[base..base + n]` (bins past `last`
+/// included), then its two header words: the words [`GuideWriter`] writes, computed a block of
+/// [`BLOCK`] cells at a time. The bins whose first cell lies in the block are a run of
+/// consecutive bins (the first cells do not decrease), counted into the block's histogram,
+/// whose prefix sums are the block's entries.
+#[cfg(feature = "alloc")]
+fn push_guide(out: &mut alloc::vec::Vec<u32>, base: usize, n: usize, last: usize) {
+    let mut counts = [0u32; BLOCK];
+    // The next bin to count, the bins counted minus one (wrapping before the first), and the
+    // OR of the spans (see `GuideWriter::spans`).
+    let (mut bin, mut running, mut spans) = (0usize, u32::MAX, 0u32);
+    let mut cell = 0;
+    while cell < n {
+        let len = BLOCK.min(n - cell);
+        let end = cell + len;
+        let counts = &mut counts[..len];
+        counts.fill(0);
+        {
+            let starts = &out[base..=base + last];
+            while bin < starts.len() {
+                let at = first_cell(starts[bin], n);
+                if at >= end {
+                    break;
+                }
+                counts[at - cell] += 1;
+                bin += 1;
+            }
+        }
+        for (k, count) in counts.iter_mut().enumerate() {
+            running = running.wrapping_add(*count);
+            // guide[0] − 0 = h[0] − 1 enters the widest span (see `GuideWriter::sum_to`).
+            spans |= if cell + k == 0 { running } else { *count };
+            *count = running;
+        }
+        out.extend_from_slice(counts);
+        cell = end;
+    }
+    let spans = spans | (last as u32 - out[base + 2 * n - 1]);
+    out.push(last as u32);
+    out.push(first_step(u32::BITS - spans.leading_zeros()));
 }
 
 /// The clamps of the start of the bin after the `j`-th positive one, `e_j = min(max(ideal_j,
@@ -604,13 +734,36 @@ mod tests {
         words
     }
 
+    /// The table by [`write_table`], checked against the other writers of the same table:
+    /// [`push_table`] (after some words already in the `Vec`), and, for weights that are
+    /// `f32`s, [`write_table_in_place`] (when it applies) and [`write_table_over_guide`].
     fn built(weights: &[f64], summary: &Summary) -> Vec<u32> {
-        let mut words = vec![0u32; 2 * weights.len() + 2];
-        write_table(
-            &mut words,
-            &WeightFn(weights.len(), |i| weights[i]),
-            summary,
-        );
+        let n = weights.len();
+        let mut words = vec![0x5A5A_5A5Au32; 2 * n + 2];
+        write_table(&mut words, &WeightFn(n, |i| weights[i]), summary);
+        let mut pushed = vec![7u32, 8, 9];
+        push_table(&mut pushed, &WeightFn(n, |i| weights[i]), summary);
+        assert_eq!(&pushed[3..], &words[..], "push_table");
+        if weights.iter().all(|&w| w as f32 as f64 == w) {
+            let bits: Vec<u32> = weights.iter().map(|&w| (w as f32).to_bits()).collect();
+            let mut over_guide = vec![0xA5A5_A5A5u32; 2 * n + 2];
+            over_guide[n..2 * n].copy_from_slice(&bits);
+            write_table_over_guide(&mut over_guide, n, summary);
+            assert_eq!(over_guide, words, "write_table_over_guide");
+            let mut in_place = vec![0xA5A5_A5A5u32; 2 * n + 2];
+            in_place[..n].copy_from_slice(&bits);
+            let factor = scale_factor(summary);
+            let applies = summary.least * factor >= ONE_CODE_POINT;
+            let total: u64 = weights.iter().map(|&w| units(w, factor)).sum();
+            let fits = total >> UNIT_BITS <= ONE_FIXED;
+            assert_eq!(
+                write_table_in_place(&mut in_place, n, summary),
+                applies && fits
+            );
+            if applies && fits {
+                assert_eq!(in_place, words, "write_table_in_place");
+            }
+        }
         words
     }
 
@@ -646,6 +799,10 @@ mod tests {
         for round in 0..600 {
             let n = 1 + (next(&mut state) % 300) as usize;
             let mut weights = family(round % 5, n, &mut state);
+            if (round / 5) % 2 == 1 {
+                // `f32` weights, so that the in-place and over-the-guide writers apply too.
+                weights.iter_mut().for_each(|w| *w = *w as f32 as f64);
+            }
             if weights.iter().all(|&w| w <= 0.0) {
                 weights[n - 1] = 1.0;
             }

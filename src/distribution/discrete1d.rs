@@ -400,7 +400,9 @@ impl<const N: usize> Discrete1D<heapless::Vec<u32, N>> {
 
 #[cfg(feature = "alloc")]
 impl Discrete1D<alloc::vec::Vec<u32>> {
-    /// Builds the distribution of `weights` in a new `Vec` (feature `alloc`).
+    /// Builds the distribution of `weights` in a new `Vec` (feature `alloc`), the same table
+    /// as [`new_in`](Self::new_in) writes, its words pushed as they are produced (the `Vec` is
+    /// not zero-filled first).
     ///
     /// # Errors
     ///
@@ -413,7 +415,25 @@ impl Discrete1D<alloc::vec::Vec<u32>> {
     /// assert_eq!(d.weight_sum(), 2.0 * f32::MAX as f64);
     /// ```
     pub fn from_weights(weights: &[f32]) -> Result<Self, Error> {
-        Self::new_in(weights, alloc::vec::Vec::new())
+        check_bins("weights", weights.len())?;
+        let summary = build::summarise_f32("weights", weights)?;
+        let n = weights.len();
+        let mut words = alloc::vec::Vec::new();
+        words
+            .try_reserve_exact(storage_words(n))
+            .map_err(|_| Error::CapacityExceeded {
+                what: "cdf storage",
+                needed: storage_words(n),
+                capacity: 0,
+            })?;
+        // Pushed in the order the words are produced: a new `Vec` is not zero-filled first.
+        build::push_table(&mut words, &weights, &summary);
+        Ok(Self {
+            len: n,
+            weight_sum: summary.sum,
+            header: table::Header::read(&words, n),
+            storage: words,
+        })
     }
 }
 

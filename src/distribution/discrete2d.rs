@@ -4,7 +4,7 @@
 use glam::{UVec2, Vec2};
 
 use super::build;
-use super::grid::{self, F32Grid, Grid};
+use super::grid::{self, F32Grid, Grid, RgbGrid};
 use super::storage::{CdfStorage, CdfStorageMut};
 use super::table;
 use super::validate::{
@@ -99,10 +99,13 @@ impl<S: CdfStorageMut> Discrete2D<S> {
     /// - [`Error::ZeroTotal`]: every weight is zero.
     /// - [`Error::CapacityExceeded`]: the words needed ([`storage_words_2d`]) and available.
     pub fn new_in(columns: usize, rows: usize, weights: &[f32], storage: S) -> Result<Self, Error> {
-        validate_grid("weights", columns, rows, weights)?;
+        check_shape("weights", columns, rows, weights.len())?;
+        // Each row is checked as it is built, while it is in cache.
         let grid = F32Grid {
             values: weights,
             columns,
+            what: "weights",
+            validated: false,
         };
         Self::from_grid(columns, rows, storage, &grid, |_| 1.0)
     }
@@ -205,6 +208,8 @@ impl<S: CdfStorageMut + ?Sized> Discrete2D<S> {
         let grid = F32Grid {
             values: weights,
             columns,
+            what: "weights",
+            validated: true,
         };
         self.rebuild_grid(columns, rows, &grid, |_| 1.0)
     }
@@ -245,6 +250,8 @@ impl<S: CdfStorageMut + ?Sized> Discrete2D<S> {
         let grid = F32Grid {
             values: weights,
             columns,
+            what: "weights",
+            validated: true,
         };
         self.rebuild_grid_rows(
             &grid,
@@ -581,7 +588,276 @@ impl Discrete2D<alloc::vec::Vec<u32>> {
     ///
     /// - As [`new_in`](Self::new_in).
     pub fn from_weights(columns: usize, rows: usize, weights: &[f32]) -> Result<Self, Error> {
-        Self::new_in(columns, rows, weights, alloc::vec::Vec::new())
+        check_shape("weights", columns, rows, weights.len())?;
+        let grid = F32Grid {
+            values: weights,
+            columns,
+            what: "weights",
+            validated: false,
+        };
+        Self::push_grid(columns, rows, &grid, |_| 1.0)
+    }
+
+    /// [`from_grid`](Discrete2D::from_grid) into a new `Vec`, each row's words added just
+    /// before they are written (see [`grid::push_grid`]).
+    pub(crate) fn push_grid<G: Grid>(
+        columns: usize,
+        rows: usize,
+        grid: &G,
+        row_factor: impl Fn(usize) -> f64,
+    ) -> Result<Self, Error> {
+        let mut storage = alloc::vec::Vec::new();
+        let weight_sum = grid::push_grid(&mut storage, grid, rows, row_factor)?;
+        Ok(Self {
+            columns,
+            rows,
+            weight_sum,
+            storage,
+        })
+    }
+}
+
+/// The storage of a `columns × rows` [`Discrete2D`] or [`EnvMap`] being built row by row, so
+/// that the rows can be built on several threads: each row's table depends on that row's
+/// weights only.
+///
+/// [`new`](Self::new) marks every row as not built; [`rows_mut`](Self::rows_mut) hands out the
+/// rows as one [`RowsMut`], which splits into disjoint runs of rows
+/// ([`chunks`](RowsMut::chunks), [`split_at`](RowsMut::split_at)) that can be sent to other
+/// threads and built there ([`RowsMut::build`], [`RowsMut::build_rgb`]); then
+/// [`Discrete2D::from_rows`] (or [`EnvMap::from_rows`]) checks that every row was built and
+/// builds the marginal over the rows' stored sums, `O(rows)`. The result is word for word the
+/// table [`Discrete2D::new_in`] (or [`EnvMap::new_in`] / [`EnvMap::from_rgb_in`]) writes for
+/// the same weights, whichever threads built which rows. The library itself starts no
+/// thread and stays `no_std`.
+///
+/// ```
+/// use vzorek::distribution::{Discrete2D, Discrete2DBuilder, storage_words_2d};
+/// let (columns, rows) = (64, 48);
+/// let weights: Vec<f32> = (0..columns * rows).map(|i| (i % 7) as f32).collect();
+/// let mut buffer = vec![0u32; storage_words_2d(columns, rows)];
+/// let mut builder = Discrete2DBuilder::new(columns, rows, &mut buffer[..]).unwrap();
+/// // Four threads, twelve rows each.
+/// std::thread::scope(|scope| {
+///     for mut chunk in builder.rows_mut().chunks(12) {
+///         let weights = &weights;
+///         scope.spawn(move || chunk.build(weights).unwrap());
+///     }
+/// });
+/// let threaded = Discrete2D::from_rows(builder).unwrap();
+/// let mut other = vec![0u32; storage_words_2d(columns, rows)];
+/// let sequential = Discrete2D::new_in(columns, rows, &weights, &mut other[..]).unwrap();
+/// assert_eq!(threaded.table(), sequential.table());
+/// ```
+///
+/// [`EnvMap`]: super::EnvMap
+/// [`EnvMap::from_rows`]: super::EnvMap::from_rows
+/// [`EnvMap::new_in`]: super::EnvMap::new_in
+/// [`EnvMap::from_rgb_in`]: super::EnvMap::from_rgb_in
+#[derive(Debug)]
+pub struct Discrete2DBuilder<S> {
+    columns: usize,
+    rows: usize,
+    storage: S,
+}
+
+impl<S: CdfStorageMut> Discrete2DBuilder<S> {
+    /// Takes `storage` for a `columns × rows` grid (at least
+    /// [`storage_words_2d`]`(columns, rows)` words; a distribution's storage can be reused
+    /// through its `into_storage`) and marks every row as not built (`O(rows)`).
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::Empty`]: a zero dimension.
+    /// - [`Error::CapacityExceeded`]: the words needed ([`storage_words_2d`]) and available.
+    pub fn new(columns: usize, rows: usize, mut storage: S) -> Result<Self, Error> {
+        check_bins("weights", columns)?;
+        check_bins("weights", rows)?;
+        let needed = grid::checked_words_2d(columns, rows).ok_or(Error::CapacityExceeded {
+            what: "cdf storage",
+            needed: usize::MAX,
+            capacity: 0,
+        })?;
+        let words = words_for(&mut storage, needed)?;
+        grid::mark_rows_unbuilt(words, columns, rows);
+        Ok(Self {
+            columns,
+            rows,
+            storage,
+        })
+    }
+
+    /// Every row, to be split and built ([`RowsMut`]).
+    pub fn rows_mut(&mut self) -> RowsMut<'_> {
+        let (columns, rows) = (self.columns, self.rows);
+        let words = self
+            .storage
+            .words_for(storage_words_2d(columns, rows))
+            .unwrap_or_default();
+        let stride = 2 * columns + 4;
+        let start = (2 * rows + 2).min(words.len());
+        let end = (start + rows * stride).min(words.len());
+        RowsMut {
+            columns,
+            rows,
+            first: 0,
+            words: &mut words[start..end],
+        }
+    }
+
+    /// The number of columns.
+    pub fn columns(&self) -> usize {
+        self.columns
+    }
+
+    /// The number of rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// The storage back.
+    pub fn into_storage(self) -> S {
+        self.storage
+    }
+
+    /// The marginal over `row_factor(r) · sum(r)`, once every row is built: the distribution.
+    pub(crate) fn finish(
+        mut self,
+        row_factor: impl Fn(usize) -> f64,
+        what: &'static str,
+    ) -> Result<Discrete2D<S>, Error> {
+        let (columns, rows) = (self.columns, self.rows);
+        let words = words_for(&mut self.storage, storage_words_2d(columns, rows))?;
+        let weight_sum = grid::write_marginal(words, columns, rows, row_factor, what)?;
+        Ok(Discrete2D {
+            columns,
+            rows,
+            weight_sum,
+            storage: self.storage,
+        })
+    }
+}
+
+impl<S: CdfStorageMut> Discrete2D<S> {
+    /// The distribution whose rows `builder` holds: checks that every row was built since
+    /// [`Discrete2DBuilder::new`] (`O(rows)`), then builds the marginal over the rows' sums.
+    /// See [`Discrete2DBuilder`].
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::BadTable`]: naming the stored sum of the first row not built (`what:
+    ///   "rows"`).
+    /// - [`Error::ZeroTotal`]: every weight is zero.
+    ///
+    /// ```
+    /// use vzorek::{Error, distribution::{Discrete2D, Discrete2DBuilder, storage_words_2d}};
+    /// let mut buffer = [0u32; storage_words_2d(2, 2)];
+    /// let mut builder = Discrete2DBuilder::new(2, 2, &mut buffer[..]).unwrap();
+    /// let (mut top, _bottom) = builder.rows_mut().split_at(1);
+    /// top.build(&[1.0, 2.0, 3.0, 4.0]).unwrap(); // row 0 only
+    /// assert!(matches!(Discrete2D::from_rows(builder), Err(Error::BadTable { what: "rows", .. })));
+    /// ```
+    pub fn from_rows(builder: Discrete2DBuilder<S>) -> Result<Self, Error> {
+        builder.finish(|_| 1.0, "weights")
+    }
+}
+
+/// A run of consecutive rows of a [`Discrete2DBuilder`], with their storage borrowed
+/// mutably: disjoint from every other `RowsMut` of the builder, so each can be built on its
+/// own thread (it is `Send`).
+#[derive(Debug)]
+pub struct RowsMut<'a> {
+    columns: usize,
+    /// Rows of the whole grid.
+    rows: usize,
+    /// The first row held.
+    first: usize,
+    /// The held rows' words, [`grid::row_words`]`(columns)` per row.
+    words: &'a mut [u32],
+}
+
+impl<'a> RowsMut<'a> {
+    /// The rows held, as indices into the whole grid.
+    pub fn range(&self) -> core::ops::Range<usize> {
+        self.first..self.first + self.words.len() / (2 * self.columns + 4)
+    }
+
+    /// The rows before `row` and those from `row` on (`row` clamped into
+    /// [`range`](Self::range)).
+    pub fn split_at(self, row: usize) -> (RowsMut<'a>, RowsMut<'a>) {
+        let range = self.range();
+        let row = row.clamp(range.start, range.end);
+        let stride = 2 * self.columns + 4;
+        let (head, tail) = self.words.split_at_mut((row - range.start) * stride);
+        let part = |first, words| RowsMut {
+            columns: self.columns,
+            rows: self.rows,
+            first,
+            words,
+        };
+        (part(range.start, head), part(row, tail))
+    }
+
+    /// The rows in runs of `rows_per_chunk` (at least 1; the last run may be shorter).
+    pub fn chunks(self, rows_per_chunk: usize) -> impl ExactSizeIterator<Item = RowsMut<'a>> {
+        let rows_per_chunk = rows_per_chunk.max(1);
+        let (columns, rows, first) = (self.columns, self.rows, self.first);
+        self.words
+            .chunks_mut(rows_per_chunk * (2 * columns + 4))
+            .enumerate()
+            .map(move |(k, words)| RowsMut {
+                columns,
+                rows,
+                first: first + k * rows_per_chunk,
+                words,
+            })
+    }
+
+    /// Builds the held rows from the row-major `weights` of the whole grid (`columns · rows`
+    /// values; only the held rows' are read), each row's table and sum as
+    /// [`Discrete2D::new_in`] writes them. A row whose weights are all zero is built too
+    /// (never chosen).
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::SizeMismatch`]: `weights.len() ≠ columns · rows`.
+    /// - [`Error::NonFinite`] / [`Error::Negative`]: naming the first bad `weights[index]` in
+    ///   the held rows; the rows before it are built, it and the rows after it are not.
+    pub fn build(&mut self, weights: &[f32]) -> Result<(), Error> {
+        check_shape("weights", self.columns, self.rows, weights.len())?;
+        let grid = F32Grid {
+            values: weights,
+            columns: self.columns,
+            what: "weights",
+            validated: false,
+        };
+        self.build_grid(&grid)
+    }
+
+    /// [`build`](Self::build) from linear RGB pixels, weighted by their luminance as
+    /// [`EnvMap::from_rgb_in`](super::EnvMap::from_rgb_in) weighs them (finish with
+    /// [`EnvMap::from_rows`](super::EnvMap::from_rows)).
+    ///
+    /// # Errors
+    ///
+    /// - As [`build`](Self::build), a bad channel named `pixels[index]` by its pixel.
+    pub fn build_rgb(&mut self, rgb: &[[f32; 3]]) -> Result<(), Error> {
+        check_shape("pixels", self.columns, self.rows, rgb.len())?;
+        let grid = RgbGrid {
+            pixels: rgb,
+            columns: self.columns,
+            validated: false,
+        };
+        self.build_grid(&grid)
+    }
+
+    fn build_grid<G: Grid>(&mut self, grid: &G) -> Result<(), Error> {
+        let first = self.first;
+        let stride = 2 * self.columns + 4;
+        for (k, region) in self.words.chunks_exact_mut(stride).enumerate() {
+            grid::write_row_region(grid, first + k, region)?;
+        }
+        Ok(())
     }
 }
 

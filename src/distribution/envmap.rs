@@ -252,10 +252,13 @@ impl<S: CdfStorageMut> EnvMap<S> {
         luminance: &[f32],
         storage: S,
     ) -> Result<Self, Error> {
-        validate_pixels(width, height, luminance.len(), luminance, 1)?;
+        check_shape("pixels", width, height, luminance.len())?;
+        // Each row is checked as it is built, while it is in cache.
         let grid = F32Grid {
             values: luminance,
             columns: width,
+            what: "pixels",
+            validated: false,
         };
         let cells = Discrete2D::from_grid(width, height, storage, &grid, row_factor(height))?;
         Ok(Self {
@@ -278,10 +281,12 @@ impl<S: CdfStorageMut> EnvMap<S> {
         rgb: &[[f32; 3]],
         storage: S,
     ) -> Result<Self, Error> {
-        validate_pixels(width, height, rgb.len(), rgb.as_flattened(), 3)?;
+        check_shape("pixels", width, height, rgb.len())?;
+        // Each row's channels are checked in the pass that computes its luminances.
         let grid = RgbGrid {
             pixels: rgb,
             columns: width,
+            validated: false,
         };
         let cells = Discrete2D::from_grid(width, height, storage, &grid, row_factor(height))?;
         Ok(Self {
@@ -359,6 +364,45 @@ impl<S: CdfStorage> EnvMap<S> {
     }
 }
 
+impl<S: CdfStorageMut> EnvMap<S> {
+    /// The `width × height` map (`builder`'s columns and rows) whose rows `builder` holds,
+    /// built with [`RowsMut::build_rgb`](super::RowsMut::build_rgb) (or
+    /// [`RowsMut::build`](super::RowsMut::build) from luminances), possibly on several
+    /// threads: checks that every row was built (`O(height)`), then builds the marginal with
+    /// the rows weighted by their solid angle. The same table as
+    /// [`from_rgb_in`](Self::from_rgb_in) (or [`new_in`](Self::new_in)); see
+    /// [`Discrete2DBuilder`](super::Discrete2DBuilder).
+    ///
+    /// # Errors
+    ///
+    /// - As [`Discrete2D::from_rows`], [`Error::ZeroTotal`] naming `"pixels"`.
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete2DBuilder, EnvMap, storage_words_2d};
+    /// let (width, height) = (32, 16);
+    /// let sky: Vec<[f32; 3]> = (0..width * height).map(|i| [1.0, (i % 5) as f32, 0.5]).collect();
+    /// let mut buffer = vec![0u32; storage_words_2d(width, height)];
+    /// let mut builder = Discrete2DBuilder::new(width, height, &mut buffer[..]).unwrap();
+    /// let (mut top, mut bottom) = builder.rows_mut().split_at(height / 2);
+    /// std::thread::scope(|scope| {
+    ///     scope.spawn(|| top.build_rgb(&sky).unwrap());
+    ///     scope.spawn(|| bottom.build_rgb(&sky).unwrap());
+    /// });
+    /// let threaded = EnvMap::from_rows(builder).unwrap();
+    /// let mut other = vec![0u32; storage_words_2d(width, height)];
+    /// let sequential = EnvMap::from_rgb_in(width, height, &sky, &mut other[..]).unwrap();
+    /// assert_eq!(threaded.table(), sequential.table());
+    /// ```
+    pub fn from_rows(builder: super::Discrete2DBuilder<S>) -> Result<Self, Error> {
+        let height = builder.rows();
+        let cells = builder.finish(row_factor(height), "pixels")?;
+        Ok(Self {
+            to_world: None,
+            cells,
+        })
+    }
+}
+
 #[cfg(feature = "alloc")]
 impl EnvMap<alloc::vec::Vec<u32>> {
     /// Builds from luminance in a new `Vec` (feature `alloc`).
@@ -367,7 +411,18 @@ impl EnvMap<alloc::vec::Vec<u32>> {
     ///
     /// - As [`new_in`](Self::new_in).
     pub fn from_luminance(width: usize, height: usize, luminance: &[f32]) -> Result<Self, Error> {
-        Self::new_in(width, height, luminance, alloc::vec::Vec::new())
+        check_shape("pixels", width, height, luminance.len())?;
+        let grid = F32Grid {
+            values: luminance,
+            columns: width,
+            what: "pixels",
+            validated: false,
+        };
+        let cells = Discrete2D::push_grid(width, height, &grid, row_factor(height))?;
+        Ok(Self {
+            to_world: None,
+            cells,
+        })
     }
 
     /// Builds from linear RGB in a new `Vec` (feature `alloc`).
@@ -376,7 +431,17 @@ impl EnvMap<alloc::vec::Vec<u32>> {
     ///
     /// - As [`new_in`](Self::new_in).
     pub fn from_rgb(width: usize, height: usize, rgb: &[[f32; 3]]) -> Result<Self, Error> {
-        Self::from_rgb_in(width, height, rgb, alloc::vec::Vec::new())
+        check_shape("pixels", width, height, rgb.len())?;
+        let grid = RgbGrid {
+            pixels: rgb,
+            columns: width,
+            validated: false,
+        };
+        let cells = Discrete2D::push_grid(width, height, &grid, row_factor(height))?;
+        Ok(Self {
+            to_world: None,
+            cells,
+        })
     }
 }
 
@@ -392,6 +457,8 @@ impl<S: CdfStorageMut + ?Sized> EnvMap<S> {
         let grid = F32Grid {
             values: luminance,
             columns: width,
+            what: "pixels",
+            validated: true,
         };
         self.cells
             .rebuild_grid(width, height, &grid, row_factor(height))
@@ -412,6 +479,7 @@ impl<S: CdfStorageMut + ?Sized> EnvMap<S> {
         let grid = RgbGrid {
             pixels: rgb,
             columns: width,
+            validated: true,
         };
         self.cells
             .rebuild_grid(width, height, &grid, row_factor(height))
@@ -448,6 +516,8 @@ impl<S: CdfStorageMut + ?Sized> EnvMap<S> {
         let grid = F32Grid {
             values: luminance,
             columns: width,
+            what: "pixels",
+            validated: true,
         };
         self.cells
             .rebuild_grid_rows(&grid, changed, row_factor(height), |row| {
@@ -470,6 +540,7 @@ impl<S: CdfStorageMut + ?Sized> EnvMap<S> {
         let grid = RgbGrid {
             pixels: rgb,
             columns: width,
+            validated: true,
         };
         self.cells
             .rebuild_grid_rows(&grid, changed, row_factor(height), |row| {

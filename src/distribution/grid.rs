@@ -13,6 +13,7 @@
 
 use super::build;
 use super::table::table_len;
+use super::validate::{offset_index, pixel_of_channel, validate_f32};
 use crate::Error;
 
 /// Rec. 709 luminance weights, `Y = 0.2126 R + 0.7152 G + 0.0722 B` (linear RGB).
@@ -50,10 +51,14 @@ pub(crate) fn row_sum(conditionals: &[u32], columns: usize, row: usize) -> f64 {
 pub(crate) trait Grid {
     /// Number of columns.
     fn columns(&self) -> usize;
+    /// What the values are called in errors (`"weights"`, `"pixels"`).
+    fn what(&self) -> &'static str;
     /// Writes row `row`'s table into `table` ([`super::table::table_len`]`(columns)` words)
     /// and returns the row's weight sum; a row without a positive weight gets a uniform
-    /// table (never chosen: the marginal gives it no code points) and sum 0.
-    fn write_row(&self, row: usize, table: &mut [u32]) -> f64;
+    /// table (never chosen: the marginal gives it no code points) and sum 0. A grid not
+    /// validated beforehand checks the row first ([`Error::NonFinite`] / [`Error::Negative`]
+    /// naming the first bad value of the whole grid; `table` may be overwritten then).
+    fn write_row(&self, row: usize, table: &mut [u32]) -> Result<f64, Error>;
 }
 
 /// A uniform table over `columns` bins, for a row that is never chosen.
@@ -61,10 +66,13 @@ fn write_uniform(table: &mut [u32], columns: usize) {
     build::build(table, columns, |_| 1.0);
 }
 
-/// Row-major `f32` weights (validated by the caller).
+/// Row-major `f32` weights; `validated`: checked by the caller, else each row is checked as
+/// it is built.
 pub(crate) struct F32Grid<'a> {
     pub values: &'a [f32],
     pub columns: usize,
+    pub what: &'static str,
+    pub validated: bool,
 }
 
 impl F32Grid<'_> {
@@ -79,9 +87,17 @@ impl Grid for F32Grid<'_> {
         self.columns
     }
 
-    fn write_row(&self, row: usize, table: &mut [u32]) -> f64 {
+    fn what(&self) -> &'static str {
+        self.what
+    }
+
+    fn write_row(&self, row: usize, table: &mut [u32]) -> Result<f64, Error> {
         let weights = self.row(row);
-        match build::summary_f32(weights) {
+        if !self.validated {
+            // The row is then in cache for the summary pass.
+            validate_f32(self.what, weights).map_err(|e| offset_index(e, row * self.columns))?;
+        }
+        Ok(match build::summary_f32(weights) {
             Some(summary) => {
                 build::write_table(table, &weights, &summary);
                 summary.sum
@@ -90,16 +106,86 @@ impl Grid for F32Grid<'_> {
                 write_uniform(table, self.columns);
                 0.0
             }
-        }
+        })
     }
 }
 
-/// Row-major linear RGB pixels (validated by the caller), weighted by their Rec. 709
-/// luminance `Y = 0.2126 R + 0.7152 G + 0.0722 B`, computed in `f64` and rounded to `f32`
-/// (up to the smallest positive `f32` when it would round to 0).
+/// Row-major linear RGB pixels, weighted by their Rec. 709 luminance `Y = 0.2126 R + 0.7152 G
+/// + 0.0722 B`, computed in `f64` and rounded to `f32` (up to the smallest positive `f32`
+/// when it would round to 0); `validated` as for [`F32Grid`] (bad channels are named
+/// `pixels[pixel]`).
 pub(crate) struct RgbGrid<'a> {
     pub pixels: &'a [[f32; 3]],
     pub columns: usize,
+    pub validated: bool,
+}
+
+/// Pixels per block of [`luminance_row`]: a multiple of [`build::LANES`].
+const PIXEL_BLOCK: usize = 64;
+
+/// The bits of the `f32` luminance of `[r, g, b]`: `(0.2126 r + 0.7152 g) + 0.0722 b` in `f64`
+/// (no FMA), rounded to `f32`; a positive luminance below the smallest `f32` stays positive
+/// (the pixel stays reachable): it becomes that smallest `f32`.
+#[inline(always)]
+fn luminance_bits([r, g, b]: [f32; 3]) -> u32 {
+    let y = LUMINANCE[0] * r as f64 + LUMINANCE[1] * g as f64 + LUMINANCE[2] * b as f64;
+    let bits = (y as f32).to_bits();
+    bits | (bits == 0 && y > 0.0) as u32
+}
+
+/// What [`luminance_row`] finds besides the luminances.
+struct RowScan {
+    /// The summary of the luminances ([`build::summary_f32`]'s), `None` when none is positive.
+    summary: Option<build::Summary>,
+    /// Whether every channel is a non-negative finite `f32` other than `-0.0` (the fast
+    /// check of [`validate_f32`]); when not, the full check decides.
+    clean: bool,
+}
+
+/// One pass over a row of pixels, a block of [`PIXEL_BLOCK`] at a time while it is in cache:
+/// the luminances (as `f32` bits) into `out`, the channels' validation as an OR of their bit
+/// patterns (see [`validate_f32`]), and the luminances' summary in the lanes
+/// [`build::summary_f32`] uses (the same sum, smallest positive value and last positive
+/// index, bit for bit).
+fn luminance_row(pixels: &[[f32; 3]], out: &mut [u32]) -> RowScan {
+    const LANES: usize = build::LANES;
+    let mut lanes = [0.0f64; LANES];
+    let mut least = [u32::MAX; LANES];
+    let (mut flags, mut any) = (0u32, 0u32);
+    let mut last = None;
+    for (block, (pixels, out)) in pixels
+        .chunks(PIXEL_BLOCK)
+        .zip(out.chunks_mut(PIXEL_BLOCK))
+        .enumerate()
+    {
+        for &channel in pixels.as_flattened() {
+            let bits = channel.to_bits();
+            flags |= bits.wrapping_add(1 << 23);
+            any |= bits;
+        }
+        for (slot, &pixel) in out.iter_mut().zip(pixels) {
+            *slot = luminance_bits(pixel);
+        }
+        // Weight `i` of the row in lane `i mod 8`, in order: blocks start at multiples of 8.
+        for chunk in out.chunks(LANES) {
+            for ((lane, least), &bits) in lanes.iter_mut().zip(least.iter_mut()).zip(chunk) {
+                *lane += f32::from_bits(bits) as f64;
+                *least = (*least).min(bits.wrapping_sub(1));
+            }
+        }
+        if let Some(k) = out.iter().rposition(|&bits| f32::from_bits(bits) > 0.0) {
+            last = Some(block * PIXEL_BLOCK + k);
+        }
+    }
+    let least = least.iter().fold(u32::MAX, |a, &b| a.min(b));
+    RowScan {
+        summary: last.map(|last| build::Summary {
+            sum: build::finish_lanes(&lanes),
+            last,
+            least: f32::from_bits(least.wrapping_add(1)) as f64,
+        }),
+        clean: (flags | any) >> 31 == 0,
+    }
 }
 
 impl Grid for RgbGrid<'_> {
@@ -107,37 +193,55 @@ impl Grid for RgbGrid<'_> {
         self.columns
     }
 
-    /// The luminances are computed once, into the words the row's guide will take, and the
-    /// table is built from there (starts first, then the guide over them).
-    fn write_row(&self, row: usize, table: &mut [u32]) -> f64 {
+    fn what(&self) -> &'static str {
+        "pixels"
+    }
+
+    /// One pass computes the luminances (into the row's start words), checks the channels and
+    /// sums the luminances; a second writes the starts over the luminances and the guide with
+    /// them ([`build::write_table_in_place`]). When that does not apply (a luminance below one
+    /// code point of the row), the luminances are computed again, into the guide words, for
+    /// [`build::write_table_over_guide`].
+    fn write_row(&self, row: usize, table: &mut [u32]) -> Result<f64, Error> {
         let columns = self.columns;
         let pixels = &self.pixels[row * columns..(row + 1) * columns];
-        let luminance = &mut table[columns..2 * columns];
-        for (slot, &[r, g, b]) in luminance.iter_mut().zip(pixels) {
-            let y = LUMINANCE[0] * r as f64 + LUMINANCE[1] * g as f64 + LUMINANCE[2] * b as f64;
-            // A positive luminance below the smallest f32 stays positive (the pixel stays
-            // reachable): it becomes that smallest f32.
-            let bits = (y as f32).to_bits();
-            *slot = bits | (bits == 0 && y > 0.0) as u32;
+        let scan = luminance_row(pixels, &mut table[..columns]);
+        if !self.validated && !scan.clean {
+            validate_f32("pixels", pixels.as_flattened())
+                .map_err(|e| offset_index(pixel_of_channel(e, 3), row * columns))?;
         }
-        match build::summary_f32(&*luminance) {
-            Some(summary) => {
-                build::write_table_over_guide(table, columns, &summary);
-                summary.sum
+        let Some(summary) = scan.summary else {
+            write_uniform(table, columns);
+            return Ok(0.0);
+        };
+        if !build::write_table_in_place(table, columns, &summary) {
+            for (slot, &pixel) in table[columns..2 * columns].iter_mut().zip(pixels) {
+                *slot = luminance_bits(pixel);
             }
-            None => {
-                write_uniform(table, columns);
-                0.0
-            }
+            build::write_table_over_guide(table, columns, &summary);
         }
+        Ok(summary.sum)
     }
+}
+
+/// Writes row `row`'s table and sum into its `region` ([`row_words`]`(columns)` words).
+pub(crate) fn write_row_region<G: Grid>(
+    grid: &G,
+    row: usize,
+    region: &mut [u32],
+) -> Result<(), Error> {
+    let (table, sum) = region.split_at_mut(region.len() - 2);
+    let total = grid.write_row(row, table)?;
+    let bits = total.to_bits();
+    sum.copy_from_slice(&[bits as u32, (bits >> 32) as u32]);
+    Ok(())
 }
 
 /// Writes the table and the sum of each row in `rows` (a row without a positive weight gets
 /// a uniform table, never chosen, and sum 0), then the marginal over `row_factor(r) ·
 /// sum(r)` for all `R` rows. `words` holds [`checked_words_2d`] words. Returns the marginal's
 /// weight sum, or [`Error::ZeroTotal`] (the rows written, the marginal not) when no row has
-/// a positive weight; callers check that first.
+/// a positive weight, or the first bad value of an unvalidated grid.
 pub(crate) fn write_grid<G: Grid>(
     words: &mut [u32],
     grid: &G,
@@ -147,19 +251,91 @@ pub(crate) fn write_grid<G: Grid>(
 ) -> Result<f64, Error> {
     let columns = grid.columns();
     let stride = 2 * columns + 4;
-    let (marginal, conditionals) = words.split_at_mut(2 * row_count + 2);
+    let conditionals = &mut words[2 * row_count + 2..];
     for row in rows {
-        let region = &mut conditionals[row * stride..(row + 1) * stride];
-        let (table, sum) = region.split_at_mut(stride - 2);
-        let total = grid.write_row(row, table);
-        let bits = total.to_bits();
-        sum.copy_from_slice(&[bits as u32, (bits >> 32) as u32]);
+        write_row_region(
+            grid,
+            row,
+            &mut conditionals[row * stride..(row + 1) * stride],
+        )?;
+    }
+    write_marginal(words, columns, row_count, row_factor, grid.what())
+}
+
+/// [`write_grid`] of every row into a `Vec` that holds no words yet (feature `alloc`): each
+/// row's words are added (zeroed, in cache) just before they are written, so the storage is
+/// never zero-filled as a whole first.
+#[cfg(feature = "alloc")]
+pub(crate) fn push_grid<G: Grid>(
+    out: &mut alloc::vec::Vec<u32>,
+    grid: &G,
+    row_count: usize,
+    row_factor: impl Fn(usize) -> f64,
+) -> Result<f64, Error> {
+    let columns = grid.columns();
+    let needed = checked_words_2d(columns, row_count).ok_or(Error::CapacityExceeded {
+        what: "cdf storage",
+        needed: usize::MAX,
+        capacity: 0,
+    })?;
+    out.clear();
+    out.try_reserve_exact(needed)
+        .map_err(|_| Error::CapacityExceeded {
+            what: "cdf storage",
+            needed,
+            capacity: 0,
+        })?;
+    let stride = 2 * columns + 4;
+    out.resize(2 * row_count + 2, 0);
+    for row in 0..row_count {
+        let at = out.len();
+        out.resize(at + stride, 0);
+        write_row_region(grid, row, &mut out[at..])?;
+    }
+    write_marginal(out, columns, row_count, row_factor, grid.what())
+}
+
+/// Marks every row of the `columns × rows` grid in `words` as not built: its stored sum is a
+/// NaN, which no build writes and [`write_marginal`] rejects.
+pub(crate) fn mark_rows_unbuilt(words: &mut [u32], columns: usize, rows: usize) {
+    let stride = 2 * columns + 4;
+    let nan = f64::NAN.to_bits();
+    for row in words[2 * rows + 2..].chunks_exact_mut(stride).take(rows) {
+        row[stride - 2] = nan as u32;
+        row[stride - 1] = (nan >> 32) as u32;
+    }
+}
+
+/// The marginal of the `columns × rows` grid in `words` (the rows and their sums written)
+/// over `row_factor(r) · sum(r)`; returns its weight sum. Errors: [`Error::BadTable`] naming
+/// the sum of a row that was not built (see [`mark_rows_unbuilt`]), [`Error::ZeroTotal`]
+/// (naming `what`) when no row has a positive weight.
+pub(crate) fn write_marginal(
+    words: &mut [u32],
+    columns: usize,
+    row_count: usize,
+    row_factor: impl Fn(usize) -> f64,
+    what: &'static str,
+) -> Result<f64, Error> {
+    let (marginal, conditionals) = words.split_at_mut(2 * row_count + 2);
+    let stride = 2 * columns + 4;
+    for row in 0..row_count {
+        let sum = row_sum(conditionals, columns, row);
+        if !(sum.is_finite() && sum >= 0.0) {
+            let index = 2 * row_count + 2 + row * stride + stride - 2;
+            return Err(Error::BadTable {
+                what: "rows",
+                index,
+                value: conditionals[row * stride + stride - 2],
+                reason: "a row was not built (its weight sum is not stored)",
+            });
+        }
     }
     let conditionals = &*conditionals;
     let weights = build::WeightFn(row_count, |r| {
         row_factor(r) * row_sum(conditionals, columns, r)
     });
-    let summary = build::summarise(&weights).ok_or(Error::ZeroTotal { what: "weights" })?;
+    let summary = build::summarise(&weights).ok_or(Error::ZeroTotal { what })?;
     build::write_table(marginal, &weights, &summary);
     Ok(summary.sum)
 }

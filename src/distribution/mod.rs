@@ -58,7 +58,8 @@ mod validate;
 
 pub use discrete1d::{Discrete1D, Discrete1DOwned, Discrete1DView, DiscreteSample, storage_words};
 pub use discrete2d::{
-    Discrete2D, Discrete2DOwned, Discrete2DSample, Discrete2DView, storage_words_2d,
+    Discrete2D, Discrete2DBuilder, Discrete2DOwned, Discrete2DSample, Discrete2DView, RowsMut,
+    storage_words_2d,
 };
 pub use envmap::{
     EnvMap, EnvMapOwned, EnvMapSample, EnvMapView, MITSUBA_TO_WORLD, latlong_texel_direction,
