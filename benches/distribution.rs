@@ -8,7 +8,14 @@
 //! the named sampler `builds` times and draws `samples` from it, for instruction and cache
 //! counts under `valgrind --tool=callgrind` (the differences of two runs give the cost per
 //! sample or per build, free of set-up costs). Samplers: `vzorek`, `vzorek_index`,
-//! `WeightedIndex`, `WeightedAliasIndex`, `envmap` (n ignored, 2048 × 1024).
+//! `vzorek_from_weights` (builds by `from_weights`, where `vzorek` rebuilds), `WeightedIndex`,
+//! `WeightedAliasIndex`, `envmap` (n ignored, 2048 × 1024), `envmap_rgb` (rebuilds from RGB),
+//! `envmap_from_rgb` (builds by `from_rgb`), `WeightedIndex_luminance`.
+//!
+//! With `DISTRIBUTION_INTERLEAVED=<rounds>` set, the binary instead times the builds of
+//! BENCHMARKS.md (#23) interleaved, each contender once per round in turn, and prints medians,
+//! minima and their ratios to the peer (a loaded machine changes speed during a run; this
+//! spreads the change over every contender alike).
 
 use std::hint::black_box;
 
@@ -193,6 +200,21 @@ fn counted_loop(spec: &str) {
                 checksum += black_box(s).pixel.x as usize;
             }
         }
+        "vzorek_from_weights" => {
+            let mut d = Discrete1D::from_weights(&weights).unwrap();
+            for _ in 1..builds {
+                d = black_box(Discrete1D::from_weights(black_box(&weights)).unwrap());
+            }
+            checksum += d.sample_index_bits(rng.next_u32());
+        }
+        "envmap_from_rgb" => {
+            let rgb = hdr_rgb(2048, 1024);
+            let mut env = EnvMap::from_rgb(2048, 1024, &rgb).unwrap();
+            for _ in 1..builds {
+                env = black_box(EnvMap::from_rgb(2048, 1024, black_box(&rgb)).unwrap());
+            }
+            checksum += env.sample_index_bits(UVec2::new(1, 2)).x as usize;
+        }
         "envmap_rgb" | "WeightedIndex_luminance" => {
             let rgb = hdr_rgb(2048, 1024);
             if name == "WeightedIndex_luminance" {
@@ -217,9 +239,101 @@ fn counted_loop(spec: &str) {
     println!("{spec}: checksum {checksum}");
 }
 
+/// Times each contender of a group once per round, in turn, so that a change of the
+/// machine's load hits them alike; prints the median and the minimum over the rounds of each,
+/// and their ratios to the last contender (the peer).
+fn interleave(
+    name: &str,
+    rounds: usize,
+    repeat: usize,
+    contenders: &mut [(&str, &mut dyn FnMut())],
+) {
+    let mut times = vec![Vec::with_capacity(rounds); contenders.len()];
+    for _ in 0..rounds {
+        for ((_, run), times) in contenders.iter_mut().zip(&mut times) {
+            let start = std::time::Instant::now();
+            for _ in 0..repeat {
+                run();
+            }
+            times.push(start.elapsed().as_secs_f64() / repeat as f64);
+        }
+    }
+    let stats: Vec<(f64, f64)> = times
+        .iter_mut()
+        .map(|t| {
+            t.sort_by(f64::total_cmp);
+            (t[t.len() / 2], t[0])
+        })
+        .collect();
+    let (peer_median, peer_min) = *stats.last().unwrap();
+    for ((label, _), (median, min)) in contenders.iter().zip(&stats) {
+        println!(
+            "{name} {label}: median {:.3} ms, min {:.3} ms; ratio to peer: median {:.2}, min {:.2}",
+            median * 1e3,
+            min * 1e3,
+            median / peer_median,
+            min / peer_min
+        );
+    }
+}
+
+/// `DISTRIBUTION_INTERLEAVED=<rounds>`: the build comparisons of BENCHMARKS.md (#23) timed by
+/// [`interleave`].
+fn interleaved(rounds: usize) {
+    for (n, repeat) in [(1024usize, 200usize), (65_536, 8), (1 << 21, 1)] {
+        let weights = uniform_weights(n);
+        let mut ours = Discrete1D::from_weights(&weights).unwrap();
+        let w = &weights;
+        interleave(
+            &format!("discrete_build/{n}"),
+            rounds,
+            repeat,
+            &mut [
+                ("from_weights", &mut || {
+                    black_box(Discrete1D::from_weights(black_box(w)).unwrap());
+                }),
+                ("rebuild", &mut || ours.rebuild(black_box(w)).unwrap()),
+                ("WeightedIndex::new", &mut || {
+                    black_box(WeightedIndex::new(black_box(w)).unwrap());
+                }),
+            ],
+        );
+    }
+    let (width, height) = (2048, 1024);
+    let rgb = hdr_rgb(width, height);
+    let luminance = luminance_of(&rgb);
+    let mut in_place = EnvMap::from_rgb(width, height, &rgb).unwrap();
+    let (rgb, luminance) = (&rgb, &luminance);
+    interleave(
+        "envmap_2048x1024",
+        rounds,
+        1,
+        &mut [
+            ("from_rgb", &mut || {
+                black_box(EnvMap::from_rgb(width, height, black_box(rgb)).unwrap());
+            }),
+            ("rebuild_from_rgb", &mut || {
+                in_place
+                    .rebuild_from_rgb(width, height, black_box(rgb))
+                    .unwrap()
+            }),
+            ("from_luminance", &mut || {
+                black_box(EnvMap::from_luminance(width, height, black_box(luminance)).unwrap());
+            }),
+            ("WeightedIndex::new(luminance)", &mut || {
+                black_box(WeightedIndex::new(black_box(luminance)).unwrap());
+            }),
+        ],
+    );
+}
+
 criterion_group!(benches, sample, build, envmap);
 
 fn main() {
+    if let Ok(rounds) = std::env::var("DISTRIBUTION_INTERLEAVED") {
+        interleaved(rounds.parse().unwrap());
+        return;
+    }
     if let Ok(spec) = std::env::var("DISTRIBUTION_LOOP") {
         counted_loop(&spec);
         return;

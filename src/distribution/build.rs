@@ -2,18 +2,19 @@
 //!
 //! 1. **Summary** (one pass over the weights, vectorised): the sum `Σ` of the weights in `f64`
 //!    over [`LANES`] interleaved lanes (weight `i` goes to lane `i mod 8`; the lanes are added
-//!    pairwise at the end), the number `P` of positive weights, the last positive one, and for
-//!    `f32` input the validation (every bit pattern below +∞'s is a non-negative finite `f32`).
-//! 2. **Starts** (blocks of [`BLOCK`] weights): each weight is mapped once to fixed point,
-//!    `q_i = ⌊w_i · F⌉` (the product rounded to the nearest integer, ties to even), with
-//!    `F = 2⁵² / Σ`, so that `Σ q_i ≈ 2⁵²`: the unit is 2⁻²⁰ of a code point (if rounding
-//!    ever took the total a code point past 2⁵², a slightly smaller `F` is used instead). The exclusive prefix sums `E_i = Σ_{k<i} q_k` are exact integers (a
-//!    `u64` add chain), and bin `i` ideally starts at `⌊E_i / 2²⁰⌋ ≈ ⌊2³² · C_i / Σ⌋`.
-//! 3. **Clamp**, only when some positive weight has `w · F < 2²⁰` (less than one code point):
-//!    every positive bin keeps at least one code point and enough remain for the positive bins
-//!    after it, by one running maximum (see [`clamp_starts`]). Otherwise no clamp can bind and
-//!    the ideal starts stand.
-//! 4. **Guide** (blocks again): each bin's first guide cell, a scatter, then running maxima.
+//!    pairwise at the end) and the last positive weight; for `f32` input the validation
+//!    (every bit pattern below +∞'s is a non-negative finite `f32`) is one OR over the bits.
+//! 2. **Starts and guide** (blocks of [`BLOCK`] weights, in cache): each weight is mapped once
+//!    to fixed point, `q_i = ⌊w_i · F⌉` (the product rounded to the nearest integer, ties to
+//!    even), with `F = 2⁵² / Σ`, so that `Σ q_i ≈ 2⁵²`: the unit is 2⁻²⁰ of a code point (if
+//!    rounding ever took the total a code point past 2⁵², a slightly smaller `F` is used
+//!    instead). The exclusive prefix sums `E_i = Σ_{k<i} q_k` are exact integers (a `u64` add
+//!    chain), and bin `i` ideally starts at `⌊E_i / 2²⁰⌋ ≈ ⌊2³² · C_i / Σ⌋`. The guide is a
+//!    histogram of the bins' first cells, summed behind the block (see [`GuideWriter`]).
+//! 3. **Clamp**, only when some positive weight has `w_i · F < 2²⁰` (less than one code
+//!    point, noticed in pass 2): every positive bin keeps at least one code point and enough remain
+//!    for the positive bins after it, by one running maximum (see [`clamp_starts`]), and the
+//!    guide is written again. Otherwise no clamp can bind and the ideal starts stand.
 //!
 //! Every step is exact integer arithmetic except the one rounding of `w_i · F` and the lane
 //! sum, both IEEE 754 operations without FMA, so the table is the same on every target. The
@@ -23,6 +24,9 @@
 use super::validate::validate_f32;
 use crate::Error;
 use crate::fixed::ONE_FIXED;
+
+/// `2²⁰` as `f64`: a weight scaled below this owns less than one code point.
+const ONE_CODE_POINT: f64 = (1u64 << UNIT_BITS) as f64;
 
 /// Interleaved lanes of the weight sum.
 pub(crate) const LANES: usize = 8;
@@ -37,17 +41,12 @@ const UNIT_BITS: u32 = 20;
 /// on every IEEE 754 target), read back from the bits.
 const ROUND_MAGIC: f64 = (1u64 << 52) as f64;
 
-/// `2²⁰` as `f64`: a weight scaled below this owns less than one code point.
-const ONE_CODE_POINT: f64 = (1u64 << UNIT_BITS) as f64;
-
-/// What the summary pass finds: `Σ w` (lane order, `f64`), the index of the last positive
-/// weight and the smallest positive weight.
+/// What the summary pass finds: `Σ w` (lane order, `f64`) and the index of the last positive
+/// weight.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Summary {
     pub sum: f64,
     pub last: usize,
-    /// The smallest positive weight.
-    pub least: f64,
 }
 
 /// Weights a table can be built from: `len` values read block by block as `f64`.
@@ -103,30 +102,17 @@ impl<F: Fn(usize) -> f64> Weights for WeightFn<F> {
 }
 
 /// Adds `values` to [`LANES`] interleaved lanes (the first value has an index ≡ 0 mod
-/// [`LANES`]), and keeps the smallest positive value of each lane.
+/// [`LANES`]).
 #[inline]
-fn add_lanes(lanes: &mut [f64; LANES], least: &mut [f64; LANES], values: &[f64]) {
-    let add = |lane: &mut f64, least: &mut f64, value: f64| {
-        *lane += value;
-        let candidate = if value > 0.0 { value } else { f64::INFINITY };
-        *least = if candidate < *least {
-            candidate
-        } else {
-            *least
-        };
-    };
+fn add_lanes(lanes: &mut [f64; LANES], values: &[f64]) {
     let mut chunks = values.chunks_exact(LANES);
     for chunk in &mut chunks {
-        for ((lane, least), &value) in lanes.iter_mut().zip(least.iter_mut()).zip(chunk) {
-            add(lane, least, value);
+        for (lane, &value) in lanes.iter_mut().zip(chunk) {
+            *lane += value;
         }
     }
-    for ((lane, least), &value) in lanes
-        .iter_mut()
-        .zip(least.iter_mut())
-        .zip(chunks.remainder())
-    {
-        add(lane, least, value);
+    for (lane, &value) in lanes.iter_mut().zip(chunks.remainder()) {
+        *lane += value;
     }
 }
 
@@ -140,14 +126,13 @@ pub(crate) fn summarise(weights: &dyn Weights) -> Option<Summary> {
     let n = weights.len();
     let mut lanes = [0.0f64; LANES];
     let mut block = [0.0f64; BLOCK];
-    let mut least = [f64::INFINITY; LANES];
     let mut last = None;
     let mut first = 0;
     while first < n {
         let len = BLOCK.min(n - first);
         let block = &mut block[..len];
         weights.read(first, block);
-        add_lanes(&mut lanes, &mut least, block);
+        add_lanes(&mut lanes, block);
         if let Some(k) = block.iter().rposition(|&w| w > 0.0) {
             last = Some(first + k);
         }
@@ -156,9 +141,6 @@ pub(crate) fn summarise(weights: &dyn Weights) -> Option<Summary> {
     Some(Summary {
         sum: finish_lanes(&lanes),
         last: last?,
-        least: least
-            .iter()
-            .fold(f64::INFINITY, |a, &b| if b < a { b } else { a }),
     })
 }
 
@@ -182,37 +164,24 @@ impl F32Weight for u32 {
     }
 }
 
-/// The summary of validated `f32` weights (the same sum, last index and smallest positive
-/// weight as [`summarise`]); `None` when none is positive.
+/// The summary of validated `f32` weights (the same sum and last index as [`summarise`]);
+/// `None` when none is positive.
 pub(crate) fn summary_f32<T: F32Weight>(weights: &[T]) -> Option<Summary> {
     let mut lanes = [0.0f64; LANES];
-    // The smallest positive weight has the smallest positive bit pattern, and `bits − 1`
-    // (wrapping) sends zero past every other.
-    let mut least = [u32::MAX; LANES];
     let mut chunks = weights.chunks_exact(LANES);
-    let add = |lane: &mut f64, least: &mut u32, w: T| {
-        *lane += f32::from_bits(w.bits()) as f64;
-        *least = (*least).min(w.bits().wrapping_sub(1));
-    };
     for chunk in &mut chunks {
-        for ((lane, least), &w) in lanes.iter_mut().zip(least.iter_mut()).zip(chunk) {
-            add(lane, least, w);
+        for (lane, &w) in lanes.iter_mut().zip(chunk) {
+            *lane += f32::from_bits(w.bits()) as f64;
         }
     }
-    for ((lane, least), &w) in lanes
-        .iter_mut()
-        .zip(least.iter_mut())
-        .zip(chunks.remainder())
-    {
-        add(lane, least, w);
+    for (lane, &w) in lanes.iter_mut().zip(chunks.remainder()) {
+        *lane += f32::from_bits(w.bits()) as f64;
     }
-    let least = least.iter().fold(u32::MAX, |a, &b| a.min(b));
     Some(Summary {
         sum: finish_lanes(&lanes),
         last: weights
             .iter()
             .rposition(|&w| f32::from_bits(w.bits()) > 0.0)?,
-        least: f32::from_bits(least.wrapping_add(1)) as f64,
     })
 }
 
@@ -272,23 +241,29 @@ pub(crate) fn write_table_over_guide(words: &mut [u32], n: usize, summary: &Summ
 }
 
 /// [`write_table`] for `n` `f32` weights kept (as bits) in the table's own start words
-/// `words[..n]`, summarised by `summary`: each block of weights is read just before its
-/// starts overwrite it, and the guide is written in the same pass, so the table is one pass
-/// over `2n` words. The table is the one [`write_table`] writes for those weights.
+/// `words[..n]`, summarised by `summary`, whose smallest positive weight is `least`: each
+/// block of weights is read just before its starts overwrite it, and the guide is written in
+/// the same pass, so the table is one pass over `2n` words. The table is the one
+/// [`write_table`] writes for those weights.
 ///
-/// Returns `false` when this pass does not apply: a clamp may bind (a positive weight below
-/// one code point; then nothing is written), or the rounded total ran past 2³² (then the
-/// start words are overwritten and the weights lost, all but impossible: see
-/// [`safe_scale_factor`]). The caller then writes the weights again, e.g. into the guide
-/// words for [`write_table_over_guide`], which handles both cases.
-pub(crate) fn write_table_in_place(words: &mut [u32], n: usize, summary: &Summary) -> bool {
+/// Returns `false` when this pass does not apply: a clamp may bind (`least` has less than one
+/// code point of units; then nothing is written), or the rounded total ran past 2³² (all but
+/// impossible: see [`safe_scale_factor`]; then the start words are overwritten and the
+/// weights lost). The caller then writes the weights again, e.g. into the guide words for
+/// [`write_table_over_guide`], which handles both cases.
+pub(crate) fn write_table_in_place(
+    words: &mut [u32],
+    n: usize,
+    summary: &Summary,
+    least: f32,
+) -> bool {
     let factor = scale_factor(summary);
-    if summary.least * factor < ONE_CODE_POINT {
+    if !(least as f64 * factor >= ONE_CODE_POINT) {
         return false;
     }
     let (starts, guide) = words[..2 * n + 2].split_at_mut(n);
-    let total = write_ideal_starts::<true>(starts, guide, summary.last, None, factor);
-    if total >> UNIT_BITS > ONE_FIXED {
+    let ideal = write_ideal_starts::<true>(starts, guide, summary.last, None, factor);
+    if ideal.total >> UNIT_BITS > ONE_FIXED {
         return false;
     }
     starts[summary.last + 1..].fill(u32::MAX);
@@ -324,10 +299,10 @@ fn write_starts<const GUIDE: bool>(
     let last = summary.last;
     let mut factor = scale_factor(summary);
     let mut attempt = 0;
-    loop {
-        let total = write_ideal_starts::<GUIDE>(starts, guide, last, Some(weights), factor);
-        if total >> UNIT_BITS <= ONE_FIXED {
-            break;
+    let below_one = loop {
+        let ideal = write_ideal_starts::<GUIDE>(starts, guide, last, Some(weights), factor);
+        if ideal.total >> UNIT_BITS <= ONE_FIXED {
+            break ideal.below_one;
         }
         // Past 2³²: all but impossible (see `safe_scale_factor`), and never twice.
         factor = match attempt {
@@ -335,10 +310,9 @@ fn write_starts<const GUIDE: bool>(
             _ => factor * 0.5,
         };
         attempt += 1;
-    }
-    // A clamp may bind only when a positive weight scales below one code point (x ↦ x · F
-    // is monotone, so the smallest one tells).
-    if summary.least * factor < ONE_CODE_POINT {
+    };
+    // A clamp may bind only when a positive weight has less than one code point of units.
+    if below_one {
         clamp_starts::<GUIDE>(starts, guide, last, weights, factor);
     }
     // Bins past the last positive one start at 2³², stored as 2³² − 1; never read.
@@ -353,34 +327,72 @@ fn units(w: f64, factor: f64) -> u64 {
         .wrapping_sub(ROUND_MAGIC.to_bits())
 }
 
+/// What the start pass finds: `E` over the bins it wrote, and whether some positive weight
+/// has fewer than 2²⁰ units (less than one code point), so that a clamp may bind.
+struct Ideal {
+    total: u64,
+    below_one: bool,
+}
+
+/// `quanta[k] = ⌊values[k] · F⌉` ([`units`]); returns whether a positive value has fewer
+/// than 2²⁰ units, and `Σ quanta`. "Fewer" is tested as `0 < w` and `w · F < 2²⁰` (then
+/// `⌊w · F⌉ ≤ 2²⁰`, so it may report a value with exactly 2²⁰ units too, which only costs a
+/// clamp pass that binds nowhere). Branch-free and in `f64` compares, so it vectorises.
+#[inline(always)]
+fn quantise(values: &[f64], quanta: &mut [u64], factor: f64) -> (bool, u64) {
+    let (mut below, mut sum) = (false, 0u64);
+    for (q, &w) in quanta.iter_mut().zip(values) {
+        *q = units(w, factor);
+        below |= (w > 0.0) & (w * factor < ONE_CODE_POINT);
+        sum += *q;
+    }
+    (below, sum)
+}
+
+/// [`quantise`] of `f32` weights given as bits, without the test for fewer than 2²⁰ units
+/// (the caller has ruled that out); returns `Σ quanta`.
+#[inline(always)]
+fn quantise_bits(bits: &[u32], quanta: &mut [u64], factor: f64) -> u64 {
+    let mut sum = 0u64;
+    for (q, &w) in quanta.iter_mut().zip(bits) {
+        *q = units(f32::from_bits(w) as f64, factor);
+        sum += *q;
+    }
+    sum
+}
+
 /// The start pass over bins `0 ..= last`: `starts[i] = ⌊E_i / 2²⁰⌋` (mod 2³²; below 2³²
 /// unless a clamp is needed, see [`clamp_starts`], which then rewrites them), and the guide of
-/// those starts. Returns `E` over those bins.
+/// those starts.
 ///
 /// `weights: None` reads each block's weights from the start words themselves (as `f32`
-/// bits), just before they are overwritten: see [`write_table_in_place`].
+/// bits), just before they are overwritten, and does not look for weights below one code
+/// point (the caller has ruled them out): see [`write_table_in_place`].
 fn write_ideal_starts<const GUIDE: bool>(
     starts: &mut [u32],
     guide: &mut [u32],
     last: usize,
     weights: Option<&dyn Weights>,
     factor: f64,
-) -> u64 {
+) -> Ideal {
     let n = starts.len();
     let mut total = 0u64;
+    let mut below_one = false;
     let mut values = [0.0f64; BLOCK];
     let mut quanta = [0u64; BLOCK];
     let mut writer = GuideWriter::new(n);
     for (block, starts) in starts[..=last].chunks_mut(BLOCK).enumerate() {
         let len = starts.len();
         let (values, quanta) = (&mut values[..len], &mut quanta[..len]);
-        match weights {
-            Some(weights) => weights.read(block * BLOCK, values),
-            None => F32Bits(&*starts).read(0, values),
-        }
-        for (q, &w) in quanta.iter_mut().zip(values.iter()) {
-            *q = units(w, factor);
-        }
+        let sum = match weights {
+            Some(weights) => {
+                weights.read(block * BLOCK, values);
+                let (below, sum) = quantise(values, quanta, factor);
+                below_one |= below;
+                sum
+            }
+            None => quantise_bits(starts, quanta, factor),
+        };
         if !GUIDE {
             for (start, &q) in starts.iter_mut().zip(quanta.iter()) {
                 *start = (total >> UNIT_BITS) as u32;
@@ -389,7 +401,7 @@ fn write_ideal_starts<const GUIDE: bool>(
             continue;
         }
         // The block's last bin starts at most at the block's end, which bounds its cells.
-        let end = total + quanta.iter().sum::<u64>();
+        let end = total + sum;
         let highest = (end >> UNIT_BITS).min(u32::MAX as u64) as u32;
         let counts = writer.clear_to(guide, first_cell(highest, n));
         for k in 0..len {
@@ -403,7 +415,7 @@ fn write_ideal_starts<const GUIDE: bool>(
     if GUIDE {
         writer.finish(guide, last);
     }
-    total
+    Ideal { total, below_one }
 }
 
 /// [`write_table`] appended to `out` (feature `alloc`): the words are pushed in the order they
@@ -417,10 +429,10 @@ pub(crate) fn push_table(out: &mut alloc::vec::Vec<u32>, weights: &dyn Weights, 
     let last = summary.last;
     let mut factor = scale_factor(summary);
     let mut attempt = 0;
-    loop {
-        let total = push_ideal_starts(out, last, weights, factor);
-        if total >> UNIT_BITS <= ONE_FIXED {
-            break;
+    let below_one = loop {
+        let ideal = push_ideal_starts(out, last, weights, factor);
+        if ideal.total >> UNIT_BITS <= ONE_FIXED {
+            break ideal.below_one;
         }
         // As in `write_starts`.
         out.truncate(base);
@@ -429,8 +441,8 @@ pub(crate) fn push_table(out: &mut alloc::vec::Vec<u32>, weights: &dyn Weights, 
             _ => factor * 0.5,
         };
         attempt += 1;
-    }
-    if summary.least * factor < ONE_CODE_POINT {
+    };
+    if below_one {
         clamp_starts::<false>(&mut out[base..], &mut [], last, weights, factor);
     }
     out.resize(base + n, u32::MAX);
@@ -438,30 +450,33 @@ pub(crate) fn push_table(out: &mut alloc::vec::Vec<u32>, weights: &dyn Weights, 
 }
 
 /// The ideal starts of bins `0 ..= last` pushed onto `out` (as [`write_ideal_starts`] without
-/// the guide); returns `E` over those bins.
+/// the guide).
 #[cfg(feature = "alloc")]
 fn push_ideal_starts(
     out: &mut alloc::vec::Vec<u32>,
     last: usize,
     weights: &dyn Weights,
     factor: f64,
-) -> u64 {
+) -> Ideal {
     let mut total = 0u64;
+    let mut below_one = false;
     let mut values = [0.0f64; BLOCK];
+    let mut quanta = [0u64; BLOCK];
     let mut starts = [0u32; BLOCK];
     let mut first = 0;
     while first <= last {
         let len = BLOCK.min(last + 1 - first);
-        let (values, starts) = (&mut values[..len], &mut starts[..len]);
+        let (values, quanta, starts) = (&mut values[..len], &mut quanta[..len], &mut starts[..len]);
         weights.read(first, values);
-        for (start, &w) in starts.iter_mut().zip(values.iter()) {
+        below_one |= quantise(values, quanta, factor).0;
+        for (start, &q) in starts.iter_mut().zip(quanta.iter()) {
             *start = (total >> UNIT_BITS) as u32;
-            total += units(w, factor);
+            total += q;
         }
         out.extend_from_slice(starts);
         first += len;
     }
-    total
+    Ideal { total, below_one }
 }
 
 /// Pushes the guide of the table whose `n` starts are `out[base..base + n]` (bins past `last`
@@ -753,11 +768,15 @@ mod tests {
             let mut in_place = vec![0xA5A5_A5A5u32; 2 * n + 2];
             in_place[..n].copy_from_slice(&bits);
             let factor = scale_factor(summary);
-            let applies = summary.least * factor >= ONE_CODE_POINT;
+            let least = weights
+                .iter()
+                .filter(|&&w| w > 0.0)
+                .fold(f64::INFINITY, |a, &w| a.min(w));
+            let applies = least * factor >= ONE_CODE_POINT;
             let total: u64 = weights.iter().map(|&w| units(w, factor)).sum();
             let fits = total >> UNIT_BITS <= ONE_FIXED;
             assert_eq!(
-                write_table_in_place(&mut in_place, n, summary),
+                write_table_in_place(&mut in_place, n, summary, least as f32),
                 applies && fits
             );
             if applies && fits {

@@ -125,18 +125,27 @@ const PIXEL_BLOCK: usize = 64;
 
 /// The bits of the `f32` luminance of `[r, g, b]`: `(0.2126 r + 0.7152 g) + 0.0722 b` in `f64`
 /// (no FMA), rounded to `f32`; a positive luminance below the smallest `f32` stays positive
-/// (the pixel stays reachable): it becomes that smallest `f32`.
+/// (the pixel stays reachable): it becomes that smallest `f32`, 2⁻¹⁴⁹.
+///
+/// That is `y` raised to 2⁻¹⁴⁹ when `0 < y < 2⁻¹⁴⁹`, before the rounding: `y ≥ 2⁻¹⁴⁹` rounds
+/// to a positive `f32` as it is, and every `0 < y < 2⁻¹⁴⁹` rounds to 0 or to 2⁻¹⁴⁹. A black
+/// pixel's `y` is ±0 (its sign is never read). Branch-free `f64` compares and a maximum, so
+/// the loop over a block vectorises.
 #[inline(always)]
 fn luminance_bits([r, g, b]: [f32; 3]) -> u32 {
+    const SMALLEST: f64 = f32::from_bits(1) as f64;
     let y = LUMINANCE[0] * r as f64 + LUMINANCE[1] * g as f64 + LUMINANCE[2] * b as f64;
-    let bits = (y as f32).to_bits();
-    bits | (bits == 0 && y > 0.0) as u32
+    let floor = if y > 0.0 { SMALLEST } else { 0.0 };
+    let y = if y < floor { floor } else { y };
+    (y as f32).to_bits()
 }
 
 /// What [`luminance_row`] finds besides the luminances.
 struct RowScan {
     /// The summary of the luminances ([`build::summary_f32`]'s), `None` when none is positive.
     summary: Option<build::Summary>,
+    /// The smallest positive luminance (∞ when none is positive).
+    least: f32,
     /// Whether every channel is a non-negative finite `f32` other than `-0.0` (the fast
     /// check of [`validate_f32`]); when not, the full check decides.
     clean: bool,
@@ -145,12 +154,12 @@ struct RowScan {
 /// One pass over a row of pixels, a block of [`PIXEL_BLOCK`] at a time while it is in cache:
 /// the luminances (as `f32` bits) into `out`, the channels' validation as an OR of their bit
 /// patterns (see [`validate_f32`]), and the luminances' summary in the lanes
-/// [`build::summary_f32`] uses (the same sum, smallest positive value and last positive
-/// index, bit for bit).
+/// [`build::summary_f32`] uses (the same sum and last positive index, bit for bit) and their
+/// smallest positive value.
 fn luminance_row(pixels: &[[f32; 3]], out: &mut [u32]) -> RowScan {
     const LANES: usize = build::LANES;
     let mut lanes = [0.0f64; LANES];
-    let mut least = [u32::MAX; LANES];
+    let mut least = [f32::INFINITY; LANES];
     let (mut flags, mut any) = (0u32, 0u32);
     let mut last = None;
     for (block, (pixels, out)) in pixels
@@ -167,23 +176,41 @@ fn luminance_row(pixels: &[[f32; 3]], out: &mut [u32]) -> RowScan {
             *slot = luminance_bits(pixel);
         }
         // Weight `i` of the row in lane `i mod 8`, in order: blocks start at multiples of 8.
-        for chunk in out.chunks(LANES) {
+        // The smallest positive luminance by compares and selects, so that it vectorises.
+        let add = |lane: &mut f64, least: &mut f32, bits: u32| {
+            let value = f32::from_bits(bits);
+            *lane += value as f64;
+            *least = if (value > 0.0) & (value < *least) {
+                value
+            } else {
+                *least
+            };
+        };
+        let mut chunks = out.chunks_exact(LANES);
+        for chunk in &mut chunks {
             for ((lane, least), &bits) in lanes.iter_mut().zip(least.iter_mut()).zip(chunk) {
-                *lane += f32::from_bits(bits) as f64;
-                *least = (*least).min(bits.wrapping_sub(1));
+                add(lane, least, bits);
             }
+        }
+        for ((lane, least), &bits) in lanes
+            .iter_mut()
+            .zip(least.iter_mut())
+            .zip(chunks.remainder())
+        {
+            add(lane, least, bits);
         }
         if let Some(k) = out.iter().rposition(|&bits| f32::from_bits(bits) > 0.0) {
             last = Some(block * PIXEL_BLOCK + k);
         }
     }
-    let least = least.iter().fold(u32::MAX, |a, &b| a.min(b));
     RowScan {
         summary: last.map(|last| build::Summary {
             sum: build::finish_lanes(&lanes),
             last,
-            least: f32::from_bits(least.wrapping_add(1)) as f64,
         }),
+        least: least
+            .iter()
+            .fold(f32::INFINITY, |a, &b| if b < a { b } else { a }),
         clean: (flags | any) >> 31 == 0,
     }
 }
@@ -214,7 +241,7 @@ impl Grid for RgbGrid<'_> {
             write_uniform(table, columns);
             return Ok(0.0);
         };
-        if !build::write_table_in_place(table, columns, &summary) {
+        if !build::write_table_in_place(table, columns, &summary, scan.least) {
             for (slot, &pixel) in table[columns..2 * columns].iter_mut().zip(pixels) {
                 *slot = luminance_bits(pixel);
             }
