@@ -19,10 +19,10 @@ fn weights(n: usize, kind: u32, seed: u64) -> Vec<f32> {
             let u = rng.next_f32();
             match kind % 4 {
                 0 => u + 1e-3,
-                1 if rng.next_u32() % 3 == 0 => 0.0,
+                1 if rng.next_u32().is_multiple_of(3) => 0.0,
                 1 => u,
                 2 => (40.0 * (u - 0.9)).exp() * u.powi(20),
-                _ if rng.next_u32() % 5 == 0 => f32::from_bits(1 + rng.next_u32() % 1000),
+                _ if rng.next_u32().is_multiple_of(5) => f32::from_bits(1 + rng.next_u32() % 1000),
                 _ => u,
             }
         })

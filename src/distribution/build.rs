@@ -258,7 +258,8 @@ pub(crate) fn write_table_in_place(
     least: f32,
 ) -> bool {
     let factor = scale_factor(summary);
-    if !(least as f64 * factor >= ONE_CODE_POINT) {
+    let least_units = least as f64 * factor;
+    if least_units.is_nan() || least_units < ONE_CODE_POINT {
         return false;
     }
     let (starts, guide) = words[..2 * n + 2].split_at_mut(n);

@@ -98,6 +98,9 @@ impl<S: CdfStorageMut> Discrete2D<S> {
     /// - [`Error::NonFinite`] / [`Error::Negative`]: naming the first bad `weights[index]`.
     /// - [`Error::ZeroTotal`]: every weight is zero.
     /// - [`Error::CapacityExceeded`]: the words needed ([`storage_words_2d`]) and available.
+    ///
+    /// Each row is checked as it is built, so a borrowed `storage` may hold the rows before
+    /// a bad value when this fails.
     pub fn new_in(columns: usize, rows: usize, weights: &[f32], storage: S) -> Result<Self, Error> {
         check_shape("weights", columns, rows, weights.len())?;
         // Each row is checked as it is built, while it is in cache.

@@ -246,6 +246,9 @@ impl<S: CdfStorageMut> EnvMap<S> {
     /// - [`Error::ZeroTotal`]: every pixel is black.
     /// - [`Error::CapacityExceeded`]: `storage` holds fewer than
     ///   [`storage_words_2d`](super::storage_words_2d)`(width, height)` words.
+    ///
+    /// Each row is checked as it is built, so a borrowed `storage` may hold the rows before
+    /// a bad value when this fails.
     pub fn new_in(
         width: usize,
         height: usize,
@@ -271,6 +274,12 @@ impl<S: CdfStorageMut> EnvMap<S> {
     /// `0.2126 R + 0.7152 G + 0.0722 B`, computed in `f64` and rounded to `f32` (a positive
     /// luminance below the smallest `f32` becomes it, so every lit pixel stays reachable). A
     /// bad channel is reported as `pixels[index]` with its value.
+    ///
+    /// **Cost.** Two passes per row while it is in cache: one computes the luminances into the
+    /// row's start words, checks the channels (an OR of their bit patterns) and sums the
+    /// luminances; the other writes the starts over the luminances with the guide. Then the
+    /// marginal, over the rows' sums. To build rows on several threads, see
+    /// [`Discrete2DBuilder`](super::Discrete2DBuilder).
     ///
     /// # Errors
     ///

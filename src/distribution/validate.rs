@@ -3,8 +3,12 @@
 //! (for `from_table`) the invariants of a table built elsewhere.
 //!
 //! Every check returns a typed [`Error`] naming what is wrong and where (`weights[3]`, the
-//! needed and available words …), and none writes anything: a constructor validates first,
-//! then builds.
+//! needed and available words …), and none writes anything. A rebuild validates first, then
+//! builds, so on error the distribution is left as it was. The 2D constructors
+//! (`Discrete2D::new_in`, `EnvMap::new_in` / `from_rgb_in` and their `Vec` forms) check each
+//! row as they build it, while the row is in cache: on error the rows before the bad value
+//! have been written into the storage, which the error drops (or, for a borrowed buffer,
+//! which no distribution describes).
 
 use super::storage::CdfStorageMut;
 use crate::Error;
