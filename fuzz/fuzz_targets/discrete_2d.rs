@@ -1,12 +1,13 @@
 //! `Discrete2D` from fuzzer-made grids (any shape, including 0 × n and mismatched lengths,
-//! any weights), then `sample`, `sample_bits`, `sample_reusing`, `pmf`, `row_pmf`, `invert`.
+//! any weights), then `sample`, `sample_bits`, `sample_reusing`, `pmf`, `row_pmf`, `invert`;
+//! the same table built row by row through `Discrete2DBuilder`.
 #![no_main]
 
 use arbitrary::{Result, Unstructured};
 use glam::{UVec2, Vec2};
 use libfuzzer_sys::fuzz_target;
 use vzorek::Error;
-use vzorek::distribution::{Discrete2D, Discrete2DOwned, storage_words_2d};
+use vzorek::distribution::{Discrete2D, Discrete2DBuilder, Discrete2DOwned, storage_words_2d};
 use vzorek::fixed::to_f32;
 use vzorek_fuzz::{
     WeightVerdict, any_f32, any_u32, any_vec2, any_weight, assert_error_matches,
@@ -69,6 +70,15 @@ fn run(u: &mut Unstructured) -> Result<()> {
         (o, b) => panic!("owned {o:?} but vec {b:?}"),
     }
     let Ok(d) = built else { return Ok(()) };
+
+    // Row by row through the builder, in runs of a fuzzer-chosen length: the same table.
+    let per_chunk = u.int_in_range(1..=rows)?;
+    let storage = vec![u32::MAX; storage_words_2d(columns, rows)];
+    let mut builder = Discrete2DBuilder::new(columns, rows, storage).unwrap();
+    for mut chunk in builder.rows_mut().chunks(per_chunk) {
+        chunk.build(&weights).unwrap();
+    }
+    assert_eq!(Discrete2D::from_rows(builder).unwrap().table(), d.table());
 
     // The pmfs: positive exactly on the positive cells, summing to 1 in fixed point.
     let mut total = 0u128;

@@ -7,7 +7,7 @@ use arbitrary::{Result, Unstructured};
 use glam::{UVec2, Vec2, Vec3};
 use libfuzzer_sys::fuzz_target;
 use vzorek::Error;
-use vzorek::distribution::EnvMap;
+use vzorek::distribution::{Discrete2DBuilder, EnvMap, storage_words_2d};
 use vzorek_fuzz::{
     WeightVerdict, any_direction, any_u32, any_vec2, any_weight, assert_error_matches,
     assert_unit_interval, assert_unit_length, weight_verdict,
@@ -54,6 +54,25 @@ fn run(u: &mut Unstructured) -> Result<()> {
                         if c.iter().any(|&v| v > 0.0) { 1.0 } else { 0.0 }
                     })
                     .collect();
+                // The fused RGB pass gives the table of the documented luminances, and so
+                // does a row-by-row build.
+                let documented: Vec<f32> = rgb
+                    .iter()
+                    .map(|&[r, g, b]| {
+                        let y = 0.2126 * r as f64 + 0.7152 * g as f64 + 0.0722 * b as f64;
+                        let l = y as f32;
+                        if l == 0.0 && y > 0.0 { f32::from_bits(1) } else { l }
+                    })
+                    .collect();
+                let from_luminance = EnvMap::from_luminance(width, height, &documented).unwrap();
+                assert_eq!(from_luminance.table(), env.table());
+                let storage = vec![0u32; storage_words_2d(width, height)];
+                let mut builder = Discrete2DBuilder::new(width, height, storage).unwrap();
+                let split = u.int_in_range(0..=height)?;
+                let (mut top, mut bottom) = builder.rows_mut().split_at(split);
+                bottom.build_rgb(&rgb).unwrap();
+                top.build_rgb(&rgb).unwrap();
+                assert_eq!(EnvMap::from_rows(builder).unwrap().table(), env.table());
                 (env, luminance)
             }
             Err(error) => {
