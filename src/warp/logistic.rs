@@ -23,6 +23,7 @@
 //! ordered, and widened to at least `2⁻²⁰` of their magnitude. `u` is clamped into
 //! `[2⁻²⁴, 1 − 2⁻²⁴]`, so untrimmed samples are within `±16.7 s`.
 
+use super::maths::ln_positive_normal;
 use super::parameter::{interval, limit, sanitized_scale, unit_away_from_zero};
 use crate::fixed::clamp_unit;
 
@@ -43,7 +44,9 @@ const TAIL: f32 = 40.0;
 #[inline]
 pub fn sample_logistic(scale: f32, u: f32) -> f32 {
     let s = sanitized_scale(scale);
-    s * logit(unit_away_from_zero(u))
+    let u = unit_away_from_zero(u);
+    // logit(u) for u ∈ [2⁻²⁴, 1 − 2⁻²⁴]: the quotient is in [2⁻²⁴, 2²⁴], a positive normal.
+    s * ln_positive_normal(u / (1.0 - u))
 }
 
 /// `ln(u/(1 − u))` for `u ∈ (0, 1)`. `1 − u` is exact for `u ≥ ½` and within `2⁻²⁵` of
