@@ -757,9 +757,13 @@ mod tests {
         let n = weights.len();
         let mut words = vec![0x5A5A_5A5Au32; 2 * n + 2];
         write_table(&mut words, &WeightFn(n, |i| weights[i]), summary);
-        let mut pushed = vec![7u32, 8, 9];
-        push_table(&mut pushed, &WeightFn(n, |i| weights[i]), summary);
-        assert_eq!(&pushed[3..], &words[..], "push_table");
+        // `push_table` exists only with `alloc` (the `Vec` constructors use it).
+        #[cfg(feature = "alloc")]
+        {
+            let mut pushed = vec![7u32, 8, 9];
+            push_table(&mut pushed, &WeightFn(n, |i| weights[i]), summary);
+            assert_eq!(&pushed[3..], &words[..], "push_table");
+        }
         if weights.iter().all(|&w| w as f32 as f64 == w) {
             let bits: Vec<u32> = weights.iter().map(|&w| (w as f32).to_bits()).collect();
             let mut over_guide = vec![0xA5A5_A5A5u32; 2 * n + 2];
