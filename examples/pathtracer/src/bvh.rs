@@ -4,7 +4,7 @@
 //! Leaves hold up to 8 primitives when the SAH finds no cheaper split.
 
 use crate::geometry::{Primitive, Ray};
-use crate::packet::{Packet, scan_packets};
+use crate::packet::PacketSet;
 use glam::{Vec3, Vec3A};
 
 const BINS: usize = 12;
@@ -38,8 +38,8 @@ pub struct Bvh {
     nodes: Vec<Node>,
     primitives: Vec<Primitive>,
     /// For a flat-scanned scene of triangles and parallelograms only: the primitives four
-    /// to a packet, tested with SIMD.
-    packets: Option<Vec<Packet>>,
+    /// (or, with AVX, eight) to a packet, tested with SIMD.
+    packets: Option<PacketSet>,
 }
 
 /// The nearest hit.
@@ -92,7 +92,7 @@ impl Bvh {
         build_node(&mut nodes, &mut items, 0, len, 0);
         let ordered: Vec<Primitive> = items.iter().map(|item| primitives[item.index]).collect();
         let packets = if ordered.len() <= FLAT_SCAN {
-            Packet::pack(&ordered)
+            PacketSet::pack(&ordered)
         } else {
             None
         };
@@ -148,7 +148,7 @@ impl Bvh {
         mut on_hit: impl FnMut(u32, f32) -> bool,
     ) {
         if let Some(packets) = &self.packets {
-            scan_packets(packets, ray, t_min, t_far, &mut on_hit);
+            packets.scan(ray, t_min, t_far, &mut on_hit);
             return;
         }
         if self.primitives.len() <= FLAT_SCAN {

@@ -101,6 +101,163 @@ impl Packet {
     }
 }
 
+/// The packets of a flat-scanned scene: four lanes wide (SSE), and on x86-64 CPUs with AVX
+/// also eight wide ([`Packet8`], used instead: the Cornell box's 18 faces are then three
+/// packets rather than five). Both give the same hit, bit for bit (see [`Packet8`]).
+#[derive(Debug, Clone)]
+pub struct PacketSet {
+    narrow: Vec<Packet>,
+    #[cfg(target_arch = "x86_64")]
+    /// `Some` only when the running CPU has AVX (checked once, at construction).
+    wide: Option<Vec<Packet8>>,
+}
+
+impl PacketSet {
+    /// Packs `primitives`, or `None` if any is not a triangle/parallelogram.
+    pub fn pack(primitives: &[Primitive]) -> Option<PacketSet> {
+        let narrow = Packet::pack(primitives)?;
+        Some(PacketSet {
+            #[cfg(target_arch = "x86_64")]
+            wide: std::arch::is_x86_feature_detected!("avx").then(|| {
+                narrow
+                    .chunks(2)
+                    .map(|pair| Packet8::of(pair[0], pair.get(1).copied()))
+                    .collect()
+            }),
+            narrow,
+        })
+    }
+
+    /// [`scan_packets`] over these packets (the eight-wide ones when present): the nearest
+    /// hit in (t_min, `t_far`), the same primitive and t either way.
+    #[inline(always)]
+    pub fn scan(
+        &self,
+        ray: &Ray,
+        t_min: f32,
+        t_far: &mut f32,
+        on_hit: &mut impl FnMut(u32, f32) -> bool,
+    ) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(wide) = &self.wide {
+            // SAFETY: `wide` is only built when the CPU reports AVX (`PacketSet::pack`).
+            return unsafe { scan_packets8(wide, ray, t_min, t_far, on_hit) };
+        }
+        scan_packets(&self.narrow, ray, t_min, t_far, on_hit)
+    }
+}
+
+/// Eight planar primitives (two [`Packet`]s side by side, lanes 0–3 the first), tested with
+/// AVX. Each lane does exactly [`Packet::intersect`]'s IEEE operations in the same order
+/// (separate multiplies and adds, no fused multiply-add), and the nearest hit is taken
+/// with the lowest primitive index among equal distances, as the four-wide scan does, so
+/// the hits are bit-identical to it and to the scalar test.
+#[cfg(target_arch = "x86_64")]
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(32))]
+pub struct Packet8 {
+    lanes: [[f32; 8]; 14],
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Packet8 {
+    /// Rows of `lanes`: normal x/y/z, plane, p0 x/y/z, dual1 x/y/z, dual2 x/y/z, triangle.
+    fn of(low: Packet, high: Option<Packet>) -> Packet8 {
+        let rows = |p: &Packet| -> [Vec4; 14] {
+            [
+                p.normal.x, p.normal.y, p.normal.z, p.plane, p.p0.x, p.p0.y, p.p0.z, p.dual1.x,
+                p.dual1.y, p.dual1.z, p.dual2.x, p.dual2.y, p.dual2.z, p.triangle,
+            ]
+        };
+        let low = rows(&low);
+        // An absent half has zero normals: t = 0/0 = NaN, so it never hits.
+        let high = high.map_or([Vec4::ZERO; 14], |h| rows(&h));
+        let mut lanes = [[0.0f32; 8]; 14];
+        for (row, lane) in lanes.iter_mut().enumerate() {
+            lane[..4].copy_from_slice(&low[row].to_array());
+            lane[4..].copy_from_slice(&high[row].to_array());
+        }
+        Packet8 { lanes }
+    }
+}
+
+/// [`scan_packets`] over eight-wide packets (primitive 8·i + lane in packet i).
+///
+/// # Safety
+/// The CPU must support AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn scan_packets8(
+    packets: &[Packet8],
+    ray: &Ray,
+    t_min: f32,
+    t_far: &mut f32,
+    on_hit: &mut impl FnMut(u32, f32) -> bool,
+) -> bool {
+    use std::arch::x86_64::*;
+    let (o, d) = (ray.origin, ray.direction);
+    let (ox, oy, oz) = (
+        _mm256_set1_ps(o.x),
+        _mm256_set1_ps(o.y),
+        _mm256_set1_ps(o.z),
+    );
+    let (dx, dy, dz) = (
+        _mm256_set1_ps(d.x),
+        _mm256_set1_ps(d.y),
+        _mm256_set1_ps(d.z),
+    );
+    let (zero, one) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0));
+    let (lo, inf) = (_mm256_set1_ps(t_min), _mm256_set1_ps(f32::INFINITY));
+    let add = |a, b| _mm256_add_ps(a, b);
+    let mul = |a, b| _mm256_mul_ps(a, b);
+    for (i, packet) in packets.iter().enumerate() {
+        // SAFETY: each row is 8 f32s at a 32-byte boundary (`repr(align(32))`, 32-byte rows).
+        let row = |k: usize| unsafe { _mm256_load_ps(packet.lanes[k].as_ptr()) };
+        let (nx, ny, nz) = (row(0), row(1), row(2));
+        let n_o = add(add(mul(nx, ox), mul(ny, oy)), mul(nz, oz));
+        let n_d = add(add(mul(nx, dx), mul(ny, dy)), mul(nz, dz));
+        let t = _mm256_div_ps(_mm256_sub_ps(row(3), n_o), n_d);
+        let hi = _mm256_set1_ps(*t_far);
+        let in_range = _mm256_and_ps(
+            _mm256_cmp_ps::<_CMP_GT_OQ>(t, lo),
+            _mm256_cmp_ps::<_CMP_LT_OQ>(t, hi),
+        );
+        if _mm256_movemask_ps(in_range) == 0 {
+            continue;
+        }
+        let qx = _mm256_sub_ps(add(ox, mul(dx, t)), row(4));
+        let qy = _mm256_sub_ps(add(oy, mul(dy, t)), row(5));
+        let qz = _mm256_sub_ps(add(oz, mul(dz, t)), row(6));
+        let b1 = add(add(mul(row(7), qx), mul(row(8), qy)), mul(row(9), qz));
+        let b2 = add(add(mul(row(10), qx), mul(row(11), qy)), mul(row(12), qz));
+        let inside = _mm256_and_ps(
+            _mm256_and_ps(
+                _mm256_cmp_ps::<_CMP_GE_OQ>(b1, zero),
+                _mm256_cmp_ps::<_CMP_GE_OQ>(b2, zero),
+            ),
+            _mm256_and_ps(
+                _mm256_cmp_ps::<_CMP_LE_OQ>(b1, one),
+                _mm256_cmp_ps::<_CMP_LE_OQ>(add(b2, mul(row(13), b1)), one),
+            ),
+        );
+        let t = _mm256_blendv_ps(inf, t, _mm256_and_ps(in_range, inside));
+        // Horizontal minimum (the selected lanes are finite or +∞, never NaN).
+        let m = _mm_min_ps(_mm256_castps256_ps128(t), _mm256_extractf128_ps::<1>(t));
+        let m = _mm_min_ps(m, _mm_movehl_ps(m, m));
+        let m = _mm_min_ss(m, _mm_shuffle_ps::<0b01>(m, m));
+        let nearest = _mm_cvtss_f32(m);
+        if nearest < *t_far {
+            let equal = _mm256_cmp_ps::<_CMP_EQ_OQ>(t, _mm256_set1_ps(nearest));
+            let lane = (_mm256_movemask_ps(equal) as u32).trailing_zeros();
+            *t_far = nearest;
+            if on_hit(8 * i as u32 + lane, nearest) {
+                return true;
+            }
+        }
+    }
+    false
+}
+
 /// Scans `packets` (primitive 4·i + lane in packet i), shrinking `t_far` to each nearer hit
 /// and calling `on_hit(primitive, t)`; true when `on_hit` asked to stop.
 #[inline(always)]
@@ -156,6 +313,12 @@ mod tests {
         }
         let packets = Packet::pack(&triangles).expect("only planar primitives");
         assert_eq!(packets.len(), 6);
+        let set = PacketSet::pack(&triangles).expect("only planar primitives");
+        #[cfg(target_arch = "x86_64")]
+        assert_eq!(
+            set.wide.as_ref().map(Vec::len),
+            std::arch::is_x86_feature_detected!("avx").then_some(3)
+        );
         let mut hits = 0;
         for _ in 0..5000 {
             let ray = Ray::new(v(5.0), v(2.0).normalize());
@@ -170,6 +333,14 @@ mod tests {
             let mut found = None;
             let mut t_far = f32::INFINITY;
             scan_packets(&packets, &ray, 0.0, &mut t_far, &mut |k, t| {
+                found = Some((k, t));
+                false
+            });
+            assert_eq!(found, expected, "{ray:?}");
+            // The dispatching set (eight-wide with AVX: three packets, the last half empty).
+            let mut found = None;
+            let mut t_far = f32::INFINITY;
+            set.scan(&ray, 0.0, &mut t_far, &mut |k, t| {
                 found = Some((k, t));
                 false
             });
