@@ -577,49 +577,162 @@ fn piecewise_linear_2d(c: &mut Criterion, square: &[Vec2]) {
     );
 }
 
-/// The normal and exponential with the random numbers drawn inside the loop, against
-/// `rand_distr`, all from the same `SmallRng` (theirs cannot invert or take QMC points).
+/// Samples per iteration of the `*_with_rng` groups: independent draws, stored, so that the
+/// out-of-order core overlaps them as in a renderer (throughput, not latency).
+const RNG_BATCH: usize = 1024;
+/// Pre-drawn `Pcg32` words both sides read (256 KiB, in L2); each iteration continues where
+/// the last stopped, so no iteration sees the same bits twice in a row and the branch
+/// predictor cannot learn them.
+const RNG_WORDS: usize = 1 << 16;
+
+/// The same random bits for vzorek and `rand_distr`: a cursor over `Pcg32` words drawn
+/// before timing, as a `rand::Rng` (`next_u64` is two words, high first, as `Pcg32`'s).
+struct Words<'a> {
+    words: &'a [u32; RNG_WORDS],
+    next: usize,
+}
+
+impl Words<'_> {
+    #[inline(always)]
+    fn word(&mut self) -> u32 {
+        let w = self.words[self.next % RNG_WORDS];
+        self.next = self.next.wrapping_add(1);
+        w
+    }
+}
+
+impl rand::TryRng for Words<'_> {
+    type Error = core::convert::Infallible;
+    #[inline(always)]
+    fn try_next_u32(&mut self) -> Result<u32, Self::Error> {
+        Ok(self.word())
+    }
+    #[inline(always)]
+    fn try_next_u64(&mut self) -> Result<u64, Self::Error> {
+        let hi = self.word() as u64;
+        Ok((hi << 32) | self.word() as u64)
+    }
+    fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Self::Error> {
+        for chunk in dst.chunks_mut(4) {
+            chunk.copy_from_slice(&self.word().to_le_bytes()[..chunk.len()]);
+        }
+        Ok(())
+    }
+}
+
+fn rng_words() -> Box<[u32; RNG_WORDS]> {
+    let mut rng = Pcg32::new(7, 8);
+    let words: Vec<u32> = (0..RNG_WORDS).map(|_| rng.next_u32()).collect();
+    words.into_boxed_slice().try_into().unwrap()
+}
+
+/// One `*_with_rng` case: `RNG_BATCH` independent draws into a buffer per iteration.
+fn rng_case<F: Fn(&mut Words<'_>) -> f32>(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    name: &str,
+    words: &[u32; RNG_WORDS],
+    draw: F,
+) {
+    g.bench_function(name, |b| {
+        let mut next = 0;
+        let mut out = [0.0f32; RNG_BATCH];
+        b.iter(|| {
+            // A local cursor, so that it lives in a register rather than in memory.
+            let mut rng = Words { words, next };
+            for o in out.iter_mut() {
+                *o = draw(&mut rng);
+            }
+            next = rng.next;
+            black_box(&mut out);
+        })
+    });
+}
+
+/// The normal and exponential against `rand_distr` (Ziggurat; theirs cannot invert or take
+/// QMC points), with the same `Pcg32` bits in: vzorek takes one word per sample
+/// (`fixed::to_f32`), `rand_distr` what it needs (a `u64` per try).
 fn against_rand_distr(c: &mut Criterion) {
-    let mut g = c.benchmark_group("warp_family/normal_with_rng");
-    g.throughput(Throughput::Elements(BATCH as u64));
-    g.bench_function("vzorek sample_normal", |b| {
-        let mut rng = SmallRng::seed_from_u64(7);
-        b.iter(|| {
-            for _ in 0..BATCH {
-                black_box(sample_normal(0.5, 2.0, rng.random::<f32>()));
-            }
-        })
-    });
+    let words = rng_words();
     let normal = Normal::new(0.5f32, 2.0).unwrap();
-    g.bench_function("rand_distr Normal", |b| {
-        let mut rng = SmallRng::seed_from_u64(7);
-        b.iter(|| {
-            for _ in 0..BATCH {
-                black_box(normal.sample(&mut rng));
-            }
-        })
+    let exp = Exp::new(2.0f32).unwrap();
+    let mut g = c.benchmark_group("warp_family/normal_with_rng");
+    g.throughput(Throughput::Elements(RNG_BATCH as u64));
+    rng_case(&mut g, "vzorek sample_normal", &words, |r| {
+        sample_normal(0.5, 2.0, vzorek::fixed::to_f32(r.word()))
     });
+    rng_case(&mut g, "rand_distr Normal", &words, |r| normal.sample(r));
     g.finish();
     let mut g = c.benchmark_group("warp_family/exponential_with_rng");
-    g.throughput(Throughput::Elements(BATCH as u64));
-    g.bench_function("vzorek sample_exponential", |b| {
-        let mut rng = SmallRng::seed_from_u64(7);
-        b.iter(|| {
-            for _ in 0..BATCH {
-                black_box(sample_exponential(2.0, rng.random::<f32>()));
-            }
-        })
+    g.throughput(Throughput::Elements(RNG_BATCH as u64));
+    rng_case(&mut g, "vzorek sample_exponential", &words, |r| {
+        sample_exponential(2.0, vzorek::fixed::to_f32(r.word()))
     });
-    let exp = Exp::new(2.0f32).unwrap();
-    g.bench_function("rand_distr Exp", |b| {
-        let mut rng = SmallRng::seed_from_u64(7);
-        b.iter(|| {
-            for _ in 0..BATCH {
-                black_box(exp.sample(&mut rng));
-            }
-        })
-    });
+    rng_case(&mut g, "rand_distr Exp", &words, |r| exp.sample(r));
     g.finish();
+}
+
+/// With `WARP_FAMILY_INTERLEAVE=<rounds>` set: the `*_with_rng` cases timed in turn, one
+/// batch of `RNG_BATCH` draws each per round (vzorek, rand_distr, vzorek, …), so that both
+/// sides of a ratio see the same machine load; prints the median and the minimum ns per
+/// sample of each and the ratio of the medians.
+fn interleaved(rounds: usize) {
+    use std::time::Instant;
+    let words = rng_words();
+    let normal = Normal::new(0.5f32, 2.0).unwrap();
+    let exp = Exp::new(2.0f32).unwrap();
+    let mut out = [0.0f32; RNG_BATCH];
+    let mut cursors = [0usize; 4];
+    let mut times: [Vec<f64>; 4] = Default::default();
+    let mut time = |k: usize, draw: &mut dyn FnMut(&mut Words<'_>, &mut [f32; RNG_BATCH])| {
+        let mut rng = Words {
+            words: &words,
+            next: cursors[k],
+        };
+        let start = Instant::now();
+        draw(&mut rng, &mut out);
+        black_box(&mut out);
+        times[k].push(start.elapsed().as_nanos() as f64 / RNG_BATCH as f64);
+        cursors[k] = rng.next;
+    };
+    for _ in 0..rounds {
+        time(0, &mut |r, out| {
+            for o in out.iter_mut() {
+                *o = sample_normal(0.5, 2.0, vzorek::fixed::to_f32(r.word()));
+            }
+        });
+        time(1, &mut |r, out| {
+            for o in out.iter_mut() {
+                *o = normal.sample(r);
+            }
+        });
+        time(2, &mut |r, out| {
+            for o in out.iter_mut() {
+                *o = sample_exponential(2.0, vzorek::fixed::to_f32(r.word()));
+            }
+        });
+        time(3, &mut |r, out| {
+            for o in out.iter_mut() {
+                *o = exp.sample(r);
+            }
+        });
+    }
+    let stats = |t: &mut Vec<f64>| {
+        t.sort_by(f64::total_cmp);
+        (t[t.len() / 2], t[0])
+    };
+    let s: Vec<(f64, f64)> = times.iter_mut().map(stats).collect();
+    for (k, name) in ["normal", "exponential"].iter().enumerate() {
+        let (ours, theirs) = (s[2 * k], s[2 * k + 1]);
+        println!(
+            "{name}: vzorek median {:.2} ns (min {:.2}), rand_distr median {:.2} ns (min {:.2}), ratio of medians {:.2}, of minima {:.2}",
+            ours.0,
+            ours.1,
+            theirs.0,
+            theirs.1,
+            ours.0 / theirs.0,
+            ours.1 / theirs.1
+        );
+    }
 }
 
 /// Runs one case `COUNT_POINTS` times for callgrind (see the module documentation).
@@ -768,6 +881,10 @@ criterion_group!(benches, families, against_rand_distr);
 fn main() {
     if std::env::var_os("WARP_FAMILY_COMPARE").is_some() {
         compare_outputs();
+        return;
+    }
+    if let Ok(rounds) = std::env::var("WARP_FAMILY_INTERLEAVE") {
+        interleaved(rounds.parse().unwrap_or(1000));
         return;
     }
     if let Ok(case) = std::env::var("WARP_FAMILY_INSTRUCTION_CASE") {

@@ -13,9 +13,11 @@
 //!
 //! Parameters: `μ` NaN → 0 and `±∞` → `±f32::MAX`; `σ` clamped into
 //! `[SCALE_MIN, SCALE_MAX]` = `[10⁻³⁰, 10³⁰]` (NaN, zero, negatives → `10⁻³⁰`). `u` is
-//! clamped into `[2⁻²⁴, 1 − 2⁻²⁴]`, so `|x − μ| ≤ 5.3σ` (symmetric tails; `x` is rounded
-//! towards `μ` where the `f32` spacing is coarser than `σ`, so the pdf of a sample never
-//! underflows) and the result is clamped into `[−f32::MAX, f32::MAX]`.
+//! clamped into `[2⁻²⁴, 1 − 2⁻²⁴]`, so `|σz| ≤ 5.3σ` (symmetric tails). `x = μ + σz` is
+//! rounded to nearest where `|μ| ≤ 2²²σ` (the `f32` spacing there is at most `σ/2`, so
+//! `|x − μ| ≤ |σz| + σ/4`), and towards `μ` beyond, where the spacing is coarser (so
+//! `|x − μ| ≤ |σz|`): the pdf of a sample never underflows. The result is clamped into
+//! `[−f32::MAX, f32::MAX]`.
 
 use core::f32::consts::SQRT_2;
 
@@ -92,8 +94,16 @@ fn sanitized_mean(mean: f32) -> f32 {
 pub fn sample_normal(mean: f32, sigma: f32, u: f32) -> f32 {
     let z = standard_normal_quantile(unit_away_from_zero(u));
     let mean = sanitized_mean(mean);
-    let offset = sanitized_scale(sigma) * z;
+    let sigma = sanitized_scale(sigma);
+    let offset = sigma * z;
     let x = (mean + offset).clamp(-f32::MAX, f32::MAX);
+    // For |μ| ≤ 2²²σ the f32 spacing near x is at most σ/2, so rounding to nearest moves x by
+    // at most σ/4: |x − μ| ≤ |σz| + σ/4 ≤ 5.6σ, and the pdf stays positive. This test
+    // depends on the parameters only, so a renderer's branch predictor learns it; the
+    // per-sample guard below flips at random about half the time and cost ~6 ns a sample.
+    if mean.abs() <= FINE_SPACING * sigma {
+        return x;
+    }
     // Where the f32 spacing near μ is several σ, rounding could move x many σ out, where the
     // pdf underflows to 0; take the neighbour towards μ instead, so |x − μ| ≤ |σz|.
     if (x - mean).abs() > offset.abs() {
@@ -102,6 +112,9 @@ pub fn sample_normal(mean: f32, sigma: f32, u: f32) -> f32 {
         x
     }
 }
+
+/// `2²²`: [`sample_normal`] rounds to nearest for `|μ| ≤ 2²²σ`, and towards `μ` beyond.
+const FINE_SPACING: f32 = 4_194_304.0;
 
 /// The `f32` next to a finite `x` in the direction of `target` (`x ≠ target`).
 #[inline]
