@@ -100,7 +100,7 @@ pub fn sample_normal(mean: f32, sigma: f32, u: f32) -> f32 {
     // For |μ| ≤ 2²²σ the f32 spacing near x is at most σ/2, so rounding to nearest moves x by
     // at most σ/4: |x − μ| ≤ |σz| + σ/4 ≤ 5.6σ, and the pdf stays positive. This test
     // depends on the parameters only, so a renderer's branch predictor learns it; the
-    // per-sample guard below flips at random about half the time and cost ~6 ns a sample.
+    // per-sample guard below flips at random about half the time and cost ~5 ns a sample.
     if mean.abs() <= FINE_SPACING * sigma {
         return x;
     }
