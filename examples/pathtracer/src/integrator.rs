@@ -271,12 +271,28 @@ pub(crate) fn area_light_pdf(world: &World, light: u32, distance: f32, cos_light
     distribution.pmf(light as usize) / area * distance * distance / cos_light
 }
 
+/// An entry of [`World::light_distribution`] chosen by [`choose_light`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LightChoice {
+    /// An area light's index, or [`World::environment_entry`].
+    pub index: usize,
+    /// The probability of choosing it (`Discrete1D::pmf`, the same value as
+    /// `DiscreteSample::pmf`).
+    pub pmf: f32,
+}
+
 /// The entry of [`World::light_distribution`] that next-event estimation takes for the
 /// sampler's 32 bits `u_light` (an area light's index, or [`World::environment_entry`]),
-/// with its pmf: `Discrete1D::sample_bits`, every bit used, no rescaling in `f32`.
+/// with its pmf: the bin `Discrete1D::sample_bits` picks, every bit used, no rescaling in
+/// `f32` (`sample_index_bits`, which skips the reused fraction this does not need).
 #[inline]
-pub fn choose_light(world: &World, u_light: u32) -> Option<vzorek::distribution::DiscreteSample> {
-    Some(world.light_distribution.as_ref()?.sample_bits(u_light))
+pub fn choose_light(world: &World, u_light: u32) -> Option<LightChoice> {
+    let distribution = world.light_distribution.as_ref()?;
+    let index = distribution.sample_index_bits(u_light);
+    Some(LightChoice {
+        index,
+        pmf: distribution.pmf(index),
+    })
 }
 
 /// Chooses the environment or an area light ∝ power from one table with the sampler's 32
