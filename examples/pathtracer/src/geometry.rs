@@ -52,6 +52,12 @@ pub struct Triangle {
     pub dual1: Vec3,
     /// See [`Triangle::dual1`].
     pub dual2: Vec3,
+    /// |e1 × e2| (the parallelogram's area, twice the triangle's), kept for light sampling.
+    pub cross_length: f32,
+    /// A parallelogram whose edges are perpendicular within
+    /// `vzorek::warp::SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE` (|e1 · e2| ≤ tol · |e1| |e2|),
+    /// which light sampling may sample as a spherical rectangle; false for a triangle.
+    pub rectangle: bool,
 }
 
 impl Triangle {
@@ -71,6 +77,8 @@ impl Triangle {
             plane: (cross / length).dot(p0),
             dual1: e2.cross(cross) / length_squared,
             dual2: cross.cross(e1) / length_squared,
+            cross_length: length,
+            rectangle: false,
         })
     }
 
@@ -78,13 +86,17 @@ impl Triangle {
     pub fn parallelogram(p0: Vec3, p1: Vec3, p2: Vec3) -> Option<Triangle> {
         Triangle::new(p0, p1, p2).map(|t| Triangle {
             parallelogram: true,
+            rectangle: t.e1.dot(t.e2).abs()
+                <= vzorek::warp::SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE
+                    * t.e1.length()
+                    * t.e2.length(),
             ..t
         })
     }
 
     /// Its area: |e1 × e2|, halved for a triangle.
     pub fn area(&self) -> f32 {
-        let full = self.e1.cross(self.e2).length();
+        let full = self.cross_length;
         if self.parallelogram { full } else { 0.5 * full }
     }
 

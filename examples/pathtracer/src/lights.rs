@@ -16,9 +16,8 @@
 use crate::geometry::{Primitive, Shape, Triangle};
 use glam::{Vec2, Vec3};
 use vzorek::warp::{
-    SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE, pdf_spherical_rectangle, pdf_spherical_triangle,
-    sample_spherical_rectangle, sample_spherical_triangle, sample_uniform_sphere,
-    sample_uniform_triangle,
+    pdf_spherical_rectangle, pdf_spherical_triangle, sample_spherical_rectangle,
+    sample_spherical_triangle, sample_uniform_sphere, sample_uniform_triangle,
 };
 
 /// The solid angle (sr, estimated as `A cos θ / d²` from the light's centroid) from which
@@ -73,11 +72,11 @@ impl Spherical {
         // the light, and the spherical map's setup (four to six atan2, a few square roots)
         // costs more than the variance it removes.
         let (to_centroid, area) = if triangle.parallelogram {
-            (corner + (e1 + e2) * 0.5, e1.cross(e2).length())
+            (corner + (e1 + e2) * 0.5, triangle.cross_length)
         } else {
             (
                 corner + (e1 + e2) * (1.0 / 3.0),
-                0.5 * e1.cross(e2).length(),
+                0.5 * triangle.cross_length,
             )
         };
         let distance_squared = to_centroid.length_squared();
@@ -88,9 +87,10 @@ impl Spherical {
         if !triangle.parallelogram {
             return Some(Spherical::Triangle(corner, corner + e1, corner + e2));
         }
-        let perpendicular = e1.dot(e2).abs()
-            <= SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE * e1.length() * e2.length();
-        perpendicular.then_some(Spherical::Rectangle(corner, e1, e2))
+        // Perpendicular edges (`Triangle::rectangle`, computed once per parallelogram).
+        triangle
+            .rectangle
+            .then_some(Spherical::Rectangle(corner, e1, e2))
     }
 
     fn pdf(&self) -> f32 {
