@@ -15,13 +15,13 @@
 //! cargo run --release --example error_spectra
 //! ```
 
-use glam::UVec2;
 use plotters::prelude::*;
-use rustfft::FftPlanner;
-use rustfft::num_complex::Complex;
 use vzorek::sampler::{Independent, Lattice, Sampler, Sobol, ZSobol};
 
-const SIZE: usize = 128;
+#[path = "../tests/support/error_spectrum.rs"]
+mod error_spectrum;
+use error_spectrum::{SIZE, error_image, frequency, power_spectrum};
+
 const COUNTS: [u32; 3] = [1, 4, 16];
 const SEEDS: u64 = 8;
 /// Each error image pixel is drawn as ZOOM × ZOOM screen pixels.
@@ -44,64 +44,6 @@ fn samplers() -> [(&'static str, RGBColor, MakeSampler); 4] {
             Box::new(Lattice::new(n, s).unwrap())
         }),
     ]
-}
-
-fn integrand(x: f64, y: f64) -> f64 {
-    (-(x * x + y * y)).exp() * (1.0 + x * y)
-}
-
-/// `∫∫ e^{−x²−y²} + ∫∫ xy e^{−x²−y²}` over the unit square: `(√π erf(1)/2)² + ((1 − 1/e)/2)²`.
-fn truth() -> f64 {
-    let e = libm::erf(1.0) * core::f64::consts::PI.sqrt() / 2.0;
-    let g = (1.0 - (-1.0f64).exp()) / 2.0;
-    e * e + g * g
-}
-
-fn error_image(sampler: &mut dyn Sampler, spp: u32) -> Vec<f64> {
-    let t = truth();
-    let mut image = vec![0.0; SIZE * SIZE];
-    for y in 0..SIZE {
-        for x in 0..SIZE {
-            let mut sum = 0.0;
-            for i in 0..spp {
-                sampler.start_pixel_sample(UVec2::new(x as u32, y as u32), i);
-                let u = sampler.next_2d();
-                sum += integrand(u.x as f64, u.y as f64);
-            }
-            image[y * SIZE + x] = sum / spp as f64 - t;
-        }
-    }
-    image
-}
-
-/// |DFT|² of the SIZE × SIZE image (rows, then columns).
-fn power_spectrum(image: &[f64]) -> Vec<f64> {
-    let fft = FftPlanner::<f64>::new().plan_fft_forward(SIZE);
-    let mut data: Vec<Complex<f64>> = image.iter().map(|&v| Complex::new(v, 0.0)).collect();
-    for row in data.chunks_mut(SIZE) {
-        fft.process(row);
-    }
-    let mut column = vec![Complex::new(0.0, 0.0); SIZE];
-    for x in 0..SIZE {
-        for y in 0..SIZE {
-            column[y] = data[y * SIZE + x];
-        }
-        fft.process(&mut column);
-        for y in 0..SIZE {
-            data[y * SIZE + x] = column[y];
-        }
-    }
-    data.iter().map(|c| c.norm_sqr()).collect()
-}
-
-/// Frequency of bin `k` in cycles per pixel, in [−½, ½).
-fn frequency(k: usize) -> f64 {
-    let k = if k >= SIZE / 2 {
-        k as f64 - SIZE as f64
-    } else {
-        k as f64
-    };
-    k / SIZE as f64
 }
 
 /// Radial mean of `power` in rings of width 1/SIZE (ring r = radius in [r, r + 1)/SIZE,
