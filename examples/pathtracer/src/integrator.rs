@@ -256,7 +256,7 @@ fn light_pdf(world: &World, light: u32, arrival: &Arrival, mode: LightSampling) 
         mode,
     );
     // The table's pmf already holds the area lights' share 1 − p_env.
-    distribution.pmf(light as usize) * per_sr
+    entry_pmf(distribution, light as usize) * per_sr
 }
 
 /// Density per steradian of area sampling (light ∝ power, a uniform point on it) for a ray
@@ -268,7 +268,7 @@ pub(crate) fn area_light_pdf(world: &World, light: u32, distance: f32, cos_light
         return 0.0;
     };
     let area = world.lights[light as usize].area;
-    distribution.pmf(light as usize) / area * distance * distance / cos_light
+    entry_pmf(distribution, light as usize) / area * distance * distance / cos_light
 }
 
 /// An entry of [`World::light_distribution`] chosen by [`choose_light`].
@@ -288,11 +288,26 @@ pub struct LightChoice {
 #[inline]
 pub fn choose_light(world: &World, u_light: u32) -> Option<LightChoice> {
     let distribution = world.light_distribution.as_ref()?;
+    // One entry (a single light, no sampled environment) owns all 2³² codes.
+    if distribution.len() == 1 {
+        return Some(LightChoice { index: 0, pmf: 1.0 });
+    }
     let index = distribution.sample_index_bits(u_light);
     Some(LightChoice {
         index,
         pmf: distribution.pmf(index),
     })
+}
+
+/// `distribution.pmf(index)`, without the table look-up for a one-entry table: its entry
+/// owns all 2³² codes, so its pmf is exactly 1 (`Discrete1D::pmf_bits` sum to 2³²).
+#[inline]
+fn entry_pmf(distribution: &vzorek::distribution::Discrete1D<Vec<u32>>, index: usize) -> f32 {
+    if distribution.len() == 1 && index == 0 {
+        1.0
+    } else {
+        distribution.pmf(index)
+    }
 }
 
 /// Chooses the environment or an area light ∝ power from one table with the sampler's 32
