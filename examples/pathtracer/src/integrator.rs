@@ -284,7 +284,7 @@ pub struct LightChoice {
 /// The entry of [`World::light_distribution`] that next-event estimation takes for the
 /// sampler's 32 bits `u_light` (an area light's index, or [`World::environment_entry`]),
 /// with its pmf: the bin `Discrete1D::sample_bits` picks, every bit used, no rescaling in
-/// `f32` (`sample_index_bits`, which skips the reused fraction this does not need).
+/// `f32`.
 #[inline]
 pub fn choose_light(world: &World, u_light: u32) -> Option<LightChoice> {
     let distribution = world.light_distribution.as_ref()?;
@@ -292,10 +292,12 @@ pub fn choose_light(world: &World, u_light: u32) -> Option<LightChoice> {
     if distribution.len() == 1 {
         return Some(LightChoice { index: 0, pmf: 1.0 });
     }
-    let index = distribution.sample_index_bits(u_light);
+    // One table search for both (`sample_index_bits` + `pmf` searches twice, which
+    // measured slower than computing the unused reused fraction).
+    let chosen = distribution.sample_bits(u_light);
     Some(LightChoice {
-        index,
-        pmf: distribution.pmf(index),
+        index: chosen.index,
+        pmf: chosen.pmf,
     })
 }
 
