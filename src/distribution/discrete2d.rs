@@ -102,14 +102,8 @@ impl<S: CdfStorageMut> Discrete2D<S> {
     /// Each row is checked as it is built, so a borrowed `storage` may hold the rows before
     /// a bad value when this fails.
     pub fn new_in(columns: usize, rows: usize, weights: &[f32], storage: S) -> Result<Self, Error> {
-        check_shape("weights", columns, rows, weights.len())?;
         // Each row is checked as it is built, while it is in cache.
-        let grid = F32Grid {
-            values: weights,
-            columns,
-            what: "weights",
-            validated: false,
-        };
+        let grid = F32Grid::new("weights", columns, rows, weights, false)?;
         Self::from_grid(columns, rows, storage, &grid, |_| 1.0)
     }
 
@@ -208,12 +202,7 @@ impl<S: CdfStorageMut + ?Sized> Discrete2D<S> {
     /// - As [`new_in`](Self::new_in).
     pub fn rebuild(&mut self, columns: usize, rows: usize, weights: &[f32]) -> Result<(), Error> {
         validate_grid("weights", columns, rows, weights)?;
-        let grid = F32Grid {
-            values: weights,
-            columns,
-            what: "weights",
-            validated: true,
-        };
+        let grid = F32Grid::new("weights", columns, rows, weights, true)?;
         self.rebuild_grid(columns, rows, &grid, |_| 1.0)
     }
 
@@ -249,13 +238,7 @@ impl<S: CdfStorageMut + ?Sized> Discrete2D<S> {
         changed: impl IntoIterator<Item = usize> + Clone,
     ) -> Result<(), Error> {
         let (columns, rows) = (self.columns, self.rows);
-        check_shape("weights", columns, rows, weights.len())?;
-        let grid = F32Grid {
-            values: weights,
-            columns,
-            what: "weights",
-            validated: true,
-        };
+        let grid = F32Grid::new("weights", columns, rows, weights, true)?;
         self.rebuild_grid_rows(
             &grid,
             changed,
@@ -591,13 +574,7 @@ impl Discrete2D<alloc::vec::Vec<u32>> {
     ///
     /// - As [`new_in`](Self::new_in).
     pub fn from_weights(columns: usize, rows: usize, weights: &[f32]) -> Result<Self, Error> {
-        check_shape("weights", columns, rows, weights.len())?;
-        let grid = F32Grid {
-            values: weights,
-            columns,
-            what: "weights",
-            validated: false,
-        };
+        let grid = F32Grid::new("weights", columns, rows, weights, false)?;
         Self::push_grid(columns, rows, &grid, |_| 1.0)
     }
 
@@ -827,13 +804,7 @@ impl<'a> RowsMut<'a> {
     /// - [`Error::NonFinite`] / [`Error::Negative`]: naming the first bad `weights[index]` in
     ///   the held rows; the rows before it are built, it and the rows after it are not.
     pub fn build(&mut self, weights: &[f32]) -> Result<(), Error> {
-        check_shape("weights", self.columns, self.rows, weights.len())?;
-        let grid = F32Grid {
-            values: weights,
-            columns: self.columns,
-            what: "weights",
-            validated: false,
-        };
+        let grid = F32Grid::new("weights", self.columns, self.rows, weights, false)?;
         self.build_grid(&grid)
     }
 

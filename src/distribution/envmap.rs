@@ -255,14 +255,8 @@ impl<S: CdfStorageMut> EnvMap<S> {
         luminance: &[f32],
         storage: S,
     ) -> Result<Self, Error> {
-        check_shape("pixels", width, height, luminance.len())?;
         // Each row is checked as it is built, while it is in cache.
-        let grid = F32Grid {
-            values: luminance,
-            columns: width,
-            what: "pixels",
-            validated: false,
-        };
+        let grid = F32Grid::new("pixels", width, height, luminance, false)?;
         let cells = Discrete2D::from_grid(width, height, storage, &grid, row_factor(height))?;
         Ok(Self {
             to_world: None,
@@ -420,13 +414,7 @@ impl EnvMap<alloc::vec::Vec<u32>> {
     ///
     /// - As [`new_in`](Self::new_in).
     pub fn from_luminance(width: usize, height: usize, luminance: &[f32]) -> Result<Self, Error> {
-        check_shape("pixels", width, height, luminance.len())?;
-        let grid = F32Grid {
-            values: luminance,
-            columns: width,
-            what: "pixels",
-            validated: false,
-        };
+        let grid = F32Grid::new("pixels", width, height, luminance, false)?;
         let cells = Discrete2D::push_grid(width, height, &grid, row_factor(height))?;
         Ok(Self {
             to_world: None,
@@ -463,12 +451,7 @@ impl<S: CdfStorageMut + ?Sized> EnvMap<S> {
     /// - As [`new_in`](Self::new_in).
     pub fn rebuild(&mut self, width: usize, height: usize, luminance: &[f32]) -> Result<(), Error> {
         validate_pixels(width, height, luminance.len(), luminance, 1)?;
-        let grid = F32Grid {
-            values: luminance,
-            columns: width,
-            what: "pixels",
-            validated: true,
-        };
+        let grid = F32Grid::new("pixels", width, height, luminance, true)?;
         self.cells
             .rebuild_grid(width, height, &grid, row_factor(height))
     }
@@ -521,13 +504,7 @@ impl<S: CdfStorageMut + ?Sized> EnvMap<S> {
         changed: impl IntoIterator<Item = usize> + Clone,
     ) -> Result<(), Error> {
         let (width, height) = (self.width(), self.height());
-        check_shape("pixels", width, height, luminance.len())?;
-        let grid = F32Grid {
-            values: luminance,
-            columns: width,
-            what: "pixels",
-            validated: true,
-        };
+        let grid = F32Grid::new("pixels", width, height, luminance, true)?;
         self.cells
             .rebuild_grid_rows(&grid, changed, row_factor(height), |row| {
                 validate_f32("pixels", grid.row(row)).map_err(|e| offset_index(e, row * width))

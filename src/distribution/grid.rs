@@ -13,7 +13,7 @@
 
 use super::build;
 use super::table::table_len;
-use super::validate::{offset_index, pixel_of_channel, validate_f32};
+use super::validate::{check_shape, offset_index, pixel_of_channel, validate_f32};
 use crate::Error;
 
 /// Rec. 709 luminance weights, `Y = 0.2126 R + 0.7152 G + 0.0722 B` (linear RGB).
@@ -75,7 +75,26 @@ pub(crate) struct F32Grid<'a> {
     pub validated: bool,
 }
 
-impl F32Grid<'_> {
+impl<'a> F32Grid<'a> {
+    /// `values` as a grid of `columns × rows` (checked: [`Error::SizeMismatch`] names `what`);
+    /// `validated` says whether every value was checked already (otherwise each row is
+    /// checked as it is built, while it is in cache).
+    pub(crate) fn new(
+        what: &'static str,
+        columns: usize,
+        rows: usize,
+        values: &'a [f32],
+        validated: bool,
+    ) -> Result<Self, Error> {
+        check_shape(what, columns, rows, values.len())?;
+        Ok(F32Grid {
+            values,
+            columns,
+            what,
+            validated,
+        })
+    }
+
     /// The weights of row `row`.
     pub(crate) fn row(&self, row: usize) -> &[f32] {
         &self.values[row * self.columns..(row + 1) * self.columns]
