@@ -8,6 +8,10 @@
 //! pooled, α = 0.01 Šidák-corrected over the `PASSING_TESTS` runs expected to pass.
 #![cfg(feature = "alloc")]
 
+#[path = "support/chi2.rs"]
+mod chi2_support;
+use chi2_support::assert_chi2_verdict;
+
 use glam::{UVec2, Vec2};
 use vzorek::Error;
 use vzorek::chi2::{Chi2Failure, Chi2Report, Chi2Test, Interval, UnitSquare};
@@ -29,20 +33,6 @@ fn protocol(seed: u64) -> Chi2Test {
         tests: PASSING_TESTS,
         ..Chi2Test::default()
     }
-}
-
-fn check(report: &Chi2Report, what: &str) {
-    if std::env::var_os("CHI2_VERBOSE").is_some() {
-        eprintln!(
-            "{what}: {:?}, ∫pdf = {}",
-            report.outcome, report.pdf_integral
-        );
-    }
-    assert!(
-        report.passed(),
-        "{what}: {}",
-        report.verdict.as_ref().unwrap_err()
-    );
 }
 
 fn assert_rejected(report: &Chi2Report, what: &str) {
@@ -78,14 +68,14 @@ fn piecewise_linear_1d_follows_its_pdf_and_the_interpolated_density() {
     let p = PiecewiseLinear1D::from_values(&VALUES_1D).unwrap();
     let unit = Interval::new(0.0, 1.0, 101).unwrap();
     let report = protocol(1).run(&unit, |rng| p.sample(rng.next_f32()).0, |x| p.pdf(x));
-    check(&report, "1D against its pdf");
+    assert_chi2_verdict(&report, "1D against its pdf");
     let integral = p.integral();
     let exact = |x: f32| (interpolate(&VALUES_1D, x as f64) / integral) as f32;
     let report = protocol(2).run(&unit, |rng| p.sample(rng.next_f32()).0, exact);
-    check(&report, "1D against f/∫f");
+    assert_chi2_verdict(&report, "1D against f/∫f");
     // Full 32-bit inputs reach the same density.
     let report = protocol(3).run(&unit, |rng| p.sample_bits(rng.next_u32()).0, exact);
-    check(&report, "1D sample_bits against f/∫f");
+    assert_chi2_verdict(&report, "1D sample_bits against f/∫f");
 }
 
 #[test]
@@ -110,14 +100,14 @@ fn piecewise_linear_2d_follows_its_pdf_and_the_bilinear_density() {
     let square = UnitSquare::new(101, 101).unwrap();
     let uniform = |rng: &mut Pcg32| Vec2::new(rng.next_f32(), rng.next_f32());
     let report = protocol(5).run(&square, |rng| p.sample(uniform(rng)).0, |q| p.pdf(q));
-    check(&report, "2D against its pdf");
+    assert_chi2_verdict(&report, "2D against its pdf");
     let integral = p.integral();
     let exact = |q: Vec2| (interpolate_2d(4, 3, &GRID, q) / integral) as f32;
     let report = protocol(6).run(&square, |rng| p.sample(uniform(rng)).0, exact);
-    check(&report, "2D against f/∫f");
+    assert_chi2_verdict(&report, "2D against f/∫f");
     let bits = |rng: &mut Pcg32| UVec2::new(rng.next_u32(), rng.next_u32());
     let report = protocol(7).run(&square, |rng| p.sample_bits(bits(rng)).0, exact);
-    check(&report, "2D sample_bits against f/∫f");
+    assert_chi2_verdict(&report, "2D sample_bits against f/∫f");
     // A larger, smooth grid: f = 1 + sin²(3x) cos²(2y) on 17 × 9 vertices.
     let (columns, rows) = (17, 9);
     let smooth: Vec<f32> = (0..rows)
@@ -131,7 +121,7 @@ fn piecewise_linear_2d_follows_its_pdf_and_the_bilinear_density() {
     let q = PiecewiseLinear2D::from_values(columns, rows, &smooth).unwrap();
     let exact = |p: Vec2| (interpolate_2d(columns, rows, &smooth, p) / q.integral()) as f32;
     let report = protocol(8).run(&square, |rng| q.sample(uniform(rng)).0, exact);
-    check(&report, "2D smooth grid against f/∫f");
+    assert_chi2_verdict(&report, "2D smooth grid against f/∫f");
 }
 
 #[test]
