@@ -23,7 +23,7 @@
 //! ordered, and widened to at least `2⁻²⁰` of their magnitude. `u` is clamped into
 //! `[2⁻²⁴, 1 − 2⁻²⁴]`, so untrimmed samples are within `±16.7 s`.
 
-use super::maths::ln_positive_normal;
+use super::maths::{EXP_ARGUMENT_MIN, exp_non_positive, ln_positive_normal};
 use super::parameter::{interval, limit, sanitized_scale, unit_away_from_zero};
 use crate::fixed::clamp_unit;
 
@@ -47,14 +47,6 @@ pub fn sample_logistic(scale: f32, u: f32) -> f32 {
     let u = unit_away_from_zero(u);
     // logit(u) for u ∈ [2⁻²⁴, 1 − 2⁻²⁴]: the quotient is in [2⁻²⁴, 2²⁴], a positive normal.
     s * ln_positive_normal(u / (1.0 - u))
-}
-
-/// `ln(u/(1 − u))` for `u ∈ (0, 1)`. `1 − u` is exact for `u ≥ ½` and within `2⁻²⁵` of
-/// itself below, so the quotient is within 1.5 ulp and the logarithm within ~10⁻⁷ absolute:
-/// one `logf` where `ln u − log1p(−u)` would take two.
-#[inline]
-fn logit(u: f32) -> f32 {
-    libm::logf(u / (1.0 - u))
 }
 
 /// The logistic density `e^{−|x|/s} / (s(1 + e^{−|x|/s})²)`; 0 for NaN.
@@ -92,6 +84,17 @@ fn density_times_scale(s: f32, x: f32) -> f32 {
 
 /// The CDF `P(x) = 1/(1 + e^{−x/s})`, as `e^{x/s}/(1 + e^{x/s})` for `x < 0` (full
 /// relative precision in the lower tail).
+/// `(P(x), 1 − P(x))` for the logistic of scale `s`, both from `e = e^{−|x|/s}` (exponent
+/// raised to [`EXP_ARGUMENT_MIN`]): `(e, 1)/(1 + e)` for `x < 0`, `(1, e)/(1 + e)` otherwise,
+/// so neither cancels. `x` must not be NaN.
+#[inline]
+fn cdf_pair(s: f32, x: f32) -> (f32, f32) {
+    let e = exp_non_positive((-x.abs() / s).max(EXP_ARGUMENT_MIN));
+    let r = 1.0 / (1.0 + e);
+    let er = e * r;
+    if x < 0.0 { (er, r) } else { (r, er) }
+}
+
 #[inline]
 fn cdf(s: f32, x: f32) -> f32 {
     if x < 0.0 {
@@ -177,12 +180,14 @@ impl Trimmed {
     }
 
     /// The point of `[lo, hi]` at `u` (in the mirrored frame), increasing in `u`.
-    #[inline]
-    fn sample(&self, u: f32) -> f32 {
+    /// `v = 1 − u` from before mirroring. The wide shape is sampled by [`sample_wide`] in
+    /// the caller's frame before a `Trimmed` is made; this handles the others, out of line.
+    #[inline(never)]
+    fn sample(&self, u: f32, v: f32) -> f32 {
         let (s, lo, hi) = (self.s, self.lo, self.hi);
         let x = match self.shape {
             // Density ∝ e^{x/s}: x = hi + s·ln(1 − (1 − u)(1 − e^{−(hi − lo)/s})).
-            Shape::Tail => hi + s * libm::log1pf((1.0 - u) * libm::expm1f(-self.width)),
+            Shape::Tail => hi + s * libm::log1pf(v * libm::expm1f(-self.width)),
             Shape::Uniform => lo + u * (hi - lo),
             // P(lo + d) − P(lo) = u (P(hi) − P(lo)) solved for d, with A = e^{lo/s},
             // Q = 1 − P(hi), E = expm1((hi − lo)/s):
@@ -192,11 +197,7 @@ impl Trimmed {
                 let q_e = (1.0 - cdf(s, hi)) * libm::expm1f(self.width);
                 lo + s * libm::log1pf(u * (1.0 + a) * q_e / (1.0 - u * a * q_e))
             }
-            Shape::Wide => {
-                let p_lo = cdf(s, lo);
-                let target = p_lo + u * (cdf(s, hi) - p_lo);
-                s * logit(target)
-            }
+            Shape::Wide => return sample_wide(s, lo, hi, u, v),
         };
         limit(x, lo, hi)
     }
@@ -261,11 +262,46 @@ impl Trimmed {
 /// ```
 #[inline]
 pub fn sample_trimmed_logistic(scale: f32, a: f32, b: f32, u: f32) -> f32 {
-    let trimmed = Trimmed::new(scale, a, b);
+    let s = sanitized_scale(scale);
+    let (lo, hi) = interval(a, b);
     let u = unit_away_from_zero(u);
-    // Mirroring reverses the order; 1 − u keeps the map increasing in u.
-    let u = if trimmed.mirrored { 1.0 - u } else { u };
-    trimmed.mirror_if_needed(trimmed.sample(u))
+    let v = 1.0 - u;
+    // The wide shape (Trimmed::new's test, which mirroring does not change: its tail test
+    // `hi < −TAIL·s` in the mirrored frame is this one on whichever side the centre is).
+    let tail = TAIL * s;
+    if (hi - lo) / s >= 1.0 && hi >= -tail && lo <= tail {
+        return sample_wide(s, lo, hi, u, v);
+    }
+    sample_other_shapes(Trimmed::new(scale, a, b), u, v)
+}
+
+/// [`sample_trimmed_logistic`] for the shapes other than wide.
+#[inline(never)]
+fn sample_other_shapes(trimmed: Trimmed, u: f32, v: f32) -> f32 {
+    // Mirroring reverses the order; swapping u and 1 − u keeps the map increasing in u.
+    let (u, v) = if trimmed.mirrored { (v, u) } else { (u, v) };
+    trimmed.mirror_if_needed(trimmed.sample(u, v))
+}
+
+/// The trimmed logistic on an interval `[lo, hi]` at least one scale wide and not wholly
+/// beyond `TAIL` scales, with `v = 1 − u` (in any frame: no mirroring needed):
+/// `x = s·ln(T/(1 − T))` with `T = P(lo) + u·M`, `1 − T = Q(hi) + v·M`, the mass
+/// `M = P(hi) − P(lo)` (or `Q(lo) − Q(hi)` for `lo ≥ 0`, where `P` is near 1) and `Q = 1 − P`
+/// from the same exponential as `P`: sums of positive terms, so nothing cancels.
+///
+/// Every argument is in its kernel's range: `P` and `Q` come from `e^{−|x|/s}` with the
+/// exponent raised to `−87` (`e⁻⁸⁷ ≈ 1.6·10⁻³⁸`; beyond 87 scales `P` or `Q` is below
+/// `10⁻³⁷`, while the interval reaches within 40 scales of 0, so the mass is at least
+/// `0.46 · P(−40) ≈ 2·10⁻¹⁸` and the change is below `10⁻¹⁹` relative). With `u, v ≥ 2⁻²⁴`,
+/// `T/(1 − T)` then lies in `[10⁻²⁶, 10²⁶]`: a positive normal number, as
+/// [`ln_positive_normal`] needs.
+#[inline]
+fn sample_wide(s: f32, lo: f32, hi: f32, u: f32, v: f32) -> f32 {
+    let (p_lo, q_lo) = cdf_pair(s, lo);
+    let (p_hi, q_hi) = cdf_pair(s, hi);
+    let mass = if lo < 0.0 { p_hi - p_lo } else { q_lo - q_hi };
+    let x = s * ln_positive_normal((p_lo + u * mass) / (q_hi + v * mass));
+    limit(x, lo, hi)
 }
 
 /// The density of [`sample_trimmed_logistic`], `p(x)/(P(b) − P(a))` on `[a, b]` (with the
