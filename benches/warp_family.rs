@@ -681,8 +681,8 @@ fn interleaved(rounds: usize) {
     let normal = Normal::new(0.5f32, 2.0).unwrap();
     let exp = Exp::new(2.0f32).unwrap();
     let mut out = [0.0f32; RNG_BATCH];
-    let mut cursors = [0usize; 4];
-    let mut times: [Vec<f64>; 4] = Default::default();
+    let mut cursors = [0usize; 7];
+    let mut times: [Vec<f64>; 7] = Default::default();
     let mut time = |k: usize, draw: &mut dyn FnMut(&mut Words<'_>, &mut [f32; RNG_BATCH])| {
         let mut rng = Words {
             words: &words,
@@ -715,6 +715,25 @@ fn interleaved(rounds: usize) {
                 *o = exp.sample(r);
             }
         });
+        // Floors for an inverse-CDF exponential (not vzorek code): the same loop with the
+        // logarithm taken by glibc's `logf` (table-driven, the fastest `f32` logarithm at
+        // hand, not bit-identical across platforms) and by `libm::logf`, and with no
+        // logarithm at all (reading the word, converting it, scaling it, storing it).
+        time(4, &mut |r, out| {
+            for o in out.iter_mut() {
+                *o = -(1.0 - vzorek::fixed::to_f32(r.word())).ln() * 0.5;
+            }
+        });
+        time(5, &mut |r, out| {
+            for o in out.iter_mut() {
+                *o = -libm::logf(1.0 - vzorek::fixed::to_f32(r.word())) * 0.5;
+            }
+        });
+        time(6, &mut |r, out| {
+            for o in out.iter_mut() {
+                *o = (1.0 - vzorek::fixed::to_f32(r.word())) * 0.5;
+            }
+        });
     }
     let stats = |t: &mut Vec<f64>| {
         t.sort_by(f64::total_cmp);
@@ -729,6 +748,21 @@ fn interleaved(rounds: usize) {
             ours.1,
             theirs.0,
             theirs.1,
+            ours.0 / theirs.0,
+            ours.1 / theirs.1
+        );
+    }
+    let theirs = s[3];
+    for (k, name) in [
+        (4, "floor: -ln(1 - u)/2 with glibc logf"),
+        (5, "floor: -ln(1 - u)/2 with libm::logf"),
+        (6, "floor: (1 - u)/2, no logarithm"),
+    ] {
+        let ours = s[k];
+        println!(
+            "{name}: median {:.2} ns (min {:.2}), against rand_distr Exp: ratio of medians {:.2}, of minima {:.2}",
+            ours.0,
+            ours.1,
             ours.0 / theirs.0,
             ours.1 / theirs.1
         );

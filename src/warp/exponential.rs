@@ -19,7 +19,7 @@
 //! negatives → `f32::MIN_POSITIVE`); `x_max = +∞` is the untrimmed density. `u` is clamped
 //! into `[0, ONE_MINUS_EPSILON]`, so `x ≤ 24 ln 2 / λ ≈ 16.6/λ` and `p(x) ≥ 2⁻²⁴ λ > 0`.
 
-use super::maths::{EXP_ARGUMENT_MIN, exp_non_positive, ln_positive_normal};
+use super::maths::{EXP_ARGUMENT_MIN, exp_non_positive, ln_positive_normal_tabled};
 use super::parameter::{limit, sanitized_scale};
 use crate::fixed::{ONE_MINUS_EPSILON, clamp_unit};
 
@@ -60,7 +60,7 @@ pub(crate) fn log_one_minus(u: f32) -> f32 {
     let d = 1.0 - u;
     if 1.0 - d == u {
         // d ∈ [2⁻²⁴, 1]: a positive normal f32.
-        ln_positive_normal(d)
+        ln_positive_normal_tabled(d)
     } else {
         libm::log1pf(-u)
     }
@@ -145,7 +145,7 @@ pub fn sample_trimmed_exponential(rate: f32, x_max: f32, u: f32) -> f32 {
         // a normal f32), log1pf(y) above.
         let y = -(u * trimmed_mass(rate_x_max));
         let log = if y < -0.25 {
-            ln_positive_normal(1.0 + y)
+            ln_positive_normal_tabled(1.0 + y)
         } else {
             libm::log1pf(y)
         };

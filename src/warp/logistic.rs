@@ -23,7 +23,7 @@
 //! ordered, and widened to at least `2⁻²⁰` of their magnitude. `u` is clamped into
 //! `[2⁻²⁴, 1 − 2⁻²⁴]`, so untrimmed samples are within `±16.7 s`.
 
-use super::maths::{EXP_ARGUMENT_MIN, exp_non_positive, ln_positive_normal};
+use super::maths::{EXP_ARGUMENT_MIN, exp_non_positive, ln_positive_normal_tabled};
 use super::parameter::{interval, limit, sanitized_scale, unit_away_from_zero};
 use crate::fixed::clamp_unit;
 
@@ -46,7 +46,7 @@ pub fn sample_logistic(scale: f32, u: f32) -> f32 {
     let s = sanitized_scale(scale);
     let u = unit_away_from_zero(u);
     // logit(u) for u ∈ [2⁻²⁴, 1 − 2⁻²⁴]: the quotient is in [2⁻²⁴, 2²⁴], a positive normal.
-    s * ln_positive_normal(u / (1.0 - u))
+    s * ln_positive_normal_tabled(u / (1.0 - u))
 }
 
 /// The logistic density `e^{−|x|/s} / (s(1 + e^{−|x|/s})²)`; 0 for NaN.
@@ -294,13 +294,13 @@ fn sample_other_shapes(trimmed: Trimmed, u: f32, v: f32) -> f32 {
 /// `10⁻³⁷`, while the interval reaches within 40 scales of 0, so the mass is at least
 /// `0.46 · P(−40) ≈ 2·10⁻¹⁸` and the change is below `10⁻¹⁹` relative). With `u, v ≥ 2⁻²⁴`,
 /// `T/(1 − T)` then lies in `[10⁻²⁶, 10²⁶]`: a positive normal number, as
-/// [`ln_positive_normal`] needs.
+/// [`ln_positive_normal_tabled`] needs.
 #[inline]
 fn sample_wide(s: f32, lo: f32, hi: f32, u: f32, v: f32) -> f32 {
     let (p_lo, q_lo) = cdf_pair(s, lo);
     let (p_hi, q_hi) = cdf_pair(s, hi);
     let mass = if lo < 0.0 { p_hi - p_lo } else { q_lo - q_hi };
-    let x = s * ln_positive_normal((p_lo + u * mass) / (q_hi + v * mass));
+    let x = s * ln_positive_normal_tabled((p_lo + u * mass) / (q_hi + v * mass));
     limit(x, lo, hi)
 }
 

@@ -45,6 +45,119 @@ pub(crate) fn ln_positive_normal(x: f32) -> f32 {
     s * (half_f2 + r) + kf * LOG_LN2_LO - half_f2 + f + kf * LOG_LN2_HI
 }
 
+/// The table of [`ln_positive_normal_tabled`]: for each of the 16 subintervals `[z_i, z_{i+1})`
+/// of `[0x3f33_0000, 0x3fb3_0000)` (as `f32` bits, about `[0.699, 1.398)`; spaced `2¹⁹` bits,
+/// so `1/32` below 1 and `1/16` above), `(1/c, ln c)` in `f64` for the subinterval's midpoint
+/// `c`, with `ln c` as `−ln(1/c)` of the stored `1/c` (so the pair is consistent to `f64`
+/// rounding). The subinterval holding 1 has `c = 1` exactly, so that near `x = 1` the result is
+/// `log1p` of the exact `x − 1`. Computed for this crate (a short script: `1/c` and `ln` in
+/// `f64`).
+const LN_TABLE: [(f64, f64); 16] = [
+    (
+        f64::from_bits(0x3ff661ec6a5122f9),
+        f64::from_bits(0xbfd57bf753c8d1fb),
+    ), // [0.69921875, 0.73046875)
+    (
+        f64::from_bits(0x3ff571ed3c506b3a),
+        f64::from_bits(0xbfd2bef07cdc9355),
+    ), // [0.73046875, 0.76171875)
+    (
+        f64::from_bits(0x3ff49539e3b2d067),
+        f64::from_bits(0xbfd01eae5626c691),
+    ), // [0.76171875, 0.79296875)
+    (
+        f64::from_bits(0x3ff3c995a47babe7),
+        f64::from_bits(0xbfcb31d8575bce3b),
+    ), // [0.79296875, 0.82421875)
+    (
+        f64::from_bits(0x3ff30d190130d190),
+        f64::from_bits(0xbfc6574ebe8c1339),
+    ), // [0.82421875, 0.85546875)
+    (
+        f64::from_bits(0x3ff25e22708092f1),
+        f64::from_bits(0xbfc1aa2b7e23f729),
+    ), // [0.85546875, 0.88671875)
+    (
+        f64::from_bits(0x3ff1bb4a4046ed29),
+        f64::from_bits(0xbfba4e7640b1bc38),
+    ), // [0.88671875, 0.91796875)
+    (
+        f64::from_bits(0x3ff12358e75d3033),
+        f64::from_bits(0xbfb1973bd1465561),
+    ), // [0.91796875, 0.94921875)
+    (
+        f64::from_bits(0x3ff0953f39010954),
+        f64::from_bits(0xbfa252f32f8d1840),
+    ), // [0.94921875, 0.98046875)
+    (
+        f64::from_bits(0x3ff0000000000000),
+        f64::from_bits(0x0000000000000000),
+    ), // [0.98046875, 1.0234375)
+    (
+        f64::from_bits(0x3fee573ac901e574),
+        f64::from_bits(0x3fab42dd711971b9),
+    ), // [1.0234375, 1.0859375)
+    (
+        f64::from_bits(0x3feca4b3055ee191),
+        f64::from_bits(0x3fbc5e548f5bc743),
+    ), // [1.0859375, 1.1484375)
+    (
+        f64::from_bits(0x3feb2036406c80d9),
+        f64::from_bits(0x3fc526e5e3a1b438),
+    ), // [1.1484375, 1.2109375)
+    (
+        f64::from_bits(0x3fe9c2d14ee4a102),
+        f64::from_bits(0x3fcbc286742d8cd4),
+    ), // [1.2109375, 1.2734375)
+    (
+        f64::from_bits(0x3fe886e5f0abb04a),
+        f64::from_bits(0x3fd1058bf9ae4ad4),
+    ), // [1.2734375, 1.3359375)
+    (
+        f64::from_bits(0x3fe767dce434a9b1),
+        f64::from_bits(0x3fd404308686a7e4),
+    ), // [1.3359375, 1.3984375)
+];
+
+/// The first `f32` bit pattern of [`LN_TABLE`]'s range.
+const LN_TABLE_START: u32 = 0x3f33_0000;
+/// `ln 2` rounded to `f64`.
+const LN2_F64: f64 = core::f64::consts::LN_2;
+
+/// `ln x` for a positive normal finite `x`, without a division: Tang's table-driven method
+/// (P. T. P. Tang, "Table-driven implementation of the logarithm function in IEEE
+/// floating-point arithmetic", ACM TOMS 16(4), 1990), in the arrangement of Arm's
+/// optimized-routines `logf` (a 16-entry table and `f64` evaluation); the table and the
+/// polynomial are this crate's own.
+///
+/// With `x = 2ᵏ z`, `z ∈ [0.699, 1.398)` (the bits shifted so that `[√½, √2)`-like
+/// subintervals share an exponent), the table's `(1/c, ln c)` for `z`'s subinterval and
+/// `r = z/c − 1` (`|r| < 0.030`, exact to `f64` rounding):
+/// `ln x = k ln 2 + ln c + log1p(r)`, `log1p(r) ≈ r − r²/2 + r³/3 − r⁴/4 + r⁵/5` (Taylor: the
+/// remainder is below `r⁶/6 ≤ 1.2·10⁻¹⁰`, `2⁻²⁷·⁵` of the smallest `|ln x|` off the central
+/// subinterval and `2⁻²⁹·⁶` relative on it). All in `f64` and rounded to `f32` once:
+/// within 0.561 ulp of the exact logarithm (0.5605 ulp measured against `f64` over every `f32`
+/// of `[2⁻²⁵, 2)`, at `x = 1.0234778`, just off the central subinterval where the Taylor
+/// remainder is largest; the tests assert 0.57 over every 7th `f32` there and a 10⁷-point
+/// sample of the other positive normals), so not always the bits of `libm::logf` (fdlibm's
+/// `ln_positive_normal` is within 0.835 ulp). Plain `f64`
+/// operations (Cortex-M4F does them in software, correctly rounded like any IEEE `f64`), so
+/// the results are the same on every target. Outside its domain the result is finite or
+/// ±∞ but meaningless, never a panic.
+#[inline]
+pub(crate) fn ln_positive_normal_tabled(x: f32) -> f32 {
+    let bits = x.to_bits();
+    let shifted = bits.wrapping_sub(LN_TABLE_START);
+    let i = ((shifted >> 19) & 15) as usize;
+    let k = (shifted as i32) >> 23;
+    let z = f32::from_bits(bits.wrapping_sub(shifted & 0xff80_0000)) as f64;
+    let (inverse_c, ln_c) = LN_TABLE[i];
+    let r = z * inverse_c - 1.0;
+    let r2 = r * r;
+    let tail = -0.5 + r * (1.0 / 3.0 + r * (-0.25 + r * 0.2));
+    ((k as f64 * LN2_F64 + ln_c) + (r + r2 * tail)) as f32
+}
+
 /// `ln 2` split for the exponential's reduction (fdlibm's `e_expf.c` constants).
 const EXP_LN2_HI: f32 = f32::from_bits(0x3f31_7200);
 const EXP_LN2_LO: f32 = f32::from_bits(0x35bf_be8e);
@@ -143,6 +256,42 @@ mod tests {
     }
 
     #[test]
+    fn tabled_ln_is_within_0_57_ulp() {
+        let mut worst = (0.0f64, 0.0f32);
+        let mut check = |x: f32| {
+            let e = ulps(ln_positive_normal_tabled(x), libm::log(x as f64));
+            if e > worst.0 {
+                worst = (e, x);
+            }
+        };
+        // Every STEP-th f32 in [2⁻²⁵, 2): the range 1 − u and u/(1 − u) take in the warps.
+        for x in patterns(2.980_232_2e-8, 2.0, STEP) {
+            check(x);
+        }
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..10_000_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let bits = f32::MIN_POSITIVE.to_bits()
+                + (state % (f32::MAX.to_bits() - f32::MIN_POSITIVE.to_bits() + 1) as u64) as u32;
+            check(f32::from_bits(bits));
+        }
+        for x in [f32::MIN_POSITIVE, f32::MAX, 1.0, ONE_BELOW_ONE, 2.0, 0.5] {
+            check(x);
+        }
+        assert_eq!(ln_positive_normal_tabled(1.0), 0.0);
+        assert!(
+            worst.0 < 0.57,
+            "tabled ln: {} ulp at {:e}",
+            worst.0,
+            worst.1
+        );
+    }
+
+    const ONE_BELOW_ONE: f32 = 0.999_999_94;
+
+    #[test]
     fn exp_equals_libm_and_is_within_an_ulp() {
         let mut worst = 0.0f64;
         let mut check = |x: f32| {
@@ -166,6 +315,7 @@ mod tests {
     fn outside_their_domains_the_kernels_do_not_panic() {
         for x in [f32::NAN, f32::INFINITY, -1.0, 0.0, 1.0e-40, -f32::MAX] {
             let _ = ln_positive_normal(x);
+            let _ = ln_positive_normal_tabled(x);
             let _ = exp_non_positive(x);
         }
         let _ = exp_non_positive(1.0e3);
