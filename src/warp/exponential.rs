@@ -12,7 +12,9 @@
 //!   at most 0.46 ulp of `m`, the subtraction's ½ ulp: under 1 ulp, as `expm1f`'s).
 //!
 //! The logarithms and the exponential of `m` use the crate's kernels for arguments already in
-//! range (the same bits as `libm::logf`/`libm::expf` there, without their special cases).
+//! range, without a general `logf`/`expf`'s special cases: the exponential's bits are those of
+//! `libm::expf` there, the logarithm is the division-free table-driven one (within 0.561 ulp,
+//! not always `libm::logf`'s bits).
 //!
 //! The rate `λ` is clamped into `[SCALE_MIN, SCALE_MAX]` = `[10⁻³⁰, 10³⁰]` (NaN, zero and
 //! negatives → `10⁻³⁰`). `x_max` is clamped into `[f32::MIN_POSITIVE, +∞]` (NaN, zero and

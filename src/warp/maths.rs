@@ -2,12 +2,14 @@
 //! established, so that the special-case tests of a general `logf`/`expf` (zero, negative,
 //! subnormal, infinite and NaN arguments, overflow) are not paid per sample.
 //!
-//! Both use the reduction and the polynomial coefficients of FreeBSD msun's `e_logf.c` and
-//! `e_expf.c` (Sun Microsystems' fdlibm, as the `libm` crate ports them), in the same
-//! operations in the same order, so that on their domains they return the same bits as
-//! `libm::logf` and `libm::expf`; the tests compare them with `libm` bit for bit, and
-//! measure their error against `f64`. Plain `f32` operations only (no `mul_add`, and Rust
-//! never contracts), so the results are the same on every target.
+//! `ln_positive_normal` and `exp_non_positive` use the reduction and the polynomial
+//! coefficients of FreeBSD msun's `e_logf.c` and `e_expf.c` (Sun Microsystems' fdlibm, as the
+//! `libm` crate ports them), in the same operations in the same order, so that on their
+//! domains they return the same bits as `libm::logf` and `libm::expf`; the tests compare them
+//! with `libm` bit for bit, and measure their error against `f64`. Plain `f32` operations only
+//! (no `mul_add`, and Rust never contracts), so the results are the same on every target.
+//! `ln_positive_normal_tabled` is a division-free, table-driven logarithm evaluated in `f64`
+//! (plain operations too, so equally the same on every target), within 0.561 ulp.
 
 /// `ln 2` split for the logarithm: the high part has trailing zero bits, so `k · LN2_HI` is
 /// exact for the exponents `|k| ≤ 149` that occur (fdlibm's `e_logf.c` constants).
