@@ -37,7 +37,16 @@ pub(crate) fn bin_of(x: f32, n: usize) -> usize {
 /// `x·n − i` of a point in bin `i`, in `[0, 1]`.
 #[inline]
 pub(crate) fn offset_in_bin(x: f32, index: usize, n: usize) -> f64 {
-    (x as f64 * n as i64 as f64 - index as i64 as f64).clamp(0.0, 1.0)
+    unit_interval(x as f64 * n as i64 as f64 - index as i64 as f64)
+}
+
+/// `t` limited to `[0, 1]`, NaN → 0, in one `maxsd` and one `minsd` on x86: `f64::clamp`'s
+/// values for every number but −0, which becomes +0 (only from `x = −0` in a pdf; every use
+/// multiplies or adds the offset, so no result changes).
+#[inline]
+pub(crate) fn unit_interval(t: f64) -> f64 {
+    let t = if t > 0.0 { t } else { 0.0 };
+    if t < 1.0 { t } else { 1.0 }
 }
 
 /// A 0.32 fraction as the midpoint of its code point, `(r + ½) · 2⁻³² ∈ (0, 1)`: never 0,
@@ -54,10 +63,14 @@ pub(crate) fn linear_position(a: f64, b: f64, r: f64) -> f64 {
     if a + b <= 0.0 {
         return r;
     }
-    let root = libm::sqrt(((1.0 - r) * a * a + r * b * b).max(0.0));
+    // The callers pass `a, b ≥ 0` (finite) and `r ∈ [0, 1]`, so the radicand is a sum of
+    // non-negative products (never negative, so no `max(0)`), and the quotient is
+    // non-negative and not NaN: only its rounding above 1 needs the bound (one `minsd`).
+    let root = libm::sqrt((1.0 - r) * a * a + r * b * b);
     let denominator = a + root;
     if denominator > 0.0 {
-        (r * (a + b) / denominator).clamp(0.0, 1.0)
+        let t = r * (a + b) / denominator;
+        if t < 1.0 { t } else { 1.0 }
     } else {
         // a = 0 and r = 0: the start of a piece that rises from 0.
         0.0

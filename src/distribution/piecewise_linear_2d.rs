@@ -8,7 +8,7 @@ use glam::{UVec2, Vec2};
 
 use super::piecewise_linear::{
     bin_of, code_point_midpoint, fraction_bits, linear_cdf, linear_density, linear_position,
-    offset_in_bin, position_in_bin, step_up_in_bin,
+    offset_in_bin, position_in_bin, step_up_in_bin, unit_interval,
 };
 use super::storage::{CdfStorage, CdfStorageMut};
 use super::table::{self, Header, table_len};
@@ -498,7 +498,7 @@ impl<S: CdfStorage + ?Sized> PiecewiseLinear2D<S> {
         let cells_x = self.columns - 1;
         let at = self.locate(u);
         let (i, start, end, total) = (at.column, at.start, at.end, at.total);
-        let r = ((at.target - start) / (end - start)).clamp(0.0, 1.0);
+        let r = unit_interval((at.target - start) / (end - start));
         let (a, b) = (at.row.value(i), at.row.value(i + 1));
         let mut x = position_in_bin(i, linear_position(a, b, r), cells_x);
         // pdf(p), from the quantities at hand (the same formula, in the same order).
