@@ -114,7 +114,19 @@ impl Bvh {
     }
 
     /// The nearest hit with t in (t_min, t_max).
+    #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
+        if let Some(packets) = &self.packets {
+            return packets
+                .nearest(ray, t_min, t_max)
+                .map(|(primitive, t)| Hit { t, primitive });
+        }
+        self.intersect_traversed(ray, t_min, t_max)
+    }
+
+    /// [`Bvh::intersect`] without packets: the flat scalar scan or the hierarchy.
+    #[inline(never)]
+    fn intersect_traversed(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
         let mut best: Option<Hit> = None;
         let mut t_far = t_max;
         self.traverse(ray, t_min, &mut t_far, |primitive, t| {
@@ -124,8 +136,18 @@ impl Bvh {
         best
     }
 
-    /// Whether anything lies strictly between t_min and t_max.
+    /// Whether anything lies strictly between t_min and t_max (any hit ends the search).
+    #[inline]
     pub fn occluded(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
+        if let Some(packets) = &self.packets {
+            return packets.occluded(ray, t_min, t_max);
+        }
+        self.occluded_traversed(ray, t_min, t_max)
+    }
+
+    /// [`Bvh::occluded`] without packets: the flat scalar scan or the hierarchy.
+    #[inline(never)]
+    fn occluded_traversed(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
         let mut hit = false;
         let mut t_far = t_max;
         self.traverse(ray, t_min, &mut t_far, |_, _| {
@@ -135,7 +157,8 @@ impl Bvh {
         hit
     }
 
-    /// Visits the leaves the ray reaches, nearest box first; `on_hit(primitive, t)` returns
+    /// Visits the leaves the ray reaches (all primitives of a small scene without packets),
+    /// nearest box first; `on_hit(primitive, t)` returns
     /// true to stop. `t_far` shrinks to each accepted hit. Both children of an interior node
     /// are tested together, the nearer is entered and the farther pushed with its entry
     /// distance, so a pushed subtree that lies beyond a hit found meanwhile is skipped.
@@ -147,10 +170,6 @@ impl Bvh {
         t_far: &mut f32,
         mut on_hit: impl FnMut(u32, f32) -> bool,
     ) {
-        if let Some(packets) = &self.packets {
-            packets.scan(ray, t_min, t_far, &mut on_hit);
-            return;
-        }
         if self.primitives.len() <= FLAT_SCAN {
             scan(&self.primitives, 0, ray, t_min, t_far, &mut on_hit);
             return;
@@ -235,7 +254,8 @@ impl RayBoxTest {
     fn new(ray: &Ray) -> RayBoxTest {
         RayBoxTest {
             origin: ray.origin.into(),
-            inv: ray.inv_direction.into(),
+            // ±∞ for a zero component.
+            inv: Vec3A::from(ray.direction).recip(),
         }
     }
 

@@ -10,18 +10,12 @@ pub struct Ray {
     pub origin: Vec3,
     /// Unit direction.
     pub direction: Vec3,
-    /// Componentwise 1 / direction (±inf for a zero component), for slab tests.
-    pub inv_direction: Vec3,
 }
 
 impl Ray {
     /// A ray from `origin` along the unit vector `direction`.
     pub fn new(origin: Vec3, direction: Vec3) -> Ray {
-        Ray {
-            origin,
-            direction,
-            inv_direction: direction.recip(),
-        }
+        Ray { origin, direction }
     }
 
     /// The point at parameter `t`.

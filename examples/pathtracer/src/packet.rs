@@ -1,8 +1,11 @@
 //! Four triangles or parallelograms tested against one ray at once (structure of arrays in
 //! glam's SSE `Vec4`s): the plane-first test of [`Triangle::intersect`], lane by lane, for
 //! scenes small enough to be scanned without a hierarchy (the Cornell box's 18 faces are
-//! five packets). Each lane does the same IEEE operations in the same order as the scalar
-//! test, so the result does not depend on how the primitives are grouped.
+//! five packets; with AVX, eight lanes and three packets). Each lane does the same IEEE
+//! operations in the same order as the scalar test, so the result does not depend on how
+//! the primitives are grouped. Two scans: the nearest hit (closest-hit rays) and whether
+//! there is any (shadow rays, which stop at the first packet with a hit and never look for
+//! the nearest lane).
 
 use crate::geometry::{Primitive, Ray, Shape, Triangle};
 use glam::{BVec4A, Vec3, Vec4};
@@ -76,14 +79,13 @@ impl Packet {
         }
     }
 
-    /// The hit distance of each lane, +∞ where the lane misses or lies outside
-    /// (t_min, t_max).
+    /// The plane distance of each lane and which lanes hit within (t_min, t_max).
     #[inline(always)]
-    pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Vec4 {
+    fn test(&self, ray: &Ray, t_min: f32, t_max: f32) -> (Vec4, BVec4A) {
         let t = (self.plane - self.normal.dot(ray.origin)) / self.normal.dot(ray.direction);
         let in_range = t.cmpgt(Vec4::splat(t_min)) & t.cmplt(Vec4::splat(t_max));
         if !in_range.any() {
-            return Vec4::INFINITY;
+            return (t, in_range);
         }
         let q = Vec3x4 {
             x: Vec4::splat(ray.origin.x) + Vec4::splat(ray.direction.x) * t - self.p0.x,
@@ -97,7 +99,15 @@ impl Packet {
             & b2.cmpge(Vec4::ZERO)
             & b1.cmple(one)
             & (b2 + self.triangle * b1).cmple(one);
-        Vec4::select(in_range & inside, t, Vec4::INFINITY)
+        (t, in_range & inside)
+    }
+
+    /// The hit distance of each lane, +∞ where the lane misses or lies outside
+    /// (t_min, t_max).
+    #[inline(always)]
+    pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Vec4 {
+        let (t, hit) = self.test(ray, t_min, t_max);
+        Vec4::select(hit, t, Vec4::INFINITY)
     }
 }
 
@@ -128,22 +138,29 @@ impl PacketSet {
         })
     }
 
-    /// [`scan_packets`] over these packets (the eight-wide ones when present): the nearest
-    /// hit in (t_min, `t_far`), the same primitive and t either way.
+    /// The nearest hit in (t_min, t_max) as (primitive, t), over the eight-wide packets when
+    /// present: the same primitive and t either way (the lowest index among equal t).
     #[inline(always)]
-    pub fn scan(
-        &self,
-        ray: &Ray,
-        t_min: f32,
-        t_far: &mut f32,
-        on_hit: &mut impl FnMut(u32, f32) -> bool,
-    ) -> bool {
+    pub fn nearest(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<(u32, f32)> {
         #[cfg(target_arch = "x86_64")]
         if let Some(wide) = &self.wide {
             // SAFETY: `wide` is only built when the CPU reports AVX (`PacketSet::pack`).
-            return unsafe { scan_packets8(wide, ray, t_min, t_far, on_hit) };
+            return unsafe { nearest_packets8(wide, ray, t_min, t_max) };
         }
-        scan_packets(&self.narrow, ray, t_min, t_far, on_hit)
+        nearest_packets(&self.narrow, ray, t_min, t_max)
+    }
+
+    /// Whether any primitive is hit in (t_min, t_max): the first hit found ends the scan,
+    /// and no packet looks for its nearest lane. Whether a hit exists does not depend on
+    /// the order of the test, so this agrees with [`PacketSet::nearest`] being `Some`.
+    #[inline(always)]
+    pub fn occluded(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(wide) = &self.wide {
+            // SAFETY: as in `nearest`.
+            return unsafe { occluded_packets8(wide, ray, t_min, t_max) };
+        }
+        occluded_packets(&self.narrow, ray, t_min, t_max)
     }
 }
 
@@ -181,105 +198,168 @@ impl Packet8 {
     }
 }
 
-/// [`scan_packets`] over eight-wide packets (primitive 8·i + lane in packet i).
+/// What [`nearest_packets8`] and [`occluded_packets8`] keep of the ray: its origin and
+/// direction in all eight lanes.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+struct Ray8 {
+    o: [std::arch::x86_64::__m256; 3],
+    d: [std::arch::x86_64::__m256; 3],
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Ray8 {
+    #[target_feature(enable = "avx")]
+    #[inline]
+    fn splat(ray: &Ray) -> Ray8 {
+        use std::arch::x86_64::_mm256_set1_ps;
+        let (o, d) = (ray.origin, ray.direction);
+        Ray8 {
+            o: [
+                _mm256_set1_ps(o.x),
+                _mm256_set1_ps(o.y),
+                _mm256_set1_ps(o.z),
+            ],
+            d: [
+                _mm256_set1_ps(d.x),
+                _mm256_set1_ps(d.y),
+                _mm256_set1_ps(d.z),
+            ],
+        }
+    }
+}
+
+/// [`Packet::test`] on eight lanes: each lane's plane distance t, and the mask (all ones
+/// or zero per lane) of the lanes hit in (t_min, t_max); `None` as soon as no lane's plane
+/// is hit in that range (the point-in-primitive part is then skipped).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+#[inline]
+fn test8(
+    packet: &Packet8,
+    ray: &Ray8,
+    t_min: f32,
+    t_max: f32,
+) -> Option<(std::arch::x86_64::__m256, std::arch::x86_64::__m256)> {
+    use std::arch::x86_64::*;
+    let ([ox, oy, oz], [dx, dy, dz]) = (ray.o, ray.d);
+    let add = |a, b| _mm256_add_ps(a, b);
+    let mul = |a, b| _mm256_mul_ps(a, b);
+    // SAFETY: each row is 8 f32s at a 32-byte boundary (`repr(align(32))`, 32-byte rows).
+    let row = |k: usize| unsafe { _mm256_load_ps(packet.lanes[k].as_ptr()) };
+    let (nx, ny, nz) = (row(0), row(1), row(2));
+    let n_o = add(add(mul(nx, ox), mul(ny, oy)), mul(nz, oz));
+    let n_d = add(add(mul(nx, dx), mul(ny, dy)), mul(nz, dz));
+    let t = _mm256_div_ps(_mm256_sub_ps(row(3), n_o), n_d);
+    let in_range = _mm256_and_ps(
+        _mm256_cmp_ps::<_CMP_GT_OQ>(t, _mm256_set1_ps(t_min)),
+        _mm256_cmp_ps::<_CMP_LT_OQ>(t, _mm256_set1_ps(t_max)),
+    );
+    if _mm256_movemask_ps(in_range) == 0 {
+        return None;
+    }
+    let qx = _mm256_sub_ps(add(ox, mul(dx, t)), row(4));
+    let qy = _mm256_sub_ps(add(oy, mul(dy, t)), row(5));
+    let qz = _mm256_sub_ps(add(oz, mul(dz, t)), row(6));
+    let b1 = add(add(mul(row(7), qx), mul(row(8), qy)), mul(row(9), qz));
+    let b2 = add(add(mul(row(10), qx), mul(row(11), qy)), mul(row(12), qz));
+    let (zero, one) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0));
+    let inside = _mm256_and_ps(
+        _mm256_and_ps(
+            _mm256_cmp_ps::<_CMP_GE_OQ>(b1, zero),
+            _mm256_cmp_ps::<_CMP_GE_OQ>(b2, zero),
+        ),
+        _mm256_and_ps(
+            _mm256_cmp_ps::<_CMP_LE_OQ>(b1, one),
+            _mm256_cmp_ps::<_CMP_LE_OQ>(add(b2, mul(row(13), b1)), one),
+        ),
+    );
+    Some((t, _mm256_and_ps(in_range, inside)))
+}
+
+/// [`nearest_packets`] over eight-wide packets (primitive 8·i + lane in packet i).
 ///
 /// # Safety
 /// The CPU must support AVX.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
-unsafe fn scan_packets8(
+unsafe fn nearest_packets8(
     packets: &[Packet8],
     ray: &Ray,
     t_min: f32,
-    t_far: &mut f32,
-    on_hit: &mut impl FnMut(u32, f32) -> bool,
-) -> bool {
+    t_max: f32,
+) -> Option<(u32, f32)> {
     use std::arch::x86_64::*;
-    let (o, d) = (ray.origin, ray.direction);
-    let (ox, oy, oz) = (
-        _mm256_set1_ps(o.x),
-        _mm256_set1_ps(o.y),
-        _mm256_set1_ps(o.z),
-    );
-    let (dx, dy, dz) = (
-        _mm256_set1_ps(d.x),
-        _mm256_set1_ps(d.y),
-        _mm256_set1_ps(d.z),
-    );
-    let (zero, one) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0));
-    let (lo, inf) = (_mm256_set1_ps(t_min), _mm256_set1_ps(f32::INFINITY));
-    let add = |a, b| _mm256_add_ps(a, b);
-    let mul = |a, b| _mm256_mul_ps(a, b);
+    let ray = Ray8::splat(ray);
+    let mut nearest: Option<(u32, f32)> = None;
+    let mut t_far = t_max;
     for (i, packet) in packets.iter().enumerate() {
-        // SAFETY: each row is 8 f32s at a 32-byte boundary (`repr(align(32))`, 32-byte rows).
-        let row = |k: usize| unsafe { _mm256_load_ps(packet.lanes[k].as_ptr()) };
-        let (nx, ny, nz) = (row(0), row(1), row(2));
-        let n_o = add(add(mul(nx, ox), mul(ny, oy)), mul(nz, oz));
-        let n_d = add(add(mul(nx, dx), mul(ny, dy)), mul(nz, dz));
-        let t = _mm256_div_ps(_mm256_sub_ps(row(3), n_o), n_d);
-        let hi = _mm256_set1_ps(*t_far);
-        let in_range = _mm256_and_ps(
-            _mm256_cmp_ps::<_CMP_GT_OQ>(t, lo),
-            _mm256_cmp_ps::<_CMP_LT_OQ>(t, hi),
-        );
-        if _mm256_movemask_ps(in_range) == 0 {
+        let Some((t, hit)) = test8(packet, &ray, t_min, t_far) else {
+            continue;
+        };
+        // Most packets whose planes are in range have no lane hit: skip the minimum then.
+        if _mm256_movemask_ps(hit) == 0 {
             continue;
         }
-        let qx = _mm256_sub_ps(add(ox, mul(dx, t)), row(4));
-        let qy = _mm256_sub_ps(add(oy, mul(dy, t)), row(5));
-        let qz = _mm256_sub_ps(add(oz, mul(dz, t)), row(6));
-        let b1 = add(add(mul(row(7), qx), mul(row(8), qy)), mul(row(9), qz));
-        let b2 = add(add(mul(row(10), qx), mul(row(11), qy)), mul(row(12), qz));
-        let inside = _mm256_and_ps(
-            _mm256_and_ps(
-                _mm256_cmp_ps::<_CMP_GE_OQ>(b1, zero),
-                _mm256_cmp_ps::<_CMP_GE_OQ>(b2, zero),
-            ),
-            _mm256_and_ps(
-                _mm256_cmp_ps::<_CMP_LE_OQ>(b1, one),
-                _mm256_cmp_ps::<_CMP_LE_OQ>(add(b2, mul(row(13), b1)), one),
-            ),
-        );
-        let t = _mm256_blendv_ps(inf, t, _mm256_and_ps(in_range, inside));
-        // Horizontal minimum (the selected lanes are finite or +∞, never NaN).
+        // Horizontal minimum of the hit lanes (finite and below `t_far`; the others +∞).
+        let t = _mm256_blendv_ps(_mm256_set1_ps(f32::INFINITY), t, hit);
         let m = _mm_min_ps(_mm256_castps256_ps128(t), _mm256_extractf128_ps::<1>(t));
         let m = _mm_min_ps(m, _mm_movehl_ps(m, m));
         let m = _mm_min_ss(m, _mm_shuffle_ps::<0b01>(m, m));
-        let nearest = _mm_cvtss_f32(m);
-        if nearest < *t_far {
-            let equal = _mm256_cmp_ps::<_CMP_EQ_OQ>(t, _mm256_set1_ps(nearest));
-            let lane = (_mm256_movemask_ps(equal) as u32).trailing_zeros();
-            *t_far = nearest;
-            if on_hit(8 * i as u32 + lane, nearest) {
-                return true;
-            }
-        }
+        let t_hit = _mm_cvtss_f32(m);
+        // The lowest lane at that distance: ties go to the lowest primitive index.
+        let equal = _mm256_cmp_ps::<_CMP_EQ_OQ>(t, _mm256_set1_ps(t_hit));
+        let lane = (_mm256_movemask_ps(equal) as u32).trailing_zeros();
+        t_far = t_hit;
+        nearest = Some((8 * i as u32 + lane, t_hit));
     }
-    false
+    nearest
 }
 
-/// Scans `packets` (primitive 4·i + lane in packet i), shrinking `t_far` to each nearer hit
-/// and calling `on_hit(primitive, t)`; true when `on_hit` asked to stop.
+/// [`occluded_packets`] over eight-wide packets.
+///
+/// # Safety
+/// The CPU must support AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn occluded_packets8(packets: &[Packet8], ray: &Ray, t_min: f32, t_max: f32) -> bool {
+    use std::arch::x86_64::_mm256_movemask_ps;
+    let ray = Ray8::splat(ray);
+    packets.iter().any(|packet| {
+        test8(packet, &ray, t_min, t_max).is_some_and(|(_, hit)| _mm256_movemask_ps(hit) != 0)
+    })
+}
+
+/// The nearest hit in (t_min, t_max) among `packets` (primitive 4·i + lane in packet i), as
+/// (primitive, t); ties go to the lowest primitive index, as in a scalar scan that keeps the
+/// first of equal distances.
 #[inline(always)]
-pub fn scan_packets(
+pub fn nearest_packets(
     packets: &[Packet],
     ray: &Ray,
     t_min: f32,
-    t_far: &mut f32,
-    on_hit: &mut impl FnMut(u32, f32) -> bool,
-) -> bool {
+    t_max: f32,
+) -> Option<(u32, f32)> {
+    let mut nearest = None;
+    let mut t_far = t_max;
     for (i, packet) in packets.iter().enumerate() {
-        let t = packet.intersect(ray, t_min, *t_far);
-        let nearest = t.min_element();
-        if nearest < *t_far {
-            let lane = t.cmpeq(Vec4::splat(nearest)).bitmask().trailing_zeros();
-            *t_far = nearest;
-            if on_hit(4 * i as u32 + lane, nearest) {
-                return true;
-            }
+        let t = packet.intersect(ray, t_min, t_far);
+        let t_hit = t.min_element();
+        if t_hit < t_far {
+            let lane = t.cmpeq(Vec4::splat(t_hit)).bitmask().trailing_zeros();
+            t_far = t_hit;
+            nearest = Some((4 * i as u32 + lane, t_hit));
         }
     }
-    false
+    nearest
+}
+
+/// Whether any primitive of `packets` is hit in (t_min, t_max), stopping at the first.
+#[inline(always)]
+pub fn occluded_packets(packets: &[Packet], ray: &Ray, t_min: f32, t_max: f32) -> bool {
+    packets
+        .iter()
+        .any(|packet| packet.test(ray, t_min, t_max).1.any())
 }
 
 #[cfg(test)]
@@ -287,17 +367,20 @@ mod tests {
     use super::*;
     use vzorek::rng::Pcg32;
 
-    #[test]
-    fn packets_find_the_same_nearest_hit_as_the_scalar_test() {
-        // 23 triangles and parallelograms (six packets, the last partly empty), 5000 rays
-        // from random points in random directions, fixed seed (637 of them hit).
-        let mut rng = Pcg32::new(7, 1);
-        let mut v = |s: f32| {
-            Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) * s - Vec3::splat(s / 2.0)
-        };
+    /// A point uniform in the cube [−s/2, s/2]³.
+    fn uniform_vec(rng: &mut Pcg32, s: f32) -> Vec3 {
+        Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) * s - Vec3::splat(s / 2.0)
+    }
+
+    /// `n` random triangles and parallelograms (alternating), in a cube of side 6.
+    fn random_triangles(rng: &mut Pcg32, n: usize) -> Vec<Primitive> {
         let mut triangles = Vec::new();
-        while triangles.len() < 23 {
-            let (p0, a, b) = (v(4.0), v(2.0), v(2.0));
+        while triangles.len() < n {
+            let (p0, a, b) = (
+                uniform_vec(rng, 4.0),
+                uniform_vec(rng, 2.0),
+                uniform_vec(rng, 2.0),
+            );
             let make = if triangles.len() % 2 == 0 {
                 Triangle::parallelogram
             } else {
@@ -311,6 +394,15 @@ mod tests {
                 });
             }
         }
+        triangles
+    }
+
+    #[test]
+    fn packets_find_the_same_nearest_hit_as_the_scalar_test() {
+        // 23 triangles and parallelograms (six packets, the last partly empty), 5000 rays
+        // from random points in random directions, fixed seed (637 of them hit).
+        let mut rng = Pcg32::new(7, 1);
+        let triangles = random_triangles(&mut rng, 23);
         let packets = Packet::pack(&triangles).expect("only planar primitives");
         assert_eq!(packets.len(), 6);
         let set = PacketSet::pack(&triangles).expect("only planar primitives");
@@ -321,7 +413,8 @@ mod tests {
         );
         let mut hits = 0;
         for _ in 0..5000 {
-            let ray = Ray::new(v(5.0), v(2.0).normalize());
+            let origin = uniform_vec(&mut rng, 5.0);
+            let ray = Ray::new(origin, uniform_vec(&mut rng, 2.0).normalize());
             let mut expected = None;
             let mut t_far = f32::INFINITY;
             for (k, p) in triangles.iter().enumerate() {
@@ -330,23 +423,70 @@ mod tests {
                     expected = Some((k as u32, t));
                 }
             }
-            let mut found = None;
-            let mut t_far = f32::INFINITY;
-            scan_packets(&packets, &ray, 0.0, &mut t_far, &mut |k, t| {
-                found = Some((k, t));
-                false
-            });
-            assert_eq!(found, expected, "{ray:?}");
+            assert_eq!(
+                nearest_packets(&packets, &ray, 0.0, f32::INFINITY),
+                expected,
+                "{ray:?}"
+            );
             // The dispatching set (eight-wide with AVX: three packets, the last half empty).
-            let mut found = None;
-            let mut t_far = f32::INFINITY;
-            set.scan(&ray, 0.0, &mut t_far, &mut |k, t| {
-                found = Some((k, t));
-                false
-            });
-            assert_eq!(found, expected, "{ray:?}");
+            assert_eq!(set.nearest(&ray, 0.0, f32::INFINITY), expected, "{ray:?}");
             hits += expected.is_some() as u32;
         }
         assert!(hits > 500, "the test needs many hits, got {hits}");
+    }
+
+    #[test]
+    fn packets_find_an_occluder_exactly_when_the_scalar_test_does() {
+        // The scene of the test above, 5000 shadow-ray-like segments (t_min, t_max): for a
+        // ray that hits, t_max just past the nearest hit, at it (excluded: nothing is then
+        // in range) and halfway to it, and t_min just past it (a farther hit may remain);
+        // otherwise a random t_max. Fixed seed: 2579 of the 14400 segments are occluded.
+        let mut rng = Pcg32::new(11, 3);
+        let triangles = random_triangles(&mut rng, 23);
+        let packets = Packet::pack(&triangles).expect("only planar primitives");
+        let set = PacketSet::pack(&triangles).expect("only planar primitives");
+        let any_scalar = |ray: &Ray, t_min: f32, t_max: f32| {
+            triangles
+                .iter()
+                .any(|p| p.intersect(ray, t_min, t_max).is_some())
+        };
+        let (mut occluded, mut free) = (0, 0);
+        for _ in 0..5000 {
+            // Aimed at the middle of the scene, so that about half the rays hit.
+            let origin = uniform_vec(&mut rng, 5.0);
+            let target = uniform_vec(&mut rng, 2.0);
+            let ray = Ray::new(origin, (target - origin).normalize());
+            let segments = match nearest_packets(&packets, &ray, 0.0, f32::INFINITY) {
+                Some((_, t)) => vec![
+                    (0.0, t.next_up()),
+                    (0.0, t),
+                    (0.0, 0.5 * t),
+                    (t, f32::INFINITY),
+                ],
+                None => vec![(0.0, 8.0 * rng.next_f32()), (0.0, f32::INFINITY)],
+            };
+            for (t_min, t_max) in segments {
+                let expected = any_scalar(&ray, t_min, t_max);
+                assert_eq!(
+                    occluded_packets(&packets, &ray, t_min, t_max),
+                    expected,
+                    "{ray:?} in ({t_min}, {t_max})"
+                );
+                assert_eq!(
+                    set.occluded(&ray, t_min, t_max),
+                    expected,
+                    "{ray:?} in ({t_min}, {t_max})"
+                );
+                if expected {
+                    occluded += 1;
+                } else {
+                    free += 1;
+                }
+            }
+        }
+        assert!(
+            occluded > 2000 && free > 5000,
+            "{occluded} occluded, {free} free"
+        );
     }
 }
