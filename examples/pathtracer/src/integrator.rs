@@ -105,7 +105,7 @@ pub fn trace_path<S: Sampler>(
             break;
         };
         let shading = Shading {
-            bsdf,
+            bsdf: &bsdf,
             origin,
             n,
             selection: settings.selection,
@@ -149,9 +149,9 @@ pub fn trace_path<S: Sampler>(
 }
 
 /// What next-event estimation needs to know about the shading point.
-pub(crate) struct Shading {
-    /// The material bound at the point.
-    pub(crate) bsdf: Bsdf,
+pub(crate) struct Shading<'a> {
+    /// The material bound at the point (borrowed: the bounce samples it too).
+    pub(crate) bsdf: &'a Bsdf,
     /// The offset point rays leave from.
     pub(crate) origin: Vec3,
     /// The normal on `wo`'s side.

@@ -61,6 +61,7 @@ enum Spherical {
 impl Spherical {
     /// The light's vertices relative to `origin`; `None` for a sheared parallelogram, or when
     /// the origin is not in front of the light (which emits from its front side only).
+    #[inline]
     fn of(triangle: &Triangle, origin: Vec3) -> Option<Spherical> {
         let corner = triangle.p0 - origin;
         if corner.dot(triangle.normal) >= 0.0 {
@@ -120,6 +121,7 @@ fn spherical_for(prim: &Primitive, origin: Vec3, mode: LightSampling) -> Option<
 
 /// A point of the light `prim` seen from `origin`, by `mode`; `None` when the sample sees the
 /// light's back or misses (a zero contribution, counted as such by the estimator).
+#[inline]
 pub fn sample_point(
     prim: &Primitive,
     area: f32,

@@ -121,7 +121,7 @@ fn candidate(world: &World, origin: Vec3, index: usize, u: Vec2) -> Option<(Cand
 }
 
 /// The unshadowed target `L(f_r · Le) · cos θi` (0 below the horizon).
-fn target(at: &Shading, c: &Candidate) -> f32 {
+fn target(at: &Shading<'_>, c: &Candidate) -> f32 {
     let cos_in = c.wi.dot(at.n);
     if cos_in <= 0.0 {
         return 0.0;
@@ -171,7 +171,7 @@ fn candidate_rng(u_light: u32, u_point: Vec2) -> Pcg32 {
 /// `pmf_bits(i)/A`.
 pub(crate) fn direct_light_ris(
     world: &World,
-    at: &Shading,
+    at: &Shading<'_>,
     u_light: u32,
     u_point: Vec2,
     candidates: u32,

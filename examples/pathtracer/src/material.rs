@@ -7,6 +7,11 @@
 //!
 //! Surfaces reflect on both sides: the shading normal passed in is the geometric normal turned
 //! toward `wo` (`vzorek::frame::face_forward`).
+//!
+//! The four per-vertex calls are `#[inline(always)]`: each is a `match` over the library's
+//! calls, and as out-of-line functions they copied their results through memory (0.8 M
+//! instructions for `sample` and `at`, 0.8 M for `eval` and `pdf`, over BENCHMARKS.md's
+//! 64 × 64 Cornell-box run of #12).
 
 use glam::{Vec2, Vec3};
 use vzorek::brdf::{
@@ -112,7 +117,7 @@ pub fn rough_conductor_from_desc(
 impl Material {
     /// The material bound at a shading point: `wo` and the shading normal `n` (both unit,
     /// same side). `None` when `wo` is not above the surface (nothing is reflected).
-    #[inline]
+    #[inline(always)]
     pub fn at(&self, wo: Vec3, n: Vec3) -> Option<Bsdf> {
         match self {
             Material::Diffuse(lambertian) => lambertian.at(wo, n).map(Bsdf::Diffuse),
@@ -124,7 +129,7 @@ impl Material {
 
 impl Bsdf {
     /// Samples `wi`; `u_select` and `selection` matter only for Phong.
-    #[inline]
+    #[inline(always)]
     pub fn sample(&self, u_select: f32, u: Vec2, selection: Selection) -> Option<Scattered> {
         let s = match self {
             Bsdf::Diffuse(at) => at.sample(u)?,
@@ -141,7 +146,7 @@ impl Bsdf {
     }
 
     /// f(wo, wi).
-    #[inline]
+    #[inline(always)]
     pub fn eval(&self, wi: Vec3) -> Vec3 {
         match self {
             Bsdf::Diffuse(at) => at.eval(wi),
@@ -152,7 +157,7 @@ impl Bsdf {
 
     /// The density with which [`Bsdf::sample`] produces `wi` (for `Selection::Value`, the
     /// library's deterministic MIS stand-in).
-    #[inline]
+    #[inline(always)]
     pub fn pdf(&self, wi: Vec3, selection: Selection) -> f32 {
         match self {
             Bsdf::Diffuse(at) => at.pdf(wi),
