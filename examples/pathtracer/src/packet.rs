@@ -291,29 +291,25 @@ unsafe fn nearest_packets8(
 ) -> Option<(u32, f32)> {
     use std::arch::x86_64::*;
     let ray = Ray8::splat(ray);
-    let mut nearest: Option<(u32, f32)> = None;
-    let mut t_far = t_max;
-    for (i, packet) in packets.iter().enumerate() {
-        let Some((t, hit)) = test8(packet, &ray, t_min, t_far) else {
-            continue;
-        };
+    // The nearest hit so far (`u32::MAX`: none yet) and its distance.
+    let (mut nearest, mut t_far) = (u32::MAX, t_max);
+    for (packet, first) in packets.iter().zip((0u32..).step_by(8)) {
         // Most packets whose planes are in range have no lane hit: skip the minimum then.
-        if _mm256_movemask_ps(hit) == 0 {
-            continue;
+        if let Some((t, hit)) = test8(packet, &ray, t_min, t_far)
+            && _mm256_movemask_ps(hit) != 0
+        {
+            // Horizontal minimum of the hit lanes (finite and below `t_far`; the others +∞).
+            let t = _mm256_blendv_ps(_mm256_set1_ps(f32::INFINITY), t, hit);
+            let m = _mm_min_ps(_mm256_castps256_ps128(t), _mm256_extractf128_ps::<1>(t));
+            let m = _mm_min_ps(m, _mm_movehl_ps(m, m));
+            let m = _mm_min_ss(m, _mm_shuffle_ps::<0b01>(m, m));
+            t_far = _mm_cvtss_f32(m);
+            // The lowest lane at that distance: ties go to the lowest primitive index.
+            let equal = _mm256_cmp_ps::<_CMP_EQ_OQ>(t, _mm256_set1_ps(t_far));
+            nearest = first + (_mm256_movemask_ps(equal) as u32).trailing_zeros();
         }
-        // Horizontal minimum of the hit lanes (finite and below `t_far`; the others +∞).
-        let t = _mm256_blendv_ps(_mm256_set1_ps(f32::INFINITY), t, hit);
-        let m = _mm_min_ps(_mm256_castps256_ps128(t), _mm256_extractf128_ps::<1>(t));
-        let m = _mm_min_ps(m, _mm_movehl_ps(m, m));
-        let m = _mm_min_ss(m, _mm_shuffle_ps::<0b01>(m, m));
-        let t_hit = _mm_cvtss_f32(m);
-        // The lowest lane at that distance: ties go to the lowest primitive index.
-        let equal = _mm256_cmp_ps::<_CMP_EQ_OQ>(t, _mm256_set1_ps(t_hit));
-        let lane = (_mm256_movemask_ps(equal) as u32).trailing_zeros();
-        t_far = t_hit;
-        nearest = Some((8 * i as u32 + lane, t_hit));
     }
-    nearest
+    (nearest != u32::MAX).then_some((nearest, t_far))
 }
 
 /// [`occluded_packets`] over eight-wide packets.
