@@ -48,6 +48,9 @@ pub struct Triangle {
     pub dual2: Vec3,
     /// |e1 × e2| (the parallelogram's area, twice the triangle's), kept for light sampling.
     pub cross_length: f32,
+    /// The centroid relative to p0, (e1 + e2)/3 for a triangle and (e1 + e2)/2 for a
+    /// parallelogram, kept for light sampling (`lights`).
+    pub to_centroid: Vec3,
     /// A parallelogram whose edges are perpendicular within
     /// `vzorek::warp::SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE` (|e1 · e2| ≤ tol · |e1| |e2|),
     /// which light sampling may sample as a spherical rectangle; false for a triangle.
@@ -72,6 +75,7 @@ impl Triangle {
             dual1: e2.cross(cross) / length_squared,
             dual2: cross.cross(e1) / length_squared,
             cross_length: length,
+            to_centroid: (e1 + e2) * (1.0 / 3.0),
             rectangle: false,
         })
     }
@@ -80,6 +84,7 @@ impl Triangle {
     pub fn parallelogram(p0: Vec3, p1: Vec3, p2: Vec3) -> Option<Triangle> {
         Triangle::new(p0, p1, p2).map(|t| Triangle {
             parallelogram: true,
+            to_centroid: (t.e1 + t.e2) * 0.5,
             rectangle: t.e1.dot(t.e2).abs()
                 <= vzorek::warp::SPHERICAL_RECTANGLE_PERPENDICULAR_TOLERANCE
                     * t.e1.length()

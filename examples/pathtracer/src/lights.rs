@@ -72,14 +72,7 @@ impl Spherical {
         // SOLID_ANGLE_WORTH_IT the density d²/(A cos θ) of area sampling hardly varies over
         // the light, and the spherical map's setup (four to six atan2, a few square roots)
         // costs more than the variance it removes.
-        let (to_centroid, area) = if triangle.parallelogram {
-            (corner + (e1 + e2) * 0.5, triangle.cross_length)
-        } else {
-            (
-                corner + (e1 + e2) * (1.0 / 3.0),
-                0.5 * triangle.cross_length,
-            )
-        };
+        let (to_centroid, area) = (corner + triangle.to_centroid, triangle.area());
         let distance_squared = to_centroid.length_squared();
         let cos = -to_centroid.dot(triangle.normal) / distance_squared.sqrt();
         if area * cos < SOLID_ANGLE_WORTH_IT * distance_squared {
