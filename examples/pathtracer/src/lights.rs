@@ -140,20 +140,24 @@ pub fn sample_point(
             pdf: s.pdf,
         });
     }
-    let point = match &prim.shape {
+    // The point and the light's normal there.
+    let (point, normal) = match &prim.shape {
         // A parallelogram is the affine image of the unit square: u itself is uniform on it.
-        Shape::Triangle(t) if t.parallelogram => t.point(u.x, u.y),
+        Shape::Triangle(t) if t.parallelogram => (t.point(u.x, u.y), t.normal),
         Shape::Triangle(t) => {
             let b = sample_uniform_triangle(u);
-            t.point(b.y, b.z)
+            (t.point(b.y, b.z), t.normal)
         }
-        Shape::Sphere(s) => s.center + sample_uniform_sphere(u) * s.radius,
+        Shape::Sphere(s) => {
+            let point = s.center + sample_uniform_sphere(u) * s.radius;
+            (point, prim.normal_at(point))
+        }
     };
     let to_light = point - origin;
     let distance_squared = to_light.length_squared();
     let distance = distance_squared.sqrt();
     let wi = to_light / distance;
-    let cos_light = -prim.normal_at(point).dot(wi);
+    let cos_light = -normal.dot(wi);
     if cos_light <= 0.0 || distance_squared <= 0.0 {
         return None;
     }
