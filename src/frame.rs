@@ -57,7 +57,14 @@ impl Frame {
     /// ```
     #[inline]
     pub fn from_normal(n: Vec3) -> Frame {
-        let z = unit_direction(n).unwrap_or(Vec3::Z);
+        Frame::from_unit_normal(unit_direction(n).unwrap_or(Vec3::Z))
+    }
+
+    /// The frame whose `z` axis is `z` itself, which the caller has already normalised with
+    /// [`unit_direction`] (the BRDFs bound at a normal keep it): `Frame::from_normal(n)` is
+    /// `Frame::from_unit_normal(unit_direction(n)?)` bit for bit, without normalising twice.
+    #[inline]
+    pub(crate) fn from_unit_normal(z: Vec3) -> Frame {
         let (x, y) = z.any_orthonormal_pair();
         Frame { x, y, z }
     }
@@ -108,12 +115,17 @@ const TWO_POW_100: f32 = f32::from_bits((127 + 100) << 23);
 /// between is subnormal, with so few digits that the result is up to a few % off unit length.
 /// So `v` is first scaled by 2⁻¹⁰⁰ or 2¹⁰⁰ (exactly), which brings `|v|²` into the normal
 /// range for every finite non-zero `v`.
+///
+/// The common case, `|v|²` normal, is `normalize_or_zero`'s arithmetic written out once
+/// (`v · (1/√|v|²)`): the reciprocal is then finite and positive and the result not zero, so
+/// glam's checks of both, and its second `|v|²`, are skipped.
 #[inline]
 pub(crate) fn unit_direction(v: Vec3) -> Option<Vec3> {
     let length_squared = v.length_squared();
-    let v = if length_squared.is_normal() {
-        v
-    } else if !v.is_finite() {
+    if length_squared.is_normal() {
+        return Some(v * (1.0 / libm::sqrtf(length_squared)));
+    }
+    let v = if !v.is_finite() {
         return None;
     } else if length_squared == f32::INFINITY {
         v * (1.0 / TWO_POW_100)
@@ -127,5 +139,53 @@ pub(crate) fn unit_direction(v: Vec3) -> Option<Vec3> {
 impl Default for Frame {
     fn default() -> Frame {
         Frame::IDENTITY
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The fast path of [`unit_direction`] is `normalize_or_zero` bit for bit wherever `|v|²`
+    /// is normal: 10⁶ vectors with components of random sign and magnitude `2^[-60, 60)`.
+    #[test]
+    fn unit_direction_is_glam_normalize_where_the_squared_length_is_normal() {
+        let mut rng = crate::rng::Pcg32::new(7, 12);
+        let mut component = || {
+            let magnitude = libm::exp2f(120.0 * rng.next_f32() - 60.0);
+            if rng.next_u32() & 1 == 0 {
+                magnitude
+            } else {
+                -magnitude
+            }
+        };
+        let mut checked = 0;
+        for _ in 0..1_000_000 {
+            let v = Vec3::new(component(), component(), component());
+            if !v.length_squared().is_normal() {
+                continue;
+            }
+            let unit = unit_direction(v).expect("a normal |v|² has a direction");
+            let glam = v.normalize_or_zero();
+            assert_eq!(
+                unit.to_array().map(f32::to_bits),
+                glam.to_array().map(f32::to_bits),
+                "{v}"
+            );
+            checked += 1;
+        }
+        assert!(checked > 900_000, "{checked}");
+    }
+
+    #[test]
+    fn from_unit_normal_is_from_normal_of_the_unnormalised_vector() {
+        for n in [
+            Vec3::new(0.2, -0.1, 2.0),
+            Vec3::new(-3.0, 4.0, 1e-3),
+            -Vec3::Z,
+        ] {
+            let unit = unit_direction(n).unwrap();
+            assert_eq!(Frame::from_unit_normal(unit), Frame::from_normal(n));
+        }
     }
 }

@@ -7,7 +7,8 @@ use glam::{Vec2, Vec3};
 
 use super::{BrdfSample, Component, unit_within_tolerance};
 use crate::Error;
-use crate::warp::{pdf_cosine_hemisphere, sample_cosine_hemisphere_around};
+use crate::frame::Frame;
+use crate::warp::{pdf_cosine_hemisphere, sample_cosine_hemisphere};
 
 /// The Lambertian BRDF of albedo `ρ` (per channel in `[0, 1]`):
 ///
@@ -155,7 +156,9 @@ impl LambertianAt {
         if self.value == Vec3::ZERO {
             return None;
         }
-        let wi = sample_cosine_hemisphere_around(self.n, u);
+        // `sample_cosine_hemisphere_around(n, u)` of the normal `at` was given, bit for bit:
+        // `self.n` is that normal normalised, so the frame is built without normalising again.
+        let wi = Frame::from_unit_normal(self.n).to_world(sample_cosine_hemisphere(u));
         let cos_theta = wi.dot(self.n).min(1.0);
         let pdf = self.pdf_of_unit(wi);
         (cos_theta > 0.0 && pdf > 0.0).then_some(BrdfSample {

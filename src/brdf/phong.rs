@@ -10,8 +10,9 @@ use glam::{Vec2, Vec3};
 use super::albedo::glossy_albedo;
 use super::{Component, Selection, unit_within_tolerance};
 use crate::Error;
+use crate::frame::Frame;
 use crate::warp::{
-    PHONG_EXPONENT_MAX, pdf_cosine_hemisphere, pdf_phong_lobe, sample_cosine_hemisphere_around,
+    PHONG_EXPONENT_MAX, pdf_cosine_hemisphere, pdf_phong_lobe, sample_cosine_hemisphere,
     sample_phong_lobe_around,
 };
 
@@ -341,7 +342,10 @@ impl Phong {
         u: Vec2,
     ) -> Option<Densities> {
         let wi = match component {
-            Component::Diffuse => sample_cosine_hemisphere_around(shading.n, u),
+            // `shading.n` is unit already: `Frame::from_normal` would normalise it again.
+            Component::Diffuse => {
+                Frame::from_unit_normal(shading.n).to_world(sample_cosine_hemisphere(u))
+            }
             Component::Glossy => sample_phong_lobe_around(shading.mirror, u, self.exponent),
         };
         self.densities_of_unit(shading, wi)

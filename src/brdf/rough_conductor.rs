@@ -146,7 +146,7 @@ impl RoughConductor {
     #[inline]
     pub fn at(&self, wo: Vec3, n: Vec3) -> Option<RoughConductorAt> {
         let n = crate::frame::unit_direction(n)?;
-        self.at_frame(wo, Frame::from_normal(n))
+        self.at_frame(wo, Frame::from_unit_normal(n))
     }
 
     /// As [`RoughConductor::at`] in a given orthonormal frame (`frame.z` the normal, `x` the

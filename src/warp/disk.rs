@@ -20,6 +20,7 @@ use core::f32::consts::{FRAC_1_PI, FRAC_PI_2, FRAC_PI_4, PI};
 
 use glam::Vec2;
 
+use super::maths::sin_cos_quarter_pi;
 use super::{TWO_PI, turn_fraction, unit_circle_point};
 use crate::fixed::{clamp_unit, clamp_unit_vec2};
 
@@ -86,23 +87,30 @@ pub fn invert_uniform_disk_polar(p: Vec2) -> Vec2 {
     Vec2::new(turn_fraction(p.y, p.x), clamp_unit(p.length_squared()))
 }
 
-/// The concentric map's signed radius and angle: `a = 2u₁ − 1`, `b = 2u₂ − 1`; where
-/// `|a| > |b|`, `r = a, φ = (π/4)(b/a)`, otherwise `r = b, φ = π/2 − (π/4)(a/b)`.
-/// The point is `r·(cos φ, sin φ)`; `r` is negative on the left and bottom wedges.
+/// The concentric map's signed radius `r` and unit direction `(cos φ, sin φ)`: with
+/// `a = 2u₁ − 1`, `b = 2u₂ − 1`, where `|a| > |b|`, `r = a` and `φ = t = (π/4)(b/a)`;
+/// otherwise `r = b` and `φ = π/2 − t` with `t = (π/4)(a/b)`, whose cosine and sine are
+/// `sin t` and `cos t` exactly. Either way `t ∈ [−π/4, π/4]`, so the sine and cosine come from
+/// [`sin_cos_quarter_pi`] without range reduction (and without rounding `π/2 − t`). The point
+/// is `r·(cos φ, sin φ)`; `r` is negative on the left and bottom wedges. The centre gives
+/// `(0, (1, 0))`.
 #[inline]
-pub(crate) fn concentric_radius_angle(u: Vec2) -> (f32, f32) {
+pub(crate) fn concentric_radius_direction(u: Vec2) -> (f32, Vec2) {
     let u = clamp_unit_vec2(u);
     let a = 2.0 * u.x - 1.0;
     let b = 2.0 * u.y - 1.0;
     if a == 0.0 && b == 0.0 {
-        return (0.0, 0.0);
+        return (0.0, Vec2::X);
     }
-    let (r, phi) = if a.abs() > b.abs() {
-        (a, FRAC_PI_4 * (b / a))
+    let steep = a.abs() <= b.abs();
+    let (r, other) = if steep { (b, a) } else { (a, b) };
+    let (sin, cos) = sin_cos_quarter_pi(FRAC_PI_4 * (other / r));
+    let direction = if steep {
+        Vec2::new(sin, cos)
     } else {
-        (b, FRAC_PI_2 - FRAC_PI_4 * (a / b))
+        Vec2::new(cos, sin)
     };
-    (r.clamp(-RADIUS_MAX, RADIUS_MAX), phi)
+    (r.clamp(-RADIUS_MAX, RADIUS_MAX), direction)
 }
 
 /// A uniform point of the unit disk by Shirley and Chiu's concentric map (JGT 1997).
@@ -111,6 +119,12 @@ pub(crate) fn concentric_radius_angle(u: Vec2) -> (f32, f32) {
 /// otherwise `r = b` and `φ = π/2 − (π/4)(a/b)`; the point is `r·(cos φ, sin φ)`. Each
 /// concentric square `max(|a|, |b|) = r` goes to the circle of radius `r`, which makes the map
 /// equal-area with density [`pdf_uniform_disk`].
+///
+/// In the second case `(cos φ, sin φ) = (sin t, cos t)` with `t = (π/4)(a/b)`, so both cases
+/// need the sine and cosine of an angle in `[−π/4, π/4]` only: a short polynomial pair of the
+/// crate's own (within 0.81 ulp; plain `f32` arithmetic, the same bits on every target), not a
+/// general `sincos` with its range reduction. On the axes (`a = 0` or `b = 0`) the point lies
+/// exactly on them.
 ///
 /// ```
 /// use glam::Vec2;
@@ -122,9 +136,8 @@ pub(crate) fn concentric_radius_angle(u: Vec2) -> (f32, f32) {
 /// ```
 #[inline]
 pub fn sample_uniform_disk_concentric(u: Vec2) -> Vec2 {
-    let (r, phi) = concentric_radius_angle(u);
-    let (sin, cos) = libm::sincosf(phi);
-    Vec2::new(cos, sin) * r
+    let (r, direction) = concentric_radius_direction(u);
+    direction * r
 }
 
 /// The inverse of [`sample_uniform_disk_concentric`].

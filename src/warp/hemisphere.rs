@@ -26,7 +26,7 @@ use core::f32::consts::FRAC_1_PI;
 
 use glam::{Vec2, Vec3};
 
-use super::disk::{concentric_radius_angle, invert_uniform_disk_concentric};
+use super::disk::{concentric_radius_direction, invert_uniform_disk_concentric};
 use super::{SMALLEST_UNIT_STEP, TWO_PI, one_minus_z, spherical_direction, turn_fraction};
 use crate::fixed::{clamp_unit, clamp_unit_vec2};
 use crate::frame::unit_direction;
@@ -114,11 +114,10 @@ pub fn invert_uniform_hemisphere(w: Vec3) -> Vec2 {
 /// ```
 #[inline]
 pub fn sample_cosine_hemisphere(u: Vec2) -> Vec3 {
-    let (r, phi) = concentric_radius_angle(u);
-    let (sin, cos) = libm::sincosf(phi);
+    let (r, direction) = concentric_radius_direction(u);
     let radius = r.abs();
     let z = libm::sqrtf((1.0 - radius) * (1.0 + radius));
-    Vec3::new(r * cos, r * sin, z)
+    Vec3::new(r * direction.x, r * direction.y, z)
 }
 
 /// The density of both cosine-weighted maps per unit solid angle: `cos θ / π = w.z / π` for

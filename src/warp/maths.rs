@@ -8,6 +8,10 @@
 //! `libm::logf` and `libm::expf`; the tests compare them with `libm` bit for bit, and
 //! measure their error against `f64`. Plain `f32` operations only (no `mul_add`, and Rust
 //! never contracts), so the results are the same on every target.
+//!
+//! The section *sin and cos on [−π/4, π/4]* below adds a sine–cosine pair for the angles the
+//! concentric disk map produces, where no range reduction is needed (its own polynomials, not
+//! `libm`'s; same plain-`f32` rule).
 
 /// `ln 2` split for the logarithm: the high part has trailing zero bits, so `k · LN2_HI` is
 /// exact for the exponents `|k| ≤ 149` that occur (fdlibm's `e_logf.c` constants).
@@ -89,6 +93,116 @@ pub(crate) fn exp_non_positive(x: f32) -> f32 {
     // 2ᵏ for k ∈ [−126, 0] is a normal f32, and y · 2ᵏ rounds once, as scalbnf does there.
     let k = k.clamp(-126, 0);
     y * f32::from_bits(((0x7f + k) as u32) << 23)
+}
+
+// ---------------------------------------------------------------------------------------------
+// sin and cos on [-pi/4, pi/4]
+// ---------------------------------------------------------------------------------------------
+
+/// Coefficients of `sin x ≈ x + x z (S1 + z (S2 + z S3))`, `z = x²`: a near-minimax fit
+/// (Chebyshev interpolation of `(sin √z/√z − 1)/z` on `z ∈ [0, (π/4)²]`, computed for this
+/// crate with `mpmath.chebyfit` at 40 digits, then rounded to `f32`). Fit error
+/// `|approx − sin x| / sin x < 1.4·10⁻⁸` (0.23 · 2⁻²⁴) before `f32` rounding.
+const SIN_S1: f32 = f32::from_bits(0xbe2a_aaa9); // -0.16666664
+const SIN_S2: f32 = f32::from_bits(0x3c08_8614); // 0.008332748
+const SIN_S3: f32 = f32::from_bits(0xb94d_64d8); // -0.0001958789
+/// Coefficients of `cos x ≈ 1 − z/2 + z² (C1 + z (C2 + z C3))`: the same fit of
+/// `(cos √z − 1 + z/2)/z²`; fit error below `1.1·10⁻⁹` relative (0.02 · 2⁻²⁴).
+const COS_C1: f32 = f32::from_bits(0x3d2a_aaaa); // 0.041666664
+const COS_C2: f32 = f32::from_bits(0xbab6_0969); // -0.0013888302
+const COS_C3: f32 = f32::from_bits(0x37cd_ec4e); // 2.4547942e-5
+
+/// `(sin x, cos x)` for `x ∈ [−π/4, π/4]`, without range reduction: within 0.81 ulp (sine)
+/// and 0.76 ulp (cosine) of the exact values, measured against `f64` over **every** `f32` in
+/// `[0, π/4]` (a release-build sweep of all 1 061 752 796 bit patterns: 0.8067 ulp at
+/// `x = 0.7849041`, 0.7562 ulp at `x = 0.73383594`), and odd/even exactly (but `sin(−0)` is `+0`), so the same holds on `[−π/4, 0]`.
+///
+/// Both are polynomials in `z = x²` of the classical form (Cody & Waite, *Software Manual for
+/// the Elementary Functions*, 1980, ch. 8; the shape fdlibm's `__kernel_sin`/`__kernel_cos`
+/// use): the sine as `x + x·z·P(z)`, whose correction term is below `x/6` so its rounding
+/// hardly shows; the cosine as `w + (((1 − w) − z/2) + z²·Q(z))` with `w = 1 − z/2`, where
+/// `(1 − w) − z/2` recovers exactly the rounding error of `w` (Sterbenz), which takes the
+/// cosine's error from 1.25 ulp (plain `1 − z/2 + z²Q`, same sweep) to 0.76. Plain `f32` multiplies and
+/// adds in a fixed order (no FMA, no intrinsics), so the bits are the same on every target.
+///
+/// Outside `[−π/4, π/4]` the result is not the sine and cosine (and overflows to ±∞ for large
+/// `|x|`), never a panic; NaN gives NaN. The callers pass `(π/4)·q` with `|q| ≤ 1`, whose product
+/// is at most `π/4` in magnitude (rounding cannot push `FRAC_PI_4 · 1.0` past `FRAC_PI_4`).
+#[inline]
+pub(crate) fn sin_cos_quarter_pi(x: f32) -> (f32, f32) {
+    let z = x * x;
+    let sin = x + x * z * (SIN_S1 + z * (SIN_S2 + z * SIN_S3));
+    let half_z = 0.5 * z;
+    let w = 1.0 - half_z;
+    let cos = w + (((1.0 - w) - half_z) + z * z * (COS_C1 + z * (COS_C2 + z * COS_C3)));
+    (sin, cos)
+}
+
+#[cfg(test)]
+mod sin_cos_tests {
+    use super::sin_cos_quarter_pi;
+    use core::f32::consts::FRAC_PI_4;
+
+    /// Error of `approx` in ulp of the `f32` binade holding the exact value.
+    fn ulps(approx: f32, exact: f64) -> f64 {
+        let exponent = ((exact.abs().to_bits() >> 52) & 0x7ff) as i32 - 1023;
+        let ulp = libm::exp2((exponent.max(-126) - 23) as f64);
+        (approx as f64 - exact).abs() / ulp
+    }
+
+    /// Every `STEP`-th `f32` of `[0, π/4]` (STEP = 1 is the exhaustive sweep behind the
+    /// documented 0.8067 / 0.7562 ulp; 97 in release and 1009 in debug builds keep the test
+    /// short), against `f64` sine and cosine, plus the sweep's worst cases. The bounds asserted
+    /// are 0.81 and 0.76 ulp.
+    const STEP: u32 = if cfg!(debug_assertions) { 1009 } else { 97 };
+
+    #[test]
+    fn sin_cos_are_within_0_81_ulp_on_the_eighth_turn() {
+        let (mut worst_sin, mut worst_cos) = (0.0f64, 0.0f64);
+        let mut check = |x: f32| {
+            let (s, c) = sin_cos_quarter_pi(x);
+            worst_sin = worst_sin.max(ulps(s, libm::sin(x as f64)));
+            worst_cos = worst_cos.max(ulps(c, libm::cos(x as f64)));
+            // Odd and even exactly (sin(−0) is +0): the negative half needs no sweep of its own.
+            let (s_neg, c_neg) = sin_cos_quarter_pi(-x);
+            assert_eq!(c_neg.to_bits(), c.to_bits());
+            assert_eq!(s_neg, -s);
+            if x != 0.0 {
+                assert_eq!(s_neg.to_bits(), (-s).to_bits());
+            }
+        };
+        for bits in (0..=FRAC_PI_4.to_bits()).step_by(STEP as usize) {
+            check(f32::from_bits(bits));
+        }
+        // The worst cases the exhaustive sweep found, and the ends.
+        for x in [
+            7.849_041e-1,
+            7.338_359_4e-1,
+            FRAC_PI_4,
+            0.0,
+            f32::MIN_POSITIVE,
+        ] {
+            check(x);
+        }
+        assert!(worst_sin < 0.81, "sin: {worst_sin} ulp");
+        assert!(worst_cos < 0.76, "cos: {worst_cos} ulp");
+    }
+
+    #[test]
+    fn sin_cos_at_the_ends_and_on_the_unit_circle() {
+        assert_eq!(sin_cos_quarter_pi(0.0), (0.0, 1.0));
+        assert_eq!(sin_cos_quarter_pi(-0.0), (0.0, 1.0));
+        let (s, c) = sin_cos_quarter_pi(FRAC_PI_4);
+        assert!((s - core::f32::consts::FRAC_1_SQRT_2).abs() <= f32::EPSILON);
+        assert!((c - core::f32::consts::FRAC_1_SQRT_2).abs() <= f32::EPSILON);
+        // s² + c² stays within a few ulp of 1 (the disk maps cap the radius for the rest).
+        for k in 0..=10_000 {
+            let x = FRAC_PI_4 * (k as f32 / 5_000.0 - 1.0);
+            let (s, c) = sin_cos_quarter_pi(x);
+            assert!((s * s + c * c - 1.0).abs() <= 4.0 * f32::EPSILON, "{x}");
+        }
+        assert!(sin_cos_quarter_pi(f32::NAN).0.is_nan());
+    }
 }
 
 #[cfg(test)]
