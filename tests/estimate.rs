@@ -310,6 +310,43 @@ fn mis_weights_never_return_nan_for_any_input() {
     }
 }
 
+/// `power_heuristic` is its own short body: bit for bit `power_heuristic_n(1, p, 1, q, 2)` at
+/// the special values and 10⁵ random pairs of densities spanning `2^[-100, 100)`.
+#[test]
+fn power_heuristic_is_the_general_one_with_one_sample_each_and_beta_two() {
+    let specials = [
+        f32::NAN,
+        f32::INFINITY,
+        -1.0,
+        0.0,
+        f32::MIN_POSITIVE,
+        f32::from_bits(1),
+        0.5,
+        1.0,
+        3.0,
+        f32::MAX,
+    ];
+    let mut rng = vzorek::rng::Pcg32::new(3, 17);
+    let mut random = || libm::exp2f(200.0 * rng.next_f32() - 100.0);
+    let pairs = specials
+        .iter()
+        .flat_map(|&p| specials.iter().map(move |&q| (p, q)))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .chain(
+            (0..100_000)
+                .map(|_| (random(), random()))
+                .collect::<Vec<_>>(),
+        );
+    for (p, q) in pairs {
+        assert_eq!(
+            power_heuristic(p, q).to_bits(),
+            power_heuristic_n(1, p, 1, q, 2.0).to_bits(),
+            "w({p}, {q})"
+        );
+    }
+}
+
 /// `∫₀¹ w(x) f(x) dx` by Simpson's rule on 20 000 intervals (exact to ~1e-15 here).
 fn simpson(g: impl Fn(f64) -> f64) -> f64 {
     let n = 20_000;

@@ -53,7 +53,17 @@ pub fn balance_heuristic_n(n_chosen: u32, pdf_chosen: f32, n_other: u32, pdf_oth
 /// ```
 #[inline]
 pub fn power_heuristic(pdf_chosen: f32, pdf_other: f32) -> f32 {
-    power_heuristic_n(1, pdf_chosen, 1, pdf_other, 2.0)
+    // `power_heuristic_n(1, p_f, 1, p_g, 2.0)` with the counts and β folded in (bit for bit the
+    // same: `1 · p` is exact), short enough to inline into a renderer's MIS weights.
+    let (chosen, other) = (density(pdf_chosen) as f64, density(pdf_other) as f64);
+    if chosen == f64::INFINITY {
+        return 1.0;
+    }
+    if chosen == 0.0 || other == f64::INFINITY {
+        return 0.0;
+    }
+    let ratio = other / chosen;
+    (1.0 / (1.0 + ratio * ratio)) as f32
 }
 
 /// The general power heuristic `w = (n_f p_f)^β / ((n_f p_f)^β + (n_g p_g)^β)` for `β > 0`
