@@ -7,7 +7,7 @@
 //! With `DISTRIBUTION_LOOP=<sampler>:<n>:<samples>:<builds>` set, the binary instead builds
 //! the named sampler `builds` times and draws `samples` from it, for instruction and cache
 //! counts under `valgrind --tool=callgrind` (the differences of two runs give the cost per
-//! sample or per build, free of set-up costs). Samplers: `vzorek`, `vzorek_index`,
+//! sample or per build, free of set-up costs). Samplers: `vzorek`, `vzorek_index`, `vzorek_pmf`,
 //! `vzorek_from_weights` (builds by `from_weights`, where `vzorek` rebuilds), `WeightedIndex`,
 //! `WeightedAliasIndex`, `envmap` (n ignored, 2048 × 1024), `envmap_rgb` (rebuilds from RGB),
 //! `envmap_from_rgb` (builds by `from_rgb`), `WeightedIndex_luminance`.
@@ -47,6 +47,10 @@ fn sample(c: &mut Criterion) {
         group.bench_with_input(BenchmarkId::new("vzorek_index_only", n), &n, |b, _| {
             let mut rng = Pcg32::new(1, 2);
             b.iter(|| black_box(ours.sample_index_bits(rng.next_u32())))
+        });
+        group.bench_with_input(BenchmarkId::new("vzorek_index_and_pmf", n), &n, |b, _| {
+            let mut rng = Pcg32::new(1, 2);
+            b.iter(|| black_box(ours.sample_index_and_pmf_bits(rng.next_u32())))
         });
         group.bench_with_input(BenchmarkId::new("WeightedIndex", n), &n, |b, _| {
             let mut rng = Pcg32::new(1, 2);
@@ -156,7 +160,7 @@ fn counted_loop(spec: &str) {
     let mut rng = Pcg32::new(1, 2);
     let mut checksum = 0usize;
     match name {
-        "vzorek" | "vzorek_index" => {
+        "vzorek" | "vzorek_index" | "vzorek_pmf" => {
             let mut d = Discrete1D::from_weights(&weights).unwrap();
             for _ in 1..builds {
                 d.rebuild(black_box(&weights)).unwrap();
@@ -164,6 +168,10 @@ fn counted_loop(spec: &str) {
             if name == "vzorek" {
                 for _ in 0..samples {
                     checksum += black_box(d.sample_bits(rng.next_u32())).index;
+                }
+            } else if name == "vzorek_pmf" {
+                for _ in 0..samples {
+                    checksum += black_box(d.sample_index_and_pmf_bits(rng.next_u32())).0;
                 }
             } else {
                 for _ in 0..samples {
@@ -277,8 +285,53 @@ fn interleave(
     }
 }
 
+/// The sampling comparisons of BENCHMARKS.md (#23) timed by [`interleave`]: each contender
+/// draws `SAMPLES` samples from the same `Pcg32` stream per run (`black_box` on every
+/// result, as in the criterion group), at n = 1 024 and 65 536.
+fn interleaved_samples(rounds: usize) {
+    const SAMPLES: usize = 100_000;
+    for n in [1024usize, 65_536] {
+        let weights = uniform_weights(n);
+        let ours = Discrete1D::from_weights(&weights).unwrap();
+        let alias = WeightedAliasIndex::new(weights.clone()).unwrap();
+        let (ours, alias) = (&ours, &alias);
+        interleave(
+            &format!("discrete_sample/{n} ({SAMPLES} samples)"),
+            rounds,
+            1,
+            &mut [
+                ("sample_bits", &mut || {
+                    let mut rng = Pcg32::new(1, 2);
+                    for _ in 0..SAMPLES {
+                        black_box(ours.sample_bits(rng.next_u32()));
+                    }
+                }),
+                ("sample_index_and_pmf_bits", &mut || {
+                    let mut rng = Pcg32::new(1, 2);
+                    for _ in 0..SAMPLES {
+                        black_box(ours.sample_index_and_pmf_bits(rng.next_u32()));
+                    }
+                }),
+                ("sample_index_bits", &mut || {
+                    let mut rng = Pcg32::new(1, 2);
+                    for _ in 0..SAMPLES {
+                        black_box(ours.sample_index_bits(rng.next_u32()));
+                    }
+                }),
+                ("WeightedAliasIndex::sample", &mut || {
+                    let mut rng = Pcg32::new(1, 2);
+                    for _ in 0..SAMPLES {
+                        black_box(alias.sample(&mut rng));
+                    }
+                }),
+            ],
+        );
+    }
+}
+
 /// `DISTRIBUTION_INTERLEAVED=<rounds>`: the build comparisons of BENCHMARKS.md (#23) timed by
-/// [`interleave`].
+/// [`interleave`]; `<rounds>:sample` times only the sampling comparisons
+/// ([`interleaved_samples`]).
 fn interleaved(rounds: usize) {
     for (n, repeat) in [(1024usize, 200usize), (65_536, 8), (1 << 21, 1)] {
         let weights = uniform_weights(n);
@@ -330,8 +383,11 @@ fn interleaved(rounds: usize) {
 criterion_group!(benches, sample, build, envmap);
 
 fn main() {
-    if let Ok(rounds) = std::env::var("DISTRIBUTION_INTERLEAVED") {
-        interleaved(rounds.parse().unwrap());
+    if let Ok(spec) = std::env::var("DISTRIBUTION_INTERLEAVED") {
+        match spec.split_once(':') {
+            Some((rounds, "sample")) => interleaved_samples(rounds.parse().unwrap()),
+            _ => interleaved(spec.parse().unwrap()),
+        }
         return;
     }
     if let Ok(spec) = std::env::var("DISTRIBUTION_LOOP") {

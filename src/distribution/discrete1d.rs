@@ -264,12 +264,12 @@ impl<S: CdfStorage + ?Sized> Discrete1D<S> {
     /// assert_eq!(d.sample(1.0).index, 0);
     /// assert_eq!(d.pmf_bits(1), 1);
     /// ```
-    #[inline]
+    #[inline(always)]
     pub fn sample_bits(&self, u: u32) -> DiscreteSample {
         let found = table::find_with(self.storage.words(), self.len, self.header, u);
         DiscreteSample {
             index: found.index,
-            pmf: found.width() as i64 as f32 * INV_2_POW_32_F32,
+            pmf: found.pmf(),
             reused: found.reused_f32(u),
         }
     }
@@ -286,9 +286,30 @@ impl<S: CdfStorage + ?Sized> Discrete1D<S> {
     /// assert_eq!(light, lights.sample_bits(0x9000_0000).index);
     /// assert_eq!(lights.pmf(light), 0.5);
     /// ```
-    #[inline]
+    #[inline(always)]
     pub fn sample_index_bits(&self, u: u32) -> usize {
         table::find_index_with(self.storage.words(), self.len, self.header, u)
+    }
+
+    /// The bin [`sample_bits`](Self::sample_bits)`(u)` picks and its pmf, without the reused
+    /// fraction: `(s.index, s.pmf)` of `s = sample_bits(u)`, bit for bit, for a caller that
+    /// weights the choice by its probability but does not reuse `u` (light selection with
+    /// next-event estimation, say). The lookup already reads the bin's two ends, so the pmf
+    /// costs a subtraction and a conversion.
+    ///
+    /// ```
+    /// use vzorek::distribution::{Discrete1D, storage_words};
+    /// let mut buffer = [0u32; storage_words(3)];
+    /// let lights = Discrete1D::new_in(&[1.0, 2.0, 1.0], &mut buffer[..]).unwrap();
+    /// let (light, pmf) = lights.sample_index_and_pmf_bits(0x9000_0000);
+    /// assert_eq!((light, pmf), (1, 0.5));
+    /// let s = lights.sample_bits(0x9000_0000);
+    /// assert_eq!((s.index, s.pmf), (light, pmf));
+    /// ```
+    #[inline(always)]
+    pub fn sample_index_and_pmf_bits(&self, u: u32) -> (usize, f32) {
+        let found = table::find_with(self.storage.words(), self.len, self.header, u);
+        (found.index, found.pmf())
     }
 
     /// The bin [`sample_bits`](Self::sample_bits)`(u)` picks and its reused fraction as a
