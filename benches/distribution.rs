@@ -15,7 +15,8 @@
 //! With `DISTRIBUTION_INTERLEAVED=<rounds>` set, the binary instead times the builds of
 //! BENCHMARKS.md (#23) interleaved, each contender once per round in turn, and prints medians,
 //! minima and their ratios to the peer (a loaded machine changes speed during a run; this
-//! spreads the change over every contender alike).
+//! spreads the change over every contender alike); `DISTRIBUTION_INTERLEAVED=<rounds>:sample`
+//! times the samples of `discrete_sample` (n = 1 024 and 65 536) the same way.
 
 use std::hint::black_box;
 

@@ -249,11 +249,13 @@ impl<S: CdfStorage + ?Sized> Discrete1D<S> {
     /// `i` with `cdf(i − 1) ≤ u` among bins with positive weight, its pmf and the reused
     /// fraction `(u − cdf(i − 1)) / pmf(i)`.
     ///
-    /// **Cost.** The lookup, then the exact `reused` fraction (one `f64` division) and the
-    /// pmf. When a caller needs only the bin (light selection, say), or the pmf only for some
-    /// samples (multiple importance sampling), [`sample_index_bits`](Self::sample_index_bits)
-    /// with [`pmf`](Self::pmf)`(index)` on demand skips that work: about half the time of a
-    /// full sample (see `BENCHMARKS.md`), and the same index.
+    /// **Cost.** The lookup, which reads the bin's two ends with it, then the pmf (a
+    /// conversion) and the exact `reused` fraction (one `f64` division). A caller that does
+    /// not reuse `u` takes [`sample_index_and_pmf_bits`](Self::sample_index_and_pmf_bits)
+    /// (light selection with its probability), or [`sample_index_bits`](Self::sample_index_bits)
+    /// when it needs the pmf only for some samples ([`pmf`](Self::pmf)`(index)` on demand):
+    /// the same index, about 0.6× and 0.45× the time of a full sample at 65 536 bins (see
+    /// `BENCHMARKS.md`, #23).
     ///
     /// ```
     /// use vzorek::distribution::{Discrete1D, storage_words};
