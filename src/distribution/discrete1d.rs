@@ -271,7 +271,10 @@ impl<S: CdfStorage + ?Sized> Discrete1D<S> {
         let found = table::find_with(self.storage.words(), self.len, self.header, u);
         DiscreteSample {
             index: found.index,
-            pmf: found.pmf(),
+            // The same bits as `found.pmf()`; converted like `reused`, so that the two are
+            // scaled as one pair and stored as one 8-byte word (two 4-byte stores read back
+            // as one word, as by a caller copying the sample, would stall the load).
+            pmf: found.width() as i64 as f32 * INV_2_POW_32_F32,
             reused: found.reused_f32(u),
         }
     }
