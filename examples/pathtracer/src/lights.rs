@@ -72,14 +72,7 @@ impl Spherical {
         // SOLID_ANGLE_WORTH_IT the density d²/(A cos θ) of area sampling hardly varies over
         // the light, and the spherical map's setup (four to six atan2, a few square roots)
         // costs more than the variance it removes.
-        let (to_centroid, area) = if triangle.parallelogram {
-            (corner + (e1 + e2) * 0.5, triangle.cross_length)
-        } else {
-            (
-                corner + (e1 + e2) * (1.0 / 3.0),
-                0.5 * triangle.cross_length,
-            )
-        };
+        let (to_centroid, area) = (corner + triangle.to_centroid, triangle.area());
         let distance_squared = to_centroid.length_squared();
         let cos = -to_centroid.dot(triangle.normal) / distance_squared.sqrt();
         if area * cos < SOLID_ANGLE_WORTH_IT * distance_squared {
@@ -147,20 +140,24 @@ pub fn sample_point(
             pdf: s.pdf,
         });
     }
-    let point = match &prim.shape {
+    // The point and the light's normal there.
+    let (point, normal) = match &prim.shape {
         // A parallelogram is the affine image of the unit square: u itself is uniform on it.
-        Shape::Triangle(t) if t.parallelogram => t.point(u.x, u.y),
+        Shape::Triangle(t) if t.parallelogram => (t.point(u.x, u.y), t.normal),
         Shape::Triangle(t) => {
             let b = sample_uniform_triangle(u);
-            t.point(b.y, b.z)
+            (t.point(b.y, b.z), t.normal)
         }
-        Shape::Sphere(s) => s.center + sample_uniform_sphere(u) * s.radius,
+        Shape::Sphere(s) => {
+            let point = s.center + sample_uniform_sphere(u) * s.radius;
+            (point, prim.normal_at(point))
+        }
     };
     let to_light = point - origin;
     let distance_squared = to_light.length_squared();
     let distance = distance_squared.sqrt();
     let wi = to_light / distance;
-    let cos_light = -prim.normal_at(point).dot(wi);
+    let cos_light = -normal.dot(wi);
     if cos_light <= 0.0 || distance_squared <= 0.0 {
         return None;
     }
