@@ -124,14 +124,68 @@ fn lerp(t: f32, a: f32, b: f32) -> f32 {
 /// ```
 #[inline]
 pub fn sample_linear(a: f32, b: f32, u: f32) -> f32 {
-    let (a, b) = linear_weights(a, b);
-    linear_position(a, b, unit_away_from_zero(u))
+    // Fast path: NaN and negative weights to 0 (one `maxss` each; two different forms, so
+    // that the SLP vectorizer does not pack the pair), then one range test on their sum `s`,
+    // which the formula needs anyway. `2·WEIGHT_MIN < s ≤ WEIGHT_MAX` implies that the
+    // larger weight is in `[WEIGHT_MIN, WEIGHT_MAX]` (rounding is monotone, and the larger of
+    // two non-negative weights is at least half and at most all of their exact sum), so these
+    // are the weights `linear_weights` returns (up to the sign of a zero, which changes no
+    // result): the same values as the general path, which every other input takes. The
+    // general path is inline and calls nothing, so that the function needs no stack frame.
+    let (a0, b0) = (a.max(0.0), non_negative(b));
+    let s = a0 + b0;
+    let u = unit_away_from_zero(u);
+    if sum_is_plain(s) {
+        linear_position_with_sum(a0, b0, s, u)
+    } else {
+        let (a, b) = sanitized_pair(a0, b0);
+        linear_position(a, b, u)
+    }
+}
+
+/// [`sanitized_weights`] for two weights already mapped to `[0, ∞]` (NaN and negatives to 0),
+/// written without a call, so that [`sample_linear`] needs no stack frame; the same steps
+/// as [`sanitized_weights_slow`].
+#[inline(always)]
+fn sanitized_pair(a: f32, b: f32) -> (f32, f32) {
+    let largest = a.max(b);
+    if largest == f32::INFINITY {
+        let one_if_infinite = |x: f32| if x == f32::INFINITY { 1.0 } else { 0.0 };
+        (one_if_infinite(a), one_if_infinite(b))
+    } else if largest == 0.0 {
+        (1.0, 1.0)
+    } else if (WEIGHT_MIN..=WEIGHT_MAX).contains(&largest) {
+        (a, b)
+    } else {
+        (a / largest, b / largest)
+    }
+}
+
+/// `x` for `x > 0`, else (also for NaN) `+0`: one `maxss`.
+#[inline]
+fn non_negative(x: f32) -> f32 {
+    if x > 0.0 { x } else { 0.0 }
+}
+
+/// Whether the sum `s ≥ 0` of two non-negative weights satisfies
+/// `2·WEIGHT_MIN < s ≤ WEIGHT_MAX` (one unsigned comparison on the bits; NaN and infinity
+/// have bits above `WEIGHT_MAX`'s).
+#[inline]
+fn sum_is_plain(s: f32) -> bool {
+    let lo = (2.0 * WEIGHT_MIN).to_bits() + 1;
+    s.to_bits().wrapping_sub(lo) <= WEIGHT_MAX.to_bits() - lo
 }
 
 /// The linear inverse CDF for weights that need no sanitizing and `u ∈ [2⁻²⁴, 1 − 2⁻²⁴]`.
 #[inline]
 fn linear_position(a: f32, b: f32, u: f32) -> f32 {
-    let x = u * (a + b) / (a + libm::sqrtf(lerp(u, a * a, b * b)));
+    linear_position_with_sum(a, b, a + b, u)
+}
+
+/// [`linear_position`] given `s = a + b`.
+#[inline]
+fn linear_position_with_sum(a: f32, b: f32, s: f32, u: f32) -> f32 {
+    let x = u * s / (a + libm::sqrtf(lerp(u, a * a, b * b)));
     x.min(ONE_MINUS_EPSILON)
 }
 
@@ -240,4 +294,81 @@ pub fn invert_bilinear(w: [f32; 4], p: Vec2) -> Vec2 {
         invert_linear(lerp(y, w[0], w[2]), lerp(y, w[1], w[3]), p.x),
         invert_linear(w[0] + w[1], w[2] + w[3], y),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    extern crate std;
+    use std::{vec, vec::Vec};
+
+    /// The reference: `sample_linear` as it was before its fast path, the weights through
+    /// `linear_weights` (the module documentation's rules) and then the inverse CDF.
+    fn reference(a: f32, b: f32, u: f32) -> f32 {
+        let (a, b) = linear_weights(a, b);
+        linear_position(a, b, unit_away_from_zero(u))
+    }
+
+    #[test]
+    fn fast_path_returns_the_reference_bits() {
+        let near = |x: f32| {
+            let bits = x.to_bits();
+            [f32::from_bits(bits - 1), x, f32::from_bits(bits + 1)]
+        };
+        let mut weights: Vec<f32> = vec![
+            0.0,
+            -0.0,
+            1.0,
+            3.0,
+            -1.0,
+            f32::MIN_POSITIVE,
+            1.0e-45,
+            f32::MAX,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            -f32::NAN,
+        ];
+        for edge in [WEIGHT_MIN, 2.0 * WEIGHT_MIN, 0.5 * WEIGHT_MAX, WEIGHT_MAX] {
+            weights.extend(near(edge));
+            weights.extend(near(edge).map(|x| -x));
+        }
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for _ in 0..200 {
+            // Random bit patterns (every sign, exponent and NaN payload).
+            weights.push(f32::from_bits(next() as u32));
+        }
+        let mut us: Vec<f32> = vec![
+            0.0,
+            -0.0,
+            1.0,
+            0.5,
+            1.0e-30,
+            2.0,
+            -1.0,
+            f32::NAN,
+            f32::INFINITY,
+        ];
+        for _ in 0..50 {
+            us.push((next() >> 40) as f32 * 2.0f32.powi(-24));
+        }
+        for &a in &weights {
+            for &b in &weights {
+                for &u in &us {
+                    let (got, want) = (sample_linear(a, b, u), reference(a, b, u));
+                    assert_eq!(
+                        got.to_bits(),
+                        want.to_bits(),
+                        "a = {a:e}, b = {b:e}, u = {u:e}"
+                    );
+                }
+            }
+        }
+    }
 }
