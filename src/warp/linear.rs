@@ -37,22 +37,6 @@ fn weights_in_bits_range(w: &[f32], lo: f32, hi: f32) -> bool {
     largest.wrapping_sub(lo.to_bits()) <= hi.to_bits() - lo.to_bits()
 }
 
-/// [`weights_in_bits_range`] for four weights, in a form that compiles to packed compares
-/// (four fewer instructions than the running maximum; for two weights it is four more).
-#[inline]
-fn corner_weights_in_bits_range(w: &[f32; 4], lo: f32, hi: f32) -> bool {
-    // As signed integers a negative weight's bits are negative and NaN's above `hi`'s;
-    // without short-circuits, so that the four-weight form compiles to packed compares.
-    let (lo, hi) = (lo.to_bits() as i32, hi.to_bits() as i32);
-    let (mut outside, mut reaches_lo) = (false, false);
-    for x in w {
-        let bits = x.to_bits() as i32;
-        outside |= (bits < 0) | (bits > hi);
-        reaches_lo |= bits >= lo;
-    }
-    !outside & reaches_lo
-}
-
 /// Bilinear corner weights whose largest is at least this (and at most
 /// [`CONDITIONAL_PLAIN_MAX`]) give conditional weights `lerp(y, w₀₀, w₀₁)`,
 /// `lerp(y, w₁₀, w₁₁)` that need no sanitizing: the marginal's `y` is at least `u/2 ≥ 2⁻²⁵`
@@ -242,14 +226,40 @@ pub fn invert_linear(a: f32, b: f32, x: f32) -> f32 {
 /// ```
 #[inline]
 pub fn sample_bilinear(w: [f32; 4], u: Vec2) -> Vec2 {
-    if corner_weights_in_bits_range(&w, CONDITIONAL_PLAIN_MIN, CONDITIONAL_PLAIN_MAX) {
-        // Corner weights in this narrower range make every conditional's weights plain
-        // (see the constants), so the conditional's check is skipped: the same values as
-        // the checked path below, which such weights would take unchanged.
-        let y = linear_position(w[0] + w[1], w[2] + w[3], unit_away_from_zero(u.y));
-        let (a, b) = (lerp(y, w[0], w[2]), lerp(y, w[1], w[3]));
-        return Vec2::new(linear_position(a, b, unit_away_from_zero(u.x)), y);
+    // Fast path: NaN and negative weights to 0 (one `maxps`), then one range test on the
+    // total `t = (w₀₀ + w₁₀) + (w₀₁ + w₁₁)`, which the marginal needs anyway.
+    // `4·CONDITIONAL_PLAIN_MIN < t ≤ CONDITIONAL_PLAIN_MAX` implies that the largest corner
+    // weight is in `[CONDITIONAL_PLAIN_MIN, CONDITIONAL_PLAIN_MAX]` (rounding is monotone:
+    // `t` is at least every weight, and at most `4·CONDITIONAL_PLAIN_MIN` if every weight
+    // is at most `CONDITIONAL_PLAIN_MIN`), so neither the corner weights nor (see the
+    // constants) the conditional's need sanitizing: the same values as the general path,
+    // which every other input takes.
+    let w0 = w.map(non_negative);
+    let (s0, s1) = (w0[0] + w0[1], w0[2] + w0[3]);
+    let total = s0 + s1;
+    if !corner_total_is_plain(total) {
+        return sample_bilinear_general(w, u);
     }
+    let w = w0;
+    let y = linear_position_with_sum(s0, s1, total, unit_away_from_zero(u.y));
+    let (a, b) = (lerp(y, w[0], w[2]), lerp(y, w[1], w[3]));
+    Vec2::new(linear_position(a, b, unit_away_from_zero(u.x)), y)
+}
+
+/// Whether the total `t ≥ 0` of four non-negative corner weights satisfies
+/// `4·CONDITIONAL_PLAIN_MIN < t ≤ CONDITIONAL_PLAIN_MAX` (one unsigned comparison on the
+/// bits; NaN and infinity have bits above the upper bound's).
+#[inline]
+fn corner_total_is_plain(t: f32) -> bool {
+    let lo = (4.0 * CONDITIONAL_PLAIN_MIN).to_bits() + 1;
+    t.to_bits().wrapping_sub(lo) <= CONDITIONAL_PLAIN_MAX.to_bits() - lo
+}
+
+/// [`sample_bilinear`] for weights outside its fast path: the corner weights sanitized, then the linear marginal and the checked
+/// linear conditional.
+#[cold]
+#[inline(never)]
+fn sample_bilinear_general(w: [f32; 4], u: Vec2) -> Vec2 {
     let w = sanitized_weights(w);
     // The row sums of sanitized weights need no further check; the conditional's weights
     // (interpolated at y) may be tiny, so they take the checked path.
@@ -309,8 +319,9 @@ mod tests {
         linear_position(a, b, unit_away_from_zero(u))
     }
 
-    #[test]
-    fn fast_path_returns_the_reference_bits() {
+    /// Weights at the fast paths' edges and in every class the module documentation names,
+    /// plus random bit patterns; the same list for both tests.
+    fn test_weights() -> Vec<f32> {
         let near = |x: f32| {
             let bits = x.to_bits();
             [f32::from_bits(bits - 1), x, f32::from_bits(bits + 1)]
@@ -329,10 +340,68 @@ mod tests {
             f32::NAN,
             -f32::NAN,
         ];
-        for edge in [WEIGHT_MIN, 2.0 * WEIGHT_MIN, 0.5 * WEIGHT_MAX, WEIGHT_MAX] {
+        for edge in [
+            WEIGHT_MIN,
+            2.0 * WEIGHT_MIN,
+            CONDITIONAL_PLAIN_MIN,
+            4.0 * CONDITIONAL_PLAIN_MIN,
+            CONDITIONAL_PLAIN_MAX,
+            WEIGHT_MAX,
+        ] {
             weights.extend(near(edge));
             weights.extend(near(edge).map(|x| -x));
         }
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..200 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            // Random bit patterns (every sign, exponent and NaN payload).
+            weights.push(f32::from_bits(state as u32));
+        }
+        weights
+    }
+
+    #[test]
+    fn bilinear_fast_path_returns_the_general_paths_bits() {
+        let weights = test_weights();
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let pick = |r: u64| weights[(r % weights.len() as u64) as usize];
+        let us = [0.0, 1.0, 0.5, -1.0, 2.0, f32::NAN, 1.0e-30, 0.999_999_9];
+        for i in 0..200_000 {
+            // Mostly random corners from the list; every fourth set all ordinary (the fast
+            // path), with one corner from the list.
+            let mut w = [pick(next()), pick(next()), pick(next()), pick(next())];
+            if i % 4 == 0 {
+                w = [1.0, 2.0, 3.0, 4.0];
+                w[i / 4 % 4] = pick(next());
+            }
+            let r = next();
+            let grid = |bits: u64| (bits & 0xff_ffff) as f32 * 2.0f32.powi(-24);
+            // u.x special one time in two (u.y is then on the grid), else both on the grid.
+            let u = if r >> 63 == 1 {
+                Vec2::new(us[(r & 7) as usize], grid(r >> 8))
+            } else {
+                Vec2::new(grid(r), grid(r >> 24))
+            };
+            let (got, want) = (sample_bilinear(w, u), sample_bilinear_general(w, u));
+            assert_eq!(
+                (got.x.to_bits(), got.y.to_bits()),
+                (want.x.to_bits(), want.y.to_bits()),
+                "w = {w:?}, u = {u:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn fast_path_returns_the_reference_bits() {
+        let weights = test_weights();
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
         let mut next = || {
             state ^= state << 13;
@@ -340,10 +409,6 @@ mod tests {
             state ^= state << 17;
             state
         };
-        for _ in 0..200 {
-            // Random bit patterns (every sign, exponent and NaN payload).
-            weights.push(f32::from_bits(next() as u32));
-        }
         let mut us: Vec<f32> = vec![
             0.0,
             -0.0,
