@@ -169,7 +169,11 @@ fn linear_position(a: f32, b: f32, u: f32) -> f32 {
 /// [`linear_position`] given `s = a + b`.
 #[inline]
 fn linear_position_with_sum(a: f32, b: f32, s: f32, u: f32) -> f32 {
-    let x = u * s / (a + libm::sqrtf(lerp(u, a * a, b * b)));
+    // `(1 − u)a² + u b²` as `u b² − (u − 1)a²`: the same value bit for bit (`u − 1` is
+    // `−(1 − u)` exactly, rounding being symmetric), but a subtraction, which the SLP
+    // vectorizer does not take for a two-lane reduction (packing the pair costs shuffles).
+    let radicand = u * (b * b) - (u - 1.0) * (a * a);
+    let x = u * s / (a + libm::sqrtf(radicand));
     x.min(ONE_MINUS_EPSILON)
 }
 
