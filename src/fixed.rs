@@ -101,15 +101,14 @@ pub const fn to_f64(x: u32) -> f64 {
 /// ```
 #[inline]
 pub fn clamp_unit(u: f32) -> f32 {
-    // `u > 0.0` is false for NaN, ±0 and negatives, which all map to +0.
-    if u > 0.0 {
-        if u < ONE_MINUS_EPSILON {
-            u
-        } else {
-            ONE_MINUS_EPSILON
-        }
+    // `u > 0.0` is false for NaN, ±0 and negatives, which all map to +0. Two selects in a row
+    // rather than nested branches (the same values: the second never sees a NaN), so that
+    // targets with them compile each to one max / min instruction without a branch.
+    let positive = if u > 0.0 { u } else { 0.0 };
+    if positive < ONE_MINUS_EPSILON {
+        positive
     } else {
-        0.0
+        ONE_MINUS_EPSILON
     }
 }
 

@@ -26,3 +26,26 @@ fn to_f32_is_below_one_exact_and_monotone_for_every_u32() {
     }
     assert_eq!(previous, ONE_MINUS_EPSILON);
 }
+
+/// `clamp_unit` over every `f32` bit pattern: `u` itself on `[0, ONE_MINUS_EPSILON]` (with
+/// `−0` as `+0`), `ONE_MINUS_EPSILON` above it and for `+∞`, `+0` below it and for every NaN.
+#[test]
+fn clamp_unit_is_the_specified_clamp_for_every_f32() {
+    use vzorek::fixed::clamp_unit;
+    let mut bits: u32 = 0;
+    loop {
+        let u = f32::from_bits(bits);
+        let expected = if u.is_nan() || u <= 0.0 {
+            0.0f32
+        } else if u >= ONE_MINUS_EPSILON {
+            ONE_MINUS_EPSILON
+        } else {
+            u
+        };
+        assert_eq!(clamp_unit(u).to_bits(), expected.to_bits(), "{bits:#x}");
+        if bits == u32::MAX {
+            break;
+        }
+        bits += 1;
+    }
+}
