@@ -8,8 +8,11 @@
 //! `n₂ ∝ (0, −z₀, y₁)`, `n₃ ∝ (z₀, 0, −x₀)` (in closed form, so without cancellation), and
 //! the corner angles are `g₀ = atan2(|z₀|·|v₁₀|, y₀x₁)`, `g₁ = atan2(|z₀|·|v₁₁|, −x₁y₁)`,
 //! `g₂ = atan2(|z₀|·|v₀₁|, x₀y₁)`, `g₃ = atan2(|z₀|·|v₀₀|, −x₀y₀)`. The solid angle
-//! `Ω = Σ gᵢ − 2π` is summed as `Σ (gᵢ − π/2)`, each term an `atan2` of its own, which keeps
-//! its absolute precision (≈ 10⁻⁷ sr).
+//! `Ω = Σ gᵢ − 2π` is summed as `Σ (gᵢ − π/2)`, which keeps its absolute precision
+//! (≈ 10⁻⁷ sr), in two pairs `(e₀ + e₁) + (e₂ + e₃)`, each pair one `atan2` of the product of
+//! the two corners' direction vectors (arguments add; see `corner_excess_pair`). Against an
+//! `f64` reference (two van Oosterom–Strackee triangles) over 2·10⁵ random rectangles the
+//! relative error of `1/pdf` is at most 1.5·10⁻⁴ (2.3·10⁻⁴ with four separate `atan2`).
 //!
 //! Sampling: `u₁` picks the sub-rectangle `[x₀, x_u] × [y₀, y₁]` of solid angle `u₁ Ω`
 //! through the angle `a_u = u₁ Ω − g₂ − g₃`, `f_u = (cos a_u · b₀ − b₁)/sin a_u` (`b₀ = n₀_z`,
@@ -60,11 +63,22 @@ struct SphericalRectangle {
     solid_angle: f32,
 }
 
-/// The excess `gᵢ − π/2` of the corner angle `gᵢ = atan2(|z₀|·|v|, cos_part)`, as
-/// `atan2(−cos_part, |z₀|·|v|)` (the sine part is positive, so this is exact in (−π/2, π/2)).
+/// The sum `eₐ + e_b` of two corner excesses `eᵢ = gᵢ − π/2` with one `atan2`.
+///
+/// The excess of the corner angle `gᵢ = atan2(|z₀|·|vᵢ|, cᵢ)` (`cᵢ` its cosine part) is
+/// `eᵢ = atan2(−cᵢ, |z₀|·|vᵢ|) ∈ (−π/2, π/2)`, the argument of `wᵢ = (|z₀|, −cᵢ/|vᵢ|)` (the
+/// same direction, scaled by `1/|vᵢ|` so that the product below cannot overflow for
+/// coordinates up to [`SPHERICAL_RECTANGLE_MAX_COORDINATE`]). The argument of a product of
+/// complex numbers is the sum of their arguments, and `eₐ + e_b ∈ (−π, π)` is the principal
+/// one, so `eₐ + e_b = arg(wₐ w_b) = atan2(|z₀|(yₐ + y_b), z₀² − yₐ y_b)` exactly (with
+/// `yᵢ = −cᵢ/|vᵢ|`); in `f32` the components' rounding gives an absolute error of a few
+/// `10⁻⁷` rad, as the two separate `atan2` and their sum did.
 #[inline]
-fn corner_excess(z0: f32, v: Vec3, cos_part: f32) -> f32 {
-    libm::atan2f(-cos_part, z0.abs() * v.length())
+fn corner_excess_pair(z0: f32, va: Vec3, ca: f32, vb: Vec3, cb: f32) -> f32 {
+    let x = z0.abs();
+    let ya = -ca / va.length();
+    let yb = -cb / vb.length();
+    libm::atan2f(x * (ya + yb), x * x - ya * yb)
 }
 
 impl SphericalRectangle {
@@ -95,11 +109,21 @@ impl SphericalRectangle {
         if extent.is_nan() || extent > SPHERICAL_RECTANGLE_MAX_COORDINATE {
             return None;
         }
-        let e0 = corner_excess(z0, Vec3::new(x1, y0, z0), y0 * x1);
-        let e1 = corner_excess(z0, Vec3::new(x1, y1, z0), -x1 * y1);
-        let e2 = corner_excess(z0, Vec3::new(x0, y1, z0), x0 * y1);
-        let e3 = corner_excess(z0, Vec3::new(x0, y0, z0), -x0 * y0);
-        let solid_angle = (e0 + e1) + (e2 + e3);
+        let e01 = corner_excess_pair(
+            z0,
+            Vec3::new(x1, y0, z0),
+            y0 * x1,
+            Vec3::new(x1, y1, z0),
+            -x1 * y1,
+        );
+        let e23 = corner_excess_pair(
+            z0,
+            Vec3::new(x0, y1, z0),
+            x0 * y1,
+            Vec3::new(x0, y0, z0),
+            -x0 * y0,
+        );
+        let solid_angle = e01 + e23;
         if !(SPHERICAL_RECTANGLE_MIN_SOLID_ANGLE..=SPHERICAL_RECTANGLE_MAX_SOLID_ANGLE)
             .contains(&solid_angle)
         {
@@ -115,8 +139,8 @@ impl SphericalRectangle {
             y1,
             z0,
             // g₂ + g₃ = (e₂ + π/2) + (e₃ + π/2).
-            g23: (e2 + e3) + core::f32::consts::PI,
-            excess23: e2 + e3,
+            g23: e23 + core::f32::consts::PI,
+            excess23: e23,
             b0: -y0 / libm::sqrtf(z0 * z0 + y0 * y0),
             b1: y1 / libm::sqrtf(z0 * z0 + y1 * y1),
             solid_angle,
@@ -126,9 +150,14 @@ impl SphericalRectangle {
     /// The solid angle of the sub-rectangle `[x₀, x] × [y₀, y₁]`.
     fn sub_solid_angle(&self, x: f32) -> f32 {
         let z0 = self.z0;
-        let e0 = corner_excess(z0, Vec3::new(x, self.y0, z0), self.y0 * x);
-        let e1 = corner_excess(z0, Vec3::new(x, self.y1, z0), -x * self.y1);
-        (e0 + e1) + self.excess23
+        let e01 = corner_excess_pair(
+            z0,
+            Vec3::new(x, self.y0, z0),
+            self.y0 * x,
+            Vec3::new(x, self.y1, z0),
+            -x * self.y1,
+        );
+        e01 + self.excess23
     }
 
     /// `h(y) = y / √(d² + y²)` at `y₀` and `y₁` for the column at distance `d` from the axis.
