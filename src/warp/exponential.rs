@@ -12,14 +12,16 @@
 //!   at most 0.46 ulp of `m`, the subtraction's ½ ulp: under 1 ulp, as `expm1f`'s).
 //!
 //! The logarithms and the exponential of `m` use the crate's kernels for arguments already in
-//! range (the same bits as `libm::logf`/`libm::expf` there, without their special cases).
+//! range, without a general `logf`/`expf`'s special cases: the exponential's bits are those of
+//! `libm::expf` there, the logarithm is the division-free table-driven one (within 0.561 ulp,
+//! not always `libm::logf`'s bits).
 //!
 //! The rate `λ` is clamped into `[SCALE_MIN, SCALE_MAX]` = `[10⁻³⁰, 10³⁰]` (NaN, zero and
 //! negatives → `10⁻³⁰`). `x_max` is clamped into `[f32::MIN_POSITIVE, +∞]` (NaN, zero and
 //! negatives → `f32::MIN_POSITIVE`); `x_max = +∞` is the untrimmed density. `u` is clamped
 //! into `[0, ONE_MINUS_EPSILON]`, so `x ≤ 24 ln 2 / λ ≈ 16.6/λ` and `p(x) ≥ 2⁻²⁴ λ > 0`.
 
-use super::maths::{EXP_ARGUMENT_MIN, exp_non_positive, ln_positive_normal};
+use super::maths::{EXP_ARGUMENT_MIN, exp_non_positive, ln_positive_normal_tabled};
 use super::parameter::{limit, sanitized_scale};
 use crate::fixed::{ONE_MINUS_EPSILON, clamp_unit};
 
@@ -60,7 +62,7 @@ pub(crate) fn log_one_minus(u: f32) -> f32 {
     let d = 1.0 - u;
     if 1.0 - d == u {
         // d ∈ [2⁻²⁴, 1]: a positive normal f32.
-        ln_positive_normal(d)
+        ln_positive_normal_tabled(d)
     } else {
         libm::log1pf(-u)
     }
@@ -145,7 +147,7 @@ pub fn sample_trimmed_exponential(rate: f32, x_max: f32, u: f32) -> f32 {
         // a normal f32), log1pf(y) above.
         let y = -(u * trimmed_mass(rate_x_max));
         let log = if y < -0.25 {
-            ln_positive_normal(1.0 + y)
+            ln_positive_normal_tabled(1.0 + y)
         } else {
             libm::log1pf(y)
         };
