@@ -352,9 +352,7 @@ mod tests {
     fn reused_bits_equals_the_integer_quotient() {
         let mut state = 0x9E37_79B9_7F4A_7C15u64;
         for _ in 0..200_000 {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
+            state = lcg_step(state);
             let width = (state >> 31) % ONE_FIXED + 1;
             let start = (state >> 7) % (ONE_FIXED - width + 1);
             let u = start + (state.rotate_left(17) % width);
@@ -385,9 +383,7 @@ mod tests {
     fn reused_f32_is_to_f32_of_the_exact_reused_bits() {
         let mut state = 0x2545_F491_4F6C_DD1Du64;
         for round in 0..200_000u64 {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
+            state = lcg_step(state);
             // Half the widths small, half spread over the whole range up to 2³².
             let width = match round % 2 {
                 0 => (state >> 40) % 4096 + 1,
@@ -410,9 +406,7 @@ mod tests {
     fn find_agrees_with_a_linear_scan() {
         let mut state = 12345u64;
         let mut next = || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
+            state = lcg_step(state);
             (state >> 32) as u32
         };
         let mut words = [0u32; 2 * 40 + 2];
@@ -450,14 +444,19 @@ mod tests {
             .filter(|&w| (1..=ONE_FIXED).contains(&w))
     }
 
+    /// One step of Knuth's MMIX linear congruential generator: the tests' random stream.
+    fn lcg_step(state: u64) -> u64 {
+        state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407)
+    }
+
     /// Offsets in `[0, width)` where an exact quotient `⌊offset · 2^bits / width⌋` changes or
     /// nearly does: the bin's two edges, and both sides of `⌈m · width / 2^bits⌉` for
     /// quotients `m` at the start, the middle and the end of the range.
     fn edge_offsets(width: u64, bits: u32, state: &mut u64) -> Vec<u64, 32> {
         let mut next = move || {
-            *state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
+            *state = lcg_step(*state);
             *state >> 11
         };
         let top = 1u128 << bits;
@@ -547,9 +546,7 @@ mod tests {
     fn pmf_is_the_width_rounded_once() {
         let mut state = 0x0F0F_F0F0_1234_4321u64;
         let random = (0..100_000).map(|_| {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
+            state = lcg_step(state);
             (state >> 31) % ONE_FIXED + 1
         });
         for width in edge_widths().chain(random) {
@@ -587,9 +584,7 @@ mod tests {
     fn find_gives_the_bin_and_its_ends_of_a_linear_scan() {
         let mut state = 987_654_321u64;
         let mut next = || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
+            state = lcg_step(state);
             (state >> 32) as u32
         };
         const MAX: usize = 300;

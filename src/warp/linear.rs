@@ -323,6 +323,14 @@ mod tests {
         linear_position(a, b, unit_away_from_zero(u))
     }
 
+    /// Marsaglia's xorshift64 step (13, 7, 17): the tests' stream of random bit patterns.
+    fn xorshift(state: &mut u64) -> u64 {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        *state
+    }
+
     /// Weights at the fast paths' edges and in every class the module documentation names,
     /// plus random bit patterns; the same list for both tests.
     fn test_weights() -> Vec<f32> {
@@ -357,11 +365,8 @@ mod tests {
         }
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
         for _ in 0..200 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
             // Random bit patterns (every sign, exponent and NaN payload).
-            weights.push(f32::from_bits(state as u32));
+            weights.push(f32::from_bits(xorshift(&mut state) as u32));
         }
         weights
     }
@@ -370,12 +375,7 @@ mod tests {
     fn bilinear_fast_path_returns_the_general_paths_bits() {
         let weights = test_weights();
         let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = || xorshift(&mut state);
         let pick = |r: u64| weights[(r % weights.len() as u64) as usize];
         let us = [0.0, 1.0, 0.5, -1.0, 2.0, f32::NAN, 1.0e-30, 0.999_999_9];
         for i in 0..200_000 {
@@ -407,12 +407,7 @@ mod tests {
     fn fast_path_returns_the_reference_bits() {
         let weights = test_weights();
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = || xorshift(&mut state);
         let mut us: Vec<f32> = vec![
             0.0,
             -0.0,

@@ -256,14 +256,8 @@ pub(crate) fn sin_cos_quarter_pi(x: f32) -> (f32, f32) {
 #[cfg(test)]
 mod sin_cos_tests {
     use super::sin_cos_quarter_pi;
+    use super::tests::ulps;
     use core::f32::consts::FRAC_PI_4;
-
-    /// Error of `approx` in ulp of the `f32` binade holding the exact value.
-    fn ulps(approx: f32, exact: f64) -> f64 {
-        let exponent = ((exact.abs().to_bits() >> 52) & 0x7ff) as i32 - 1023;
-        let ulp = libm::exp2((exponent.max(-126) - 23) as f64);
-        (approx as f64 - exact).abs() / ulp
-    }
 
     /// Every `STEP`-th `f32` of `[0, π/4]` (STEP = 1 is the exhaustive sweep behind the
     /// documented 0.8067 / 0.7562 ulp; 97 in release and 1009 in debug builds keep the test
@@ -326,7 +320,7 @@ mod tests {
 
     /// Error of `approx` in units in the last place of `f32` at the exact `f64` value
     /// (the spacing of the binade holding it, `2⁻¹⁴⁹` below the normal range).
-    fn ulps(approx: f32, exact: f64) -> f64 {
+    pub(super) fn ulps(approx: f32, exact: f64) -> f64 {
         let exponent = ((exact.abs().to_bits() >> 52) & 0x7ff) as i32 - 1023;
         let ulp = libm::exp2((exponent.max(-126) - 23) as f64);
         (approx as f64 - exact).abs() / ulp
