@@ -156,6 +156,26 @@ fn visible_normals_are_unit_upper_normals_with_positive_pdf_for_special_u_and_wo
     }
 }
 
+/// The fuzz target `microfacet_ggx` found a bounded-VNDF normal at the rim (a grazing one,
+/// `wo·h ≈ 0.007`) whose density was 0: the density's recomputed `wo·h` was a few ulps off
+/// the sampler's, more than the rim test's relative tolerance at that small a cosine.
+#[test]
+fn a_grazing_normal_at_the_bounded_rim_keeps_a_positive_density() {
+    let ggx = Ggx::new(4.756_828_3, 0.148_650_88).unwrap();
+    let wo = Vec3::new(-0.324_985_12, -0.028_594_298, 0.945_286_75);
+    for u in [
+        Vec2::new(-2.245_178e15, 12_689.541),
+        Vec2::new(0.0, 0.999_999_94),
+    ] {
+        let h = ggx.sample_visible_normal_bounded(wo, u);
+        let pdf = ggx.pdf_visible_normal_bounded(wo, h);
+        assert!(
+            pdf > 0.0 && pdf.is_finite(),
+            "u = {u:?}: h = {h:?}, pdf = {pdf}"
+        );
+    }
+}
+
 #[test]
 fn arbitrary_bit_patterns_never_give_nan_or_leave_the_domain() {
     let mut rng = Pcg32::new(15, 7);

@@ -173,7 +173,11 @@ impl Ggx {
         if cos.is_nan() || cos <= 0.0 || h.z <= 0.0 {
             return 0.0;
         }
-        if check_rim && !self.inside_bounded_cap(view, h, cos) {
+        // The rim test gets `cos` widened by the margin the sampler keeps from the horizon:
+        // this `cos` is recomputed from a renormalised `h` (a few ulps off the sampler's), and
+        // at a grazing rim normal `cos` is small enough that those ulps exceed
+        // CAP_RIM_TOLERANCE (fuzz input: α = (4.76, 0.149), u = (0, 1 − 2⁻²⁴)).
+        if check_rim && !self.inside_bounded_cap(view, h, cos + VISIBILITY_MARGIN) {
             return 0.0;
         }
         let value = 2.0 * cos * self.d(h) / (view.k * view.wo.z + view.stretched_length);
